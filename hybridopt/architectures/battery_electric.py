@@ -1,0 +1,310 @@
+"""Battery-electric multirotor (ARL-CR-0850 Section 2, Figs 2/3, Table 2) as one CasADi NLP.
+
+Design block: the vehicle is sized at hover (rotor Eq 17, motor Eq 23 at the hover torque, ESC Eq 52,
+gearbox Eq 37, structure Eq 53) and the gross mass closes on itself (Eq 1) as an NLP equality instead of
+the report's fixed-point loop. Operating-point blocks: each flight condition adds its own trim unknowns
+(induced velocity, tip speed) and equalities, the electric drive chain, the motor limits of MODEL_NOTES D5
+and the battery discharge (per-cell Eq 41/43).
+
+Branches (never smoothed over): direct drive (ratio exactly 1, no gearbox, efficiency
+``unit_ratio_efficiency``) or geared (ratio a variable in its bounds, Eq 37 mass, efficiency 0.97), and the
+rotor count N_r.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from hybridopt.architectures import blocks
+from hybridopt.components import battery, electric_machine, esc, gears, structure
+from hybridopt.nlp import NLP, Solver
+from hybridopt.parameters import DeSmidt2020, Parameters
+
+NAME = "battery_electric"
+
+#: objectives understood by name, with their sense and a typical magnitude (for scaling)
+OBJECTIVES = {"range": ("max", 3e4), "hover_endurance": ("max", 1e3), "gross_mass": ("min", 1e3),
+              "empty_mass": ("min", 1e3), "battery_mass": ("min", 1e3)}
+#: design variables a problem may fix or bound
+DESIGN_VARIABLES = ("battery_mass", "gear_ratio", "cruise_speed")
+
+
+@dataclass(frozen=True)
+class Branch:
+    """A discrete configuration: rotor count and direct drive vs geared."""
+
+    n_rotors: int = 4
+    geared: bool = True
+
+    @property
+    def name(self) -> str:
+        return f"N_r={self.n_rotors}, {'geared' if self.geared else 'direct drive'}"
+
+
+@dataclass(frozen=True)
+class Options:
+    """What to build: objective, extra constraints and model variants (MODEL_NOTES V1, V6, V7)."""
+
+    objective: str | tuple[str, str] = "range"
+    constraints: tuple[tuple[str, str, float], ...] = ()  # (output name, ">=" | "<=" | "==", SI value)
+    induced_equation: str = "derived"  # V1: "as_printed"
+    drag_mass_in_lb: bool = False  # V6
+    cap_cruise_torque: bool = True  # V7: False
+    custom_objective: Callable[[Mapping[str, Any]], Any] | None = field(default=None, compare=False)
+    custom_constraints: tuple[tuple[str, Callable[[Mapping[str, Any]], Any], float, float], ...] = field(
+        default=(), compare=False)
+
+    @property
+    def needs_cruise(self) -> bool:
+        names = [self.objective if isinstance(self.objective, str) else self.objective[0]]
+        names += [c[0] for c in self.constraints]
+        return (self.custom_objective is not None or bool(self.custom_constraints)
+                or any(n == "range" or n.startswith("cruise") for n in names))
+
+
+# pure physics composition (floats or symbols) -------------------------------------------------------------
+def design_point(gross_mass: Any, battery_mass: Any, payload_mass: Any, ratio: Any, branch: Branch,
+                 P: Any) -> dict[str, Any]:
+    """Hover sizing of every component at an assumed gross mass (Fig 3 body; Eqs 1, 16-28, 37, 45-53).
+
+    Returns component masses, hover operating point and ``mass_sum`` (the right side of Eq 1); the design
+    is closed when ``mass_sum == gross_mass``.
+    """
+    N = branch.n_rotors
+    hov = blocks.hover_rotor(gross_mass, N, P)
+    eta = P.gear_efficiency if branch.geared else P.unit_ratio_efficiency
+    drive = blocks.electric_drive(hov["rotor_torque"], hov["rotor_speed"], ratio, eta, N, P)
+    tq_max = drive["motor_torque"]
+    m_m = electric_machine.mass(tq_max, coeff=P.machine_mass_coeff, exponent=P.machine_mass_exp)
+    k_m = electric_machine.torque_constant(m_m, b_k=P.machine_kv_coeff)
+    elec = blocks.motor_electrics(tq_max, drive["motor_speed"], k_m, P)
+    m_gb = gears.stage_mass(tq_max, ratio, k_gear=blocks.gear_constant(P)) if branch.geared else 0.0 * m_m
+    m_esc = esc.mass(drive["esc_output_power"], slope=P.esc_mass_slope, offset=P.esc_mass_offset)
+    per_rotor = hov["rotor_mass"] + m_gb + m_m
+    carried = N * per_rotor + m_esc + payload_mass + battery_mass
+    m_s = structure.structural_mass(carried, fraction=P.structural_fraction)
+    return {
+        "rotor_radius": hov["rotor_radius"], "rotor_diameter": 2 * hov["rotor_radius"],
+        "disk_area": hov["disk_area"], "rotor_mass": hov["rotor_mass"], "motor_mass": m_m,
+        "gearbox_mass": m_gb, "esc_mass": m_esc, "structure_mass": m_s,
+        "empty_mass": N * per_rotor + m_esc + m_s, "mass_sum": carried + m_s,
+        "motor_torque_max": tq_max, "motor_torque_constant": k_m,
+        "motor_kv": 1 / k_m, "gear_efficiency": eta,
+        "hover.rotor_speed": hov["rotor_speed"], "hover.rotor_torque": hov["rotor_torque"],
+        "hover.rotor_power": hov["rotor_power"], "hover.thrust": hov["thrust"],
+        "hover.motor_speed": drive["motor_speed"], "hover.motor_torque": tq_max,
+        "hover.motor_current": elec["motor_current"], "hover.motor_voltage": elec["motor_voltage"],
+        "hover.motor_efficiency": drive["motor_efficiency"],
+        "hover.esc_output_power": drive["esc_output_power"], "hover.battery_power": drive["esc_input_power"],
+    }
+
+
+def cruise_performance(design: Mapping[str, Any], forces: Mapping[str, Any], v_i: Any, tip_speed: Any,
+                       speed: Any, ratio: Any, branch: Branch, P: Any) -> dict[str, Any]:
+    """Power chain at a trimmed forward-flight point of a sized design (Eqs 12-13, 21-31, 49-51)."""
+    rp = blocks.rotor_performance(forces, v_i, tip_speed, design["disk_area"], design["rotor_radius"], speed,
+                                  branch.n_rotors, P)
+    drive = blocks.electric_drive(rp["rotor_torque"], rp["rotor_speed"], ratio, design["gear_efficiency"],
+                                  branch.n_rotors, P)
+    elec = blocks.motor_electrics(drive["motor_torque"], drive["motor_speed"], design["motor_torque_constant"],
+                                  P)
+    return {**rp, **drive, **elec, "battery_power": drive["esc_input_power"], "drag": forces["drag"],
+            "tilt": forces["tilt"], "thrust": forces["thrust"]}
+
+
+_KIND = {"mass": "mass", "radius": "length", "diameter": "length", "area": "area", "speed": "angular_speed",
+         "torque": "torque", "power": "power", "current": "current", "voltage": "voltage", "thrust": "force",
+         "drag": "force", "tilt": "angle", "efficiency": "dimensionless", "time": "time", "c_rate": "c_rate",
+         "tip_speed": "speed", "induced_velocity": "speed", "kv": "dimensionless", "constant": "dimensionless",
+         "range": "distance", "endurance": "time", "ratio": "dimensionless"}
+
+
+def kind_of(name: str) -> str:
+    """Quantity kind of an output name, from its last word (``hover.motor_current`` -> ``current``)."""
+    last = name.split(".")[-1]
+    if last in ("cruise_speed",) or last.endswith("tip_speed") or last == "induced_velocity":
+        return "speed"
+    if last in ("range", "hover_endurance", "discharge_time"):
+        return "distance" if last == "range" else "time"
+    for key in sorted(_KIND, key=len, reverse=True):
+        if last.endswith(key):
+            return _KIND[key]
+    return "dimensionless"
+
+
+# numeric sizing (fixed point) -- the cheap closed-form start and the reference's inner loop ---------------
+def close_design(battery_mass: float, payload_mass: float, ratio: float, branch: Branch,
+                 P: Parameters = DeSmidt2020, *, tol: float = 1e-13, max_iter: int = 2000
+                 ) -> dict[str, Any]:
+    """Fixed-point iteration of Fig 3 on the gross mass; ``converged`` False if it diverges."""
+    m = 2.0 * (battery_mass + payload_mass) + 10.0
+    d: dict[str, Any] = {}
+    for it in range(1, max_iter + 1):
+        d = design_point(m, battery_mass, payload_mass, ratio, branch, P)
+        m_new = float(d["mass_sum"])
+        if not math.isfinite(m_new) or m_new > 1e6:
+            return {**d, "gross_mass": math.nan, "converged": False, "iterations": it}
+        if abs(m_new - m) <= tol * m_new:
+            m = m_new
+            break
+        m = m_new
+    else:
+        return {**d, "gross_mass": m, "converged": False, "iterations": max_iter}
+    d = design_point(m, battery_mass, payload_mass, ratio, branch, P)
+    return {**d, "gross_mass": m, "converged": True, "iterations": it}
+
+
+def cruise_numeric(design: Mapping[str, Any], speed: float, ratio: float, branch: Branch,
+                   P: Parameters = DeSmidt2020, *, battery_mass: float, induced_equation: str = "derived",
+                   cap_torque: bool = True) -> dict[str, Any]:
+    """Forward flight of a closed design at ``speed`` solved numerically (Eqs 5, 14 roots), with its range.
+
+    ``feasible`` is False where a D5 limit (motor torque, current, C-rate) or the battery power is exceeded.
+    """
+    forces, v_i, v_t = blocks.fixed_pitch_trim_numeric(design["gross_mass"], speed, design["disk_area"],
+                                                       branch.n_rotors, P, induced_equation=induced_equation)
+    if not math.isfinite(v_t):
+        return {"feasible": False, "range": math.nan, "reason": "rotor cannot trim"}
+    c = cruise_performance(design, forces, v_i, v_t, speed, ratio, branch, P)
+    p_cell = c["battery_power"] * P.cell_mass / battery_mass
+    if p_cell >= P.cell_voltage**2 / (4 * P.cell_resistance):
+        return {**c, "feasible": False, "range": math.nan, "reason": "battery power"}
+    t_d = float(battery.discharge_time(c["battery_power"], battery_mass, cell_voltage=P.cell_voltage,
+                                       cell_resistance=P.cell_resistance, cell_capacity=P.cell_capacity,
+                                       cell_mass=P.cell_mass))
+    reasons = []
+    if cap_torque and c["motor_torque"] > design["motor_torque_max"] * (1 + 1e-9):
+        reasons.append("motor torque")
+    if c["motor_current"] > P.motor_current_max:
+        reasons.append("motor current")
+    if battery.c_rate(t_d) > P.c_rate_max:
+        reasons.append("C-rate")
+    return {**c, "discharge_time": t_d, "range": speed * t_d, "feasible": not reasons,
+            "reason": ", ".join(reasons), "induced_velocity": v_i, "tip_speed": v_t}
+
+
+# the NLP --------------------------------------------------------------------------------------------------
+def _guess(battery_mass: float, payload_mass: float, ratio: float, speed: float, branch: Branch,
+           P: Parameters) -> dict[str, float]:
+    d = close_design(battery_mass, payload_mass, ratio, branch, P)
+    if not d["converged"]:
+        d = design_point(3.0 * (battery_mass + payload_mass) + 20.0, battery_mass, payload_mass, ratio, branch, P)
+        d["gross_mass"] = float(d["mass_sum"])
+    p_h = float(d["hover.battery_power"])
+    g: dict[str, float] = {
+        "gross_mass": float(d["gross_mass"]), "hover.power": p_h,
+        "hover.cell_current": float(battery.cell_current(min(p_h * P.cell_mass / battery_mass, 500.0))),
+        "motor_torque_max": float(d["motor_torque_max"]),
+    }
+    c = cruise_numeric(d, speed, ratio, branch, P, battery_mass=battery_mass)
+    thrust = d["gross_mass"] * P.g / branch.n_rotors
+    g["cruise.v_i"] = float(c.get("induced_velocity", 5.0)) if math.isfinite(c.get("range", math.nan)) else 5.0
+    g["cruise.v_t"] = float(c.get("tip_speed", P.tip_speed_hover)) if math.isfinite(
+        c.get("range", math.nan)) else P.tip_speed_hover
+    pc = float(c.get("battery_power", p_h * 0.7)) if math.isfinite(c.get("range", math.nan)) else 0.7 * p_h
+    g["cruise.power"] = pc
+    g["cruise.cell_current"] = float(battery.cell_current(min(pc * P.cell_mass / battery_mass, 500.0)))
+    g["thrust"] = thrust
+    return g
+
+
+def build(branch: Branch = Branch(), options: Options = Options(), params: Parameters = DeSmidt2020, *,
+          guess: Mapping[str, float] | None = None, verbose: bool = False) -> Solver:
+    """Build the battery-electric NLP of one branch once; solve it many times with :meth:`Solver.solve`.
+
+    Variables (SI): ``gross_mass``, ``battery_mass``, ``gear_ratio`` (geared branch), ``cruise_speed`` and
+    the operating-point unknowns. Parameters: ``payload_mass`` and every field of :class:`Parameters`.
+    ``guess`` may give SI starting values for ``battery_mass``, ``gear_ratio``, ``cruise_speed``,
+    ``payload_mass``.
+    """
+    g0 = {"battery_mass": 200.0, "gear_ratio": 0.25 if branch.geared else 1.0, "cruise_speed": 30.0,
+          "payload_mass": 181.4, **(guess or {})}
+    nlp = NLP(f"{NAME} [{branch.name}]")
+    P = blocks.declare_parameters(nlp, params)
+    m_p = nlp.parameter("payload_mass", g0["payload_mass"], kind="mass", doc="design payload")
+    gs = _guess(g0["battery_mass"], g0["payload_mass"], g0["gear_ratio"], g0["cruise_speed"], branch, params)
+
+    m = nlp.variable("gross_mass", gs["gross_mass"], lb=1.0, ub=1e5, kind="mass", doc="gross mass (Eq 1)")
+    m_b = nlp.variable("battery_mass", g0["battery_mass"], scale=max(g0["battery_mass"], 10.0), lb=1e-2,
+                       ub=1e5, kind="mass", doc="battery mass")
+    if branch.geared:
+        n = nlp.variable("gear_ratio", g0["gear_ratio"], scale=0.5, lb=0.2, ub=1.0, kind="dimensionless",
+                         doc="motor/rotor gear ratio (Table 2 range)")
+    else:
+        n = 1.0
+        nlp.output("gear_ratio", n + 0 * m)
+    d = design_point(m, m_b, m_p, n, branch, P)
+    nlp.equal("closure", m - d["mass_sum"], scale=gs["gross_mass"], doc="gross mass = sum of components (Eq 1)")
+    for k, v in d.items():
+        if k != "mass_sum":
+            nlp.output(k, v, kind_of(k))
+    nlp.output("payload_mass", m_p, "mass")
+
+    # hover design point: the sizing condition itself, plus its current and battery limits
+    blocks.motor_limits_block(nlp, "hover", d["hover.motor_torque"], d["hover.motor_current"],
+                              d["motor_torque_max"], P, gs["motor_torque_max"], cap_torque=False)
+    hb = blocks.battery_block(nlp, "hover", d["hover.battery_power"], m_b, P, gs["hover.cell_current"])
+    nlp.output("hover_endurance", hb["discharge_time"], "time", "hover endurance at the design point")
+    nlp.output("hover.c_rate", hb["c_rate"], "c_rate")
+
+    if options.needs_cruise:
+        v = nlp.variable("cruise_speed", g0["cruise_speed"], scale=30.0, lb=1.0, ub=120.0, kind="speed",
+                         doc="cruise speed")
+        trim = blocks.fixed_pitch_trim_block(
+            nlp, "cruise", m, v, d["disk_area"], branch.n_rotors, P,
+            {"v_i": gs["cruise.v_i"], "v_t": gs["cruise.v_t"], "thrust": gs["thrust"]},
+            induced_equation=options.induced_equation)
+        if options.drag_mass_in_lb:
+            raise ValueError("variant V6 (drag fit in lb) is not available in this build")
+        c = cruise_performance(d, trim, trim["induced_velocity"], trim["tip_speed"], v, n, branch, P)
+        blocks.motor_limits_block(nlp, "cruise", c["motor_torque"], c["motor_current"], d["motor_torque_max"], P,
+                                  gs["motor_torque_max"], cap_torque=options.cap_cruise_torque)
+        cb = blocks.battery_block(nlp, "cruise", c["battery_power"], m_b, P, gs["cruise.cell_current"])
+        for k, val in c.items():
+            nlp.output(f"cruise.{k}", val, kind_of(k))
+        nlp.output("cruise.discharge_time", cb["discharge_time"], "time")
+        nlp.output("cruise.c_rate", cb["c_rate"], "c_rate")
+        nlp.output("range", v * cb["discharge_time"], "distance", "range = speed x discharge time")
+
+    _objective_and_constraints(nlp, options)
+    return nlp.build(verbose=verbose)
+
+
+def _objective_and_constraints(nlp: NLP, options: Options) -> None:
+    """Objective by name (or a custom function of the named quantities) and the problem's extra constraints."""
+    q = {k: nlp[k] for k in nlp.outputs}
+    if options.custom_objective is not None:
+        sense = options.objective[1] if isinstance(options.objective, tuple) else "max"
+        nlp.set_objective(options.custom_objective(q), sense=sense, scale=1.0, name="custom")
+    else:
+        name, sense = (options.objective, None) if isinstance(options.objective, str) else options.objective
+        if name not in nlp.outputs:
+            raise KeyError(f"unknown objective {name!r}; allowed: {sorted(nlp.outputs)}")
+        default_sense, scale = OBJECTIVES.get(name, ("max", 1.0))
+        nlp.set_objective(nlp[name], sense=sense or default_sense, scale=scale, name=name, kind=kind_of(name))
+    for name, op, value in options.constraints:
+        if name not in nlp.outputs:
+            raise KeyError(f"unknown quantity {name!r} in a constraint; allowed: {sorted(nlp.outputs)}")
+        scale = max(abs(value), 1e-6)
+        label = f"user: {name} {op} {value:g}"
+        if op == ">=":
+            nlp.bound(label, nlp[name], lb=value, scale=scale)
+        elif op == "<=":
+            nlp.bound(label, nlp[name], ub=value, scale=scale)
+        elif op == "==":
+            nlp.equal(label, nlp[name] - value, scale=scale)
+        else:
+            raise ValueError(f"constraint operator must be >=, <= or ==, got {op!r}")
+    for label, fun, lb, ub in options.custom_constraints:
+        nlp.bound(f"user: {label}", fun(q), lb=lb, ub=ub, scale=max(abs(lb) if np.isfinite(lb) else 1.0,
+                                                                     abs(ub) if np.isfinite(ub) else 1.0))
+
+
+def branches(n_rotors: Sequence[int] = (4,), drive: Sequence[str] = ("geared", "direct")) -> list[Branch]:
+    """The discrete branches to enumerate (``drive`` items 'geared' and/or 'direct')."""
+    return [Branch(nr, d == "geared") for nr in n_rotors for d in drive]

@@ -1,0 +1,155 @@
+"""Building blocks shared by the architectures: parameters as NLP symbols, rotor operating points,
+the electric drive chain and the battery discharge, each as a pure composition of components.
+
+Every block has a pure part (``*_performance``: explicit formulas, floats or symbols) used by both the NLP and
+the numeric reference procedure, and an NLP part (``*_block``) that declares the block's own unknowns and
+equalities in an :class:`~hybridopt.nlp.NLP`. Mission segments of later issues instantiate the same blocks.
+"""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+from typing import Any
+
+from hybridopt.components import airframe, battery, electric_machine, esc, gears, rotor
+from hybridopt.nlp import NLP
+from hybridopt.parameters import Parameters
+
+Params = Any  # a Parameters instance (floats) or a namespace of CasADi symbols with the same names
+
+_KINDS = {"m/s": "speed", "m/s^2": "dimensionless", "kg": "mass", "W": "power", "A": "current",
+          "rad": "angle", "s": "time", "J/kg": "specific", "C": "charge", "V": "voltage", "ohm": "resistance",
+          "Pa": "dimensionless"}
+
+
+def declare_parameters(nlp: NLP, params: Parameters) -> SimpleNamespace:
+    """Declare every model parameter as an NLP parameter (so sensitivities to all of them exist)."""
+    ns = {}
+    for name in params.names():
+        info = params.info(name)
+        ns[name] = nlp.parameter(name, getattr(params, name), kind=_KINDS.get(info["unit"], "dimensionless"),
+                                 doc=info["doc"])
+    return SimpleNamespace(**ns)
+
+
+def gear_constant(P: Params) -> Any:
+    """rho_g pi kappa [kg/(N m)] from the parameter set (Eq 37, E7), symbolic-safe."""
+    return gears.gear_mass_constant(density=P.gear_density, modulus=P.gear_modulus, poisson=P.gear_poisson,
+                                    contact_strength=P.gear_contact_strength * P.gear_strength_modifier,
+                                    pressure_angle=P.pressure_angle, service_factor=P.gear_service_factor)
+
+
+# rotor --------------------------------------------------------------------------------------------------
+def hover_rotor(mass: Any, n_rotors: int, P: Params) -> dict[str, Any]:
+    """Rotor sized at hover (Sec 2.1.3, Eqs 16-20): area, radius, hover speed, torque, power and mass."""
+    area = rotor.hover_disk_area(mass, n_rotors, P.tip_speed_hover, theta_75=P.theta_75, g=P.g, rho=P.rho,
+                                 lift_slope=P.lift_slope, solidity=P.solidity)
+    radius = rotor.radius_from_area(area)
+    omega = P.tip_speed_hover / radius
+    tq = rotor.hover_torque(mass, n_rotors, radius, P.tip_speed_hover, g=P.g, rho=P.rho, solidity=P.solidity,
+                            cd0=P.cd0)
+    return {"disk_area": area, "rotor_radius": radius, "rotor_speed": omega, "rotor_torque": tq,
+            "rotor_power": tq * omega, "thrust": mass * P.g / n_rotors,
+            "rotor_mass": rotor.mass(radius, p1=P.rotor_mass_p1, p2=P.rotor_mass_p2, p3=P.rotor_mass_p3)}
+
+
+def flight_forces(mass: Any, speed: Any, n_rotors: int, P: Params, *, drag_in_lb: bool = False
+                  ) -> dict[str, Any]:
+    """Trim forces of level flight (Eqs 2-3): thrust per rotor, tilt and drag."""
+    thrust, alpha, drag = airframe.trim(mass, speed, n_rotors, g=P.g, rho=P.rho, coeff=P.drag_area_coeff,
+                                        mass_in_lb=drag_in_lb)
+    return {"thrust": thrust, "tilt": alpha, "drag": drag}
+
+
+def rotor_performance(forces: dict[str, Any], v_i: Any, tip_speed: Any, area: Any, radius: Any, speed: Any,
+                      n_rotors: int, P: Params) -> dict[str, Any]:
+    """Rotor power, speed and torque at a trimmed point (Eqs 7, 12-13)."""
+    p_r = rotor.power(forces["thrust"], v_i, tip_speed, area, speed, forces["tilt"], forces["drag"], n_rotors,
+                      rho=P.rho, solidity=P.solidity, cd0=P.cd0, mu_coeff=P.profile_mu_coeff)
+    omega = tip_speed / radius
+    return {"rotor_power": p_r, "rotor_speed": omega, "rotor_torque": p_r / omega, "tip_speed": tip_speed,
+            "induced_velocity": v_i, "advance_ratio": rotor.advance_ratio(tip_speed, speed, forces["tilt"])}
+
+
+def fixed_pitch_trim_numeric(mass: float, speed: float, area: float, n_rotors: int, P: Parameters, *,
+                             induced_equation: str = "derived") -> tuple[dict[str, float], float, float]:
+    """Numeric trim of a fixed-pitch rotor (Eqs 5 and 14 solved): (forces, v_i, v_t)."""
+    f = flight_forces(mass, speed, n_rotors, P)
+    v_i = rotor.induced_velocity(f["thrust"], area, speed, f["tilt"], rho=P.rho, equation=induced_equation)
+    v_t = rotor.fixed_pitch_tip_speed(f["thrust"], v_i, area, speed, f["tilt"], theta_75=P.theta_75, rho=P.rho,
+                                      lift_slope=P.lift_slope, solidity=P.solidity)
+    return f, v_i, v_t
+
+
+def fixed_pitch_trim_block(nlp: NLP, tag: str, mass: Any, speed: Any, area: Any, n_rotors: int, P: Params,
+                           guess: dict[str, float], *, induced_equation: str = "derived") -> dict[str, Any]:
+    """Trim unknowns and equalities of a variable-RPM, fixed-pitch rotor at one flight condition.
+
+    Unknowns ``{tag}.induced_velocity`` and ``{tag}.tip_speed``; equalities ``{tag}.momentum`` (Eq 5, E1)
+    and ``{tag}.trim`` (Eqs 10/11 equated, E2/E3); the branch condition ``{tag}.trim_branch``.
+    """
+    f = flight_forces(mass, speed, n_rotors, P)
+    v_i = nlp.variable(f"{tag}.induced_velocity", guess["v_i"], lb=1e-3, ub=200.0, kind="speed",
+                       doc="rotor induced velocity")
+    v_t = nlp.variable(f"{tag}.tip_speed", guess["v_t"], lb=1.0, ub=600.0, kind="speed", doc="blade tip speed")
+    nlp.equal(f"{tag}.momentum", rotor.induced_velocity_residual(v_i, f["thrust"], area, speed, f["tilt"],
+                                                                 rho=P.rho, equation=induced_equation),
+              scale=guess["v_i"] ** 4, doc="momentum theory (Eq 5 with E1)")
+    nlp.equal(f"{tag}.trim", rotor.trim_residual(f["thrust"], v_t, P.theta_75, v_i, area, speed, f["tilt"],
+                                                 rho=P.rho, lift_slope=P.lift_slope, solidity=P.solidity),
+              scale=guess["thrust"], doc="blade-element thrust = required thrust (Eqs 10/11/14)")
+    nlp.bound(f"{tag}.trim_branch", rotor.trim_branch_margin(v_t, v_i, speed, f["tilt"], theta_75=P.theta_75),
+              lb=0.0, scale=guess["v_t"], doc="physical (hover-continuous) root of Eq 14")
+    return {**f, "induced_velocity": v_i, "tip_speed": v_t}
+
+
+# electric drive -----------------------------------------------------------------------------------------
+def electric_drive(rotor_torque: Any, rotor_speed: Any, ratio: Any, gear_efficiency: Any, n_rotors: int,
+                   P: Params) -> dict[str, Any]:
+    """Motor, gearbox and ESC power chain of an electric rotor drive (Eqs 21-31, 49-51, 102)."""
+    tq_m = gears.input_torque(rotor_torque, ratio, gear_efficiency)
+    om_m = rotor_speed / ratio
+    p_in = electric_machine.motor_input_power(tq_m, om_m, copper_coeff=P.motor_copper_coeff)
+    p_out = esc.output_power(p_in, n_rotors)
+    return {"motor_torque": tq_m, "motor_speed": om_m, "motor_input_power": p_in,
+            "motor_efficiency": tq_m * om_m / p_in, "esc_output_power": p_out,
+            "esc_input_power": esc.input_power(p_out, efficiency=P.esc_efficiency)}
+
+
+def motor_electrics(motor_torque: Any, motor_speed: Any, torque_constant: Any, P: Params) -> dict[str, Any]:
+    """Motor current and terminal voltage (Eq 21; R_m = a_m K_m^2, E6)."""
+    i = electric_machine.current(motor_torque, torque_constant)
+    r = electric_machine.resistance(torque_constant, copper_coeff=P.motor_copper_coeff)
+    return {"motor_current": i, "motor_voltage": electric_machine.motor_voltage(i, motor_speed, torque_constant, r)}
+
+
+def motor_limits_block(nlp: NLP, tag: str, motor_torque: Any, motor_current: Any, torque_max: Any,
+                       P: Params, torque_scale: float, cap_torque: bool = True) -> None:
+    """Operating limits of the hover-sized motors at another point (MODEL_NOTES D5; V7 drops the torque cap)."""
+    if cap_torque:
+        nlp.bound(f"{tag}.motor_torque_limit", torque_max - motor_torque, lb=0.0, scale=torque_scale,
+                  doc="motor torque <= its hover-sized maximum (D5)")
+    nlp.bound(f"{tag}.motor_current_limit", P.motor_current_max - motor_current, lb=0.0, scale=100.0,
+              doc="motor current <= i_m,max (Table 2)")
+
+
+# battery ------------------------------------------------------------------------------------------------
+def battery_block(nlp: NLP, tag: str, power: Any, battery_mass: Any, P: Params, guess_current: float,
+                  *, c_rate_limit: bool = True) -> dict[str, Any]:
+    """Constant-power discharge of the battery at one operating point (Eqs 41-48 per cell, D6/E4/E11).
+
+    Unknown ``{tag}.cell_current``; equality ``{tag}.battery`` (Eq 41 per cell); bounds: lower root and
+    ``{tag}.c_rate`` (C_rate <= C_rate,max, Eq 48). Returns the discharge time t_d = Q_c/i_c and C-rate.
+    """
+    i_c = nlp.variable(f"{tag}.cell_current", guess_current, lb=1e-6, kind="current", doc="current of one cell")
+    p_cell = power * P.cell_mass / battery_mass
+    nlp.equal(f"{tag}.battery", battery.cell_power_residual(i_c, p_cell, cell_voltage=P.cell_voltage,
+                                                            cell_resistance=P.cell_resistance),
+              scale=3.7 * max(guess_current, 1.0), doc="cell power = U_c i_c - R_c i_c^2 (Eq 41)")
+    nlp.bound(f"{tag}.battery_root", P.cell_voltage / (2 * P.cell_resistance) - i_c, lb=0.0,
+              scale=100.0, doc="lower current root (E11); power below U^2/(4R) (Eq 42)")
+    t_d = P.cell_capacity / i_c
+    rate = battery.c_rate(t_d)
+    if c_rate_limit:
+        nlp.bound(f"{tag}.c_rate", P.c_rate_max - rate, lb=0.0, scale=10.0, doc="C-rate <= 10 (Eq 48, E4)")
+    return {"discharge_time": t_d, "c_rate": rate, "cell_current": i_c}

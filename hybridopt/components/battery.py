@@ -1,0 +1,84 @@
+"""Li-Po battery: pack properties, current, discharge time, minimum mass, C-rate (ARL-CR-0850 Sec 2.1.6).
+
+MODEL_NOTES D6: only the cell count N_c = m_b/m_c sets the discharge time, through the power per cell; the
+series/parallel split cancels (Eq 43), so it is treated as continuous. E11: Eq 43's "+-" is the lower
+current root. E4: Eq 47 is C_rate = 3600/t_d.
+"""
+
+from __future__ import annotations
+
+from hybridopt._math import Scalar, sqrt
+from hybridopt.parameters import DeSmidt2020 as _P
+
+
+def pack(n_series: Scalar, n_parallel: Scalar, *, cell_voltage: float = _P.cell_voltage,
+         cell_resistance: float = _P.cell_resistance, cell_capacity: float = _P.cell_capacity,
+         cell_mass: float = _P.cell_mass) -> dict[str, Scalar]:
+    """Pack voltage U_b [V], capacity Q_b [C], resistance R_b [ohm], mass m_b [kg], energy E_b [J] (Eqs 38-39)."""
+    u = n_series * cell_voltage
+    q = n_parallel * cell_capacity
+    return {"voltage": u, "capacity": q, "resistance": n_series / n_parallel * cell_resistance,
+            "mass": n_series * n_parallel * cell_mass, "energy": q * u}
+
+
+def current(power: Scalar, voltage: Scalar, resistance: Scalar) -> Scalar:
+    """Battery current i_b [A] delivering ``power`` [W] from open-circuit ``voltage`` U_b [V] and R_b [ohm] (Eq 41)."""
+    return voltage / (2 * resistance) - sqrt((voltage**2 / (4 * resistance) - power) / resistance)
+
+
+def terminal_voltage(current_: Scalar, voltage: Scalar, resistance: Scalar) -> Scalar:
+    """Terminal voltage V_b = U_b - R_b i_b [V] (Eq 40)."""
+    return voltage - resistance * current_
+
+
+def max_power(voltage: Scalar, resistance: Scalar) -> Scalar:
+    """Theoretical maximum power U_b^2/(4 R_b) [W] (Eq 42)."""
+    return voltage**2 / (4 * resistance)
+
+
+def cell_current(cell_power: Scalar, *, cell_voltage: float = _P.cell_voltage,
+                 cell_resistance: float = _P.cell_resistance) -> Scalar:
+    """Current of one cell [A] delivering ``cell_power`` [W] (Eq 41 per cell, lower root E11)."""
+    return (cell_voltage - sqrt(cell_voltage**2 - 4 * cell_resistance * cell_power)) / (2 * cell_resistance)
+
+
+def cell_power_residual(cell_current_: Scalar, cell_power: Scalar, *, cell_voltage: float = _P.cell_voltage,
+                        cell_resistance: float = _P.cell_resistance) -> Scalar:
+    """NLP equality form of Eq 41 per cell [W]: U_c i_c - R_c i_c^2 - p (constrain i_c <= U_c/(2 R_c))."""
+    return cell_voltage * cell_current_ - cell_resistance * cell_current_**2 - cell_power
+
+
+def discharge_time(power: Scalar, mass: Scalar, *, cell_voltage: float = _P.cell_voltage,
+                   cell_resistance: float = _P.cell_resistance, cell_capacity: float = _P.cell_capacity,
+                   cell_mass: float = _P.cell_mass) -> Scalar:
+    """Discharge time t_d [s] of a battery of ``mass`` [kg] at constant ``power`` [W] (Eq 43, per-cell form).
+
+    t_d = Q_c / i_c with the cell current at the power per cell P m_c/m_b (D6, E11).
+    """
+    p_cell = power * cell_mass / mass
+    return cell_capacity / cell_current(p_cell, cell_voltage=cell_voltage, cell_resistance=cell_resistance)
+
+
+def minimum_mass(power: Scalar, time: Scalar, *, cell_voltage: float = _P.cell_voltage,
+                 cell_resistance: float = _P.cell_resistance, cell_capacity: float = _P.cell_capacity,
+                 cell_mass: float = _P.cell_mass) -> Scalar:
+    """Minimum battery mass [kg] delivering ``power`` [W] for ``time`` [s] (Eq 45).
+
+    m_b = m_c P t^2 / (Q_c (U_c t - Q_c R_c)); requires t > Q_c R_c / U_c.
+    """
+    return cell_mass * power * time**2 / (cell_capacity * (cell_voltage * time - cell_capacity * cell_resistance))
+
+
+def energy_delivered(power: Scalar, time: Scalar) -> Scalar:
+    """Energy delivered to the load E_load = P_b t_d [J] (Eq 44): the Ragone curve with :func:`discharge_time`."""
+    return power * time
+
+
+def c_rate(time: Scalar) -> Scalar:
+    """C-rate [1/h] of a constant-power discharge lasting ``time`` [s] (Eq 47 with E4: 3600/t_d)."""
+    return 3600.0 / time
+
+
+def min_discharge_time(*, c_rate_max: float = _P.c_rate_max) -> float:
+    """Shortest allowed discharge time [s] from the C-rate limit (Eq 48: 360 s for C_rate,max = 10)."""
+    return 3600.0 / c_rate_max
