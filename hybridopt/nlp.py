@@ -31,17 +31,18 @@ DISPLAY_UNITS: dict[str, dict[str, str]] = {
            "angular_speed": "rpm", "torque": "N m", "angle": "deg", "current": "A", "voltage": "V",
            "area": "ft^2", "force": "lbf", "energy": "kWh", "mass_flow": "lb/h", "volume": "L",
            "dimensionless": "", "charge": "mAh", "resistance": "ohm", "c_rate": "1/h",
-           "specific": ""},
+           "specific": "", "tip_speed": "ft/s", "speed_constant": "rpm/V", "torque_constant": "N m/A"},
     "si": {"mass": "kg", "speed": "m/s", "distance": "km", "length": "m", "time": "min", "power": "kW",
            "angular_speed": "rpm", "torque": "N m", "angle": "deg", "current": "A", "voltage": "V",
            "area": "m^2", "force": "N", "energy": "kWh", "mass_flow": "kg/h", "volume": "L",
            "dimensionless": "", "charge": "mAh", "resistance": "ohm", "c_rate": "1/h",
-           "specific": ""},
+           "specific": "", "tip_speed": "m/s", "speed_constant": "rpm/V", "torque_constant": "N m/A"},
 }
 _SI_UNIT = {"mass": "kg", "speed": "m/s", "distance": "m", "length": "m", "time": "s", "power": "W",
             "angular_speed": "rad/s", "torque": "N m", "angle": "rad", "current": "A", "voltage": "V",
             "area": "m^2", "force": "N", "energy": "J", "mass_flow": "kg/s", "volume": "m^3",
-            "dimensionless": "", "charge": "C", "resistance": "ohm", "c_rate": "1/h", "specific": ""}
+            "dimensionless": "", "charge": "C", "resistance": "ohm", "c_rate": "1/h", "specific": "",
+            "tip_speed": "m/s", "speed_constant": "rad/(s V)", "torque_constant": "N m/A"}
 
 
 def si_unit(kind: str) -> str:

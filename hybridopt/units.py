@@ -48,6 +48,8 @@ _DIMS = {
     "resistance": (1, 2, -3, -2),
     "mass_flow": (1, 0, -1, 0),
     "specific_energy": (0, 2, -2, 0),
+    "speed_constant": (-1, -2, 2, 1),
+    "torque_constant": (1, 2, -2, -1),
 }
 DIMENSION_NAMES = {v: k for k, v in reversed(list(_DIMS.items()))}
 

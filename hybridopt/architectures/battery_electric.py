@@ -120,15 +120,23 @@ def cruise_performance(design: Mapping[str, Any], forces: Mapping[str, Any], v_i
 _KIND = {"mass": "mass", "radius": "length", "diameter": "length", "area": "area", "speed": "angular_speed",
          "torque": "torque", "power": "power", "current": "current", "voltage": "voltage", "thrust": "force",
          "drag": "force", "tilt": "angle", "efficiency": "dimensionless", "time": "time", "c_rate": "c_rate",
-         "tip_speed": "speed", "induced_velocity": "speed", "kv": "dimensionless", "constant": "dimensionless",
+         "induced_velocity": "speed",
          "range": "distance", "endurance": "time", "ratio": "dimensionless"}
 
 
 def kind_of(name: str) -> str:
     """Quantity kind of an output name, from its last word (``hover.motor_current`` -> ``current``)."""
     last = name.split(".")[-1]
-    if last in ("cruise_speed",) or last.endswith("tip_speed") or last == "induced_velocity":
+    if last.endswith("tip_speed"):
+        return "tip_speed"
+    if last in ("cruise_speed", "induced_velocity"):
         return "speed"
+    if last == "motor_torque_max":
+        return "torque"
+    if last == "motor_kv":
+        return "speed_constant"
+    if last == "motor_torque_constant":
+        return "torque_constant"
     if last in ("range", "hover_endurance", "discharge_time"):
         return "distance" if last == "range" else "time"
     for key in sorted(_KIND, key=len, reverse=True):

@@ -1,0 +1,211 @@
+"""Python API: solve a problem over its branches, with solvers built once and reused.
+
+>>> from hybridopt.api import solve
+>>> from hybridopt.problem import load_problem
+>>> result = solve(load_problem("problems/quickstart.yaml"))      # doctest: +SKIP
+>>> result.best["range"], result.best.status                        # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from hybridopt.architectures import battery_electric as be
+from hybridopt.nlp import Solution, Solver, best_of
+from hybridopt.parameters import Parameters
+from hybridopt.problem import Problem
+
+_CACHE: dict[tuple[Any, ...], Solver] = {}
+
+
+def get_solver(branch: be.Branch, options: be.Options, guess: Mapping[str, float] | None = None,
+               params: Parameters | None = None) -> Solver:
+    """The (cached) battery-electric solver of a branch and build options; built on first use only."""
+    key = (be.NAME, branch, options)
+    if options.custom_objective is not None or options.custom_constraints:
+        key = (*key, id(options.custom_objective), tuple(id(c[1]) for c in options.custom_constraints))
+    if key not in _CACHE:
+        kwargs = {"params": params} if params is not None else {}
+        _CACHE[key] = be.build(branch, options, guess=guess, **kwargs)
+    return _CACHE[key]
+
+
+def parameter_values(params: Parameters, payload: float) -> dict[str, float]:
+    """NLP parameter values (SI) for a parameter set and a payload."""
+    return {**params.as_dict(), "payload_mass": payload}
+
+
+@dataclass
+class ProblemResult:
+    """All branch solutions of a problem and the best one."""
+
+    problem: Problem
+    solutions: list[Solution]
+    best: Solution | None
+    speed_sweep: dict[str, list[float]] = field(default_factory=dict)
+
+    @property
+    def status(self) -> str:
+        if self.best is not None:
+            return self.best.status
+        return "infeasible" if any(s.status == "infeasible" for s in self.solutions) else "failed"
+
+
+def _starts(problem: Problem, branch: be.Branch) -> list[dict[str, float]]:
+    g = problem.initial(branch)
+    starts = [g]
+    if problem.multistart > 1:
+        rng = np.random.default_rng(0)
+        for _ in range(problem.multistart - 1):
+            s = dict(g)
+            for name, spec in problem.design.items():
+                if "fixed" in spec or (name == "gear_ratio" and not branch.geared):
+                    continue
+                lo, hi = spec["min"], spec["max"]
+                s[name] = float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
+            starts.append(s)
+    return starts
+
+
+def solve_branch(problem: Problem, branch: be.Branch) -> Solution:
+    """Solve one branch of a problem (multi-start if asked), warm-starting nothing from other branches."""
+    starts = _starts(problem, branch)
+    if problem.verbose:
+        solver = be.build(branch, problem.options(), problem.params, guess=starts[0], verbose=True)
+    else:
+        solver = get_solver(branch, problem.options(), guess=starts[0])
+    pv = parameter_values(problem.params, problem.payload)
+    bounds = problem.bounds(branch)
+    sols = []
+    for s in starts:
+        x0 = {k: v for k, v in s.items() if k in solver.nlp.variables}
+        if len(starts) > 1 or s is not starts[0]:
+            x0.update(_consistent_guess(s, branch, problem))
+        sols.append(solver.solve(pv, bounds=bounds, x0=x0))
+    best = best_of(sols) or sols[0]
+    best.branch = branch.name
+    return best
+
+
+def _consistent_guess(start: Mapping[str, float], branch: be.Branch, problem: Problem) -> dict[str, float]:
+    """Closed-form hover sizing at a start point, so that every NLP unknown starts consistent."""
+    g = be._guess(start["battery_mass"], problem.payload, start.get("gear_ratio", 1.0),
+                  start.get("cruise_speed", 30.0), branch, problem.params)
+    out = {"gross_mass": g["gross_mass"], "hover.cell_current": g["hover.cell_current"]}
+    if problem.options().needs_cruise:
+        out.update({"cruise.induced_velocity": g["cruise.v_i"], "cruise.tip_speed": g["cruise.v_t"],
+                    "cruise.cell_current": g["cruise.cell_current"]})
+    return out
+
+
+def solve(problem: Problem, *, speed_sweep: bool = True) -> ProblemResult:
+    """Solve every branch of ``problem`` and pick the best; optionally sweep speed at the best design."""
+    sols = [solve_branch(problem, br) for br in problem.branches()]
+    best = best_of(sols)
+    res = ProblemResult(problem, sols, best)
+    if best is not None and speed_sweep:
+        res.speed_sweep = performance_vs_speed(problem, best)
+    return res
+
+
+def performance_vs_speed(problem: Problem, sol: Solution, speeds: Sequence[float] | None = None
+                         ) -> dict[str, list[float]]:
+    """Range and power chain of the solved design (battery, ratio frozen) over cruise speed, warm-started."""
+    branch = next(b for b in problem.branches() if b.name == sol.branch)
+    opts = be.Options(objective="range", induced_equation=problem.induced_equation,
+                      cap_cruise_torque=problem.cap_cruise_torque)
+    solver = get_solver(branch, opts, guess=problem.initial(branch))
+    pv = parameter_values(problem.params, problem.payload)
+    v_opt = sol.values.get("cruise_speed", 30.0)
+    speeds = list(speeds) if speeds is not None else sorted(set(np.linspace(2.0, 1.8 * v_opt, 30).tolist()))
+    fixed = {"battery_mass": (sol["battery_mass"],) * 2}
+    if branch.geared:
+        fixed["gear_ratio"] = (sol["gear_ratio"],) * 2
+    keys = ["range", "cruise.battery_power", "cruise.tip_speed", "cruise.rotor_speed", "cruise.motor_current",
+            "cruise.motor_voltage", "cruise.motor_torque", "cruise.c_rate", "cruise.rotor_power"]
+    out: dict[str, list[float]] = {"speed": [], **{k: [] for k in keys}, "feasible": []}
+    prev: Solution | None = None
+    order = list(speeds)
+    # start at the optimum and walk outwards both ways, each point warm-started from its neighbour
+    results = {}
+    start = {k: sol.values[k] for k in solver.nlp.variables if k in sol.values}
+    for direction in (1, -1):
+        prev = None
+        for v in sorted((s for s in order if (s >= v_opt) == (direction == 1)), key=lambda s: abs(s - v_opt)):
+            s = solver.solve(pv, bounds={**fixed, "cruise_speed": (v, v)}, x0=prev if prev else start)
+            results[v] = s
+            if s.success:
+                prev = s
+    for v in sorted(results):
+        s = results[v]
+        out["speed"].append(v)
+        out["feasible"].append(bool(s.success))
+        for k in keys:
+            out[k].append(s.values[k] if s.success else math.nan)
+    return out
+
+
+@dataclass
+class SweepResult:
+    """Every point of a (full-factorial) sweep, for every branch; infeasible points kept as such."""
+
+    problem: Problem
+    names: list[str]
+    rows: list[dict[str, Any]]
+
+    def column(self, key: str, branch: str | None = None, **where: float) -> list[float]:
+        """Values of ``key`` over the rows of one branch whose swept values equal ``where``."""
+        return [r.get(key, math.nan) for r in self.rows if (branch is None or r["branch"] == branch)
+                and all(math.isclose(r[k], v, rel_tol=1e-12, abs_tol=1e-12) for k, v in where.items())]
+
+    @property
+    def branches(self) -> list[str]:
+        return list(dict.fromkeys(r["branch"] for r in self.rows))
+
+
+SWEEP_OUTPUTS = ("gross_mass", "empty_mass", "battery_mass", "gear_ratio", "cruise_speed", "range",
+                 "hover_endurance", "rotor_diameter", "rotor_mass", "motor_mass", "gearbox_mass", "esc_mass",
+                 "structure_mass", "hover.battery_power", "hover.motor_current", "hover.motor_voltage",
+                 "cruise.battery_power", "cruise.motor_current", "cruise.motor_voltage", "cruise.tip_speed")
+
+
+def run_sweep(problem: Problem) -> SweepResult:
+    """Solve the problem at every point of its sweep (full factorial), per branch, each point warm-started
+    from the previous one on the already-built solver."""
+    import itertools
+
+    names = list(problem.sweep)
+    rows: list[dict[str, Any]] = []
+    for branch in problem.branches():
+        start = problem.initial(branch)
+        solver = get_solver(branch, problem.options(), guess=start)
+        base_bounds = problem.bounds(branch)
+        prev: Solution | None = None
+        for combo in itertools.product(*(problem.sweep[n] for n in names)):
+            point = dict(zip(names, combo, strict=True))
+            if "gear_ratio" in point and not branch.geared:
+                continue
+            params = parameter_values(problem.params, point.get("payload", problem.payload))
+            bounds = dict(base_bounds)
+            for k, v in point.items():
+                if k in params:
+                    params[k] = v
+                elif k in solver.nlp.variables:
+                    bounds[k] = (v, v)
+            sol = solver.solve(params, bounds=bounds, x0=prev if prev is not None else None)
+            if not sol.success and prev is not None:  # a bad warm start must not hide a feasible point
+                cold = solver.solve(params, bounds=bounds)
+                sol = cold if cold.success else sol
+            if sol.success:
+                prev = sol
+            row = {**point, "branch": branch.name, "status": sol.status, "objective": sol.objective,
+                   "violated": "; ".join(n for n, _ in sol.violated[:3])}
+            row.update({k: (sol.values.get(k, math.nan) if sol.success else math.nan) for k in SWEEP_OUTPUTS
+                        if k not in point})
+            rows.append(row)
+    return SweepResult(problem, names, rows)

@@ -1,0 +1,197 @@
+"""Readable summaries, machine-readable result files and the standard plots of a solved problem."""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from hybridopt import units
+from hybridopt.nlp import Solution, to_display
+from hybridopt.parameters import Parameters
+
+DESIGN_ROWS = ["battery_mass", "gear_ratio", "cruise_speed", "rotor_diameter", "motor_torque_max", "motor_kv"]
+MASS_ROWS = [("rotor_mass", True), ("motor_mass", True), ("gearbox_mass", True), ("esc_mass", False),
+             ("structure_mass", False), ("battery_mass", False), ("payload_mass", False)]
+PERFORMANCE_ROWS = ["range", "hover_endurance", "cruise_speed", "hover.battery_power", "cruise.battery_power",
+                    "hover.motor_current", "cruise.motor_current", "hover.motor_voltage", "cruise.motor_voltage",
+                    "hover.rotor_speed", "cruise.rotor_speed", "cruise.tip_speed", "hover.c_rate", "cruise.c_rate",
+                    "cruise.discharge_time"]
+
+
+def _fmt(v: float) -> str:
+    if not math.isfinite(v):
+        return "-"
+    a = abs(v)
+    if a >= 1000 or a == 0:
+        return f"{v:,.0f}" if a >= 1000 else "0"
+    return f"{v:.4g}"
+
+
+def _row(sol: Solution, name: str, system: str, label: str | None = None) -> str | None:
+    if name not in sol.values:
+        return None
+    v, u = sol.display(name, system)
+    return f"  {label or name:<28} {_fmt(v):>12} {u}"
+
+
+def parameter_user_unit(params: Parameters, name: str) -> tuple[str, float]:
+    """Display unit of a parameter and its size in SI (1 if the unit is not a parsable one)."""
+    if name == "payload_mass":
+        return "lb", units.LB
+    try:
+        unit = params.info(name)["user_unit"]
+        return unit, units.parse_unit(unit)[0]
+    except (KeyError, units.UnitError):
+        return "SI", 1.0
+
+
+def sensitivity_table(sol: Solution, params: Parameters, system: str = "us", top: int | None = None
+                      ) -> list[dict[str, Any]]:
+    """d(objective)/d(parameter) in user units and log sensitivities (% per %), sorted by |log sensitivity|."""
+    obj_unit_v, obj_unit = to_display(1.0, sol.objective_kind, system)
+    rows = []
+    for name, d in sol.sensitivities.items():
+        value = sol.parameters.get(name, sol.values.get(name, math.nan))
+        unit, size = parameter_user_unit(params, name) if name in sol.parameters else ("SI", 1.0)
+        if name in sol.values and name not in sol.parameters:
+            v, unit = sol.display(name, system)
+            size = sol.values[name] / v if v else 1.0
+        log_s = d * value / sol.objective if sol.objective and math.isfinite(value) else math.nan
+        rows.append({"name": name, "value": value, "d_objective": d, "per_user_unit": d * size * obj_unit_v,
+                     "unit": f"{obj_unit or '-'}/{unit}", "log_sensitivity": log_s})
+    rows = [r for r in rows if math.isfinite(r["log_sensitivity"])]
+    rows.sort(key=lambda r: -abs(r["log_sensitivity"]))
+    return rows[:top] if top else rows
+
+
+def summary(result: Any, system: str = "us") -> str:
+    """A readable multi-section summary of a :class:`~hybridopt.api.ProblemResult`."""
+    p = result.problem
+    lines = [f"hybridopt: {p.name} ({p.architecture}, payload {_fmt(units.convert(p.payload, 'lb'))} lb, "
+             f"objective: {p.sense} {p.objective})"]
+    lines.append("branches:")
+    for s in result.solutions:
+        v, u = to_display(s.objective, s.objective_kind, system)
+        mark = "*" if s is result.best else " "
+        lines.append(f" {mark} {s.branch:<28} {s.status:<11} {p.objective} = {_fmt(v)} {u}  "
+                     f"({s.iterations} it, {1e3 * s.wall_time:.1f} ms)")
+    best = result.best
+    if best is None:
+        lines.append("no branch found a feasible design. Violated constraints:")
+        for s in result.solutions:
+            for name, viol in s.violated[:5]:
+                lines.append(f"  {s.branch}: {name} (violation {viol:.3g})")
+        return "\n".join(lines)
+    lines.append(f"best: {best.branch}")
+    lines.append("design:")
+    lines += [r for n in DESIGN_ROWS if (r := _row(best, n, system))]
+    lines.append("masses:")
+    n_r = p.n_rotors[0]
+    for n, per_rotor in MASS_ROWS:
+        if n in best.values:
+            v, u = best.display(n, system)
+            if per_rotor:
+                n_r = int(best.branch.split("=")[1].split(",")[0])
+                lines.append(f"  {n + f' (x{n_r})':<28} {_fmt(v * n_r):>12} {u}")
+            else:
+                lines.append(f"  {n:<28} {_fmt(v):>12} {u}")
+    lines += [r for n in ("empty_mass", "gross_mass") if (r := _row(best, n, system))]
+    lines.append("performance:")
+    lines += [r for n in PERFORMANCE_ROWS if (r := _row(best, n, system))]
+    if best.active:
+        obj_v, obj_u = to_display(1.0, best.objective_kind, system)
+        lines.append(f"active constraints (d objective / d limit, {obj_u or '-'} per SI unit of the limit):")
+        for name, mult in best.active:
+            lines.append(f"  {name:<40} {mult * obj_v:.4g}")
+    lines.append("top sensitivities (% objective per % parameter):")
+    for r in sensitivity_table(best, p.params, system, top=8):
+        lines.append(f"  {r['name']:<28} {r['log_sensitivity']:>+9.3f}   d/d = {r['per_user_unit']:.4g} {r['unit']}")
+    return "\n".join(lines)
+
+
+def result_dict(result: Any) -> dict[str, Any]:
+    """Machine-readable result (SI values with units) of a solved problem."""
+    p = result.problem
+    return {
+        "problem": {"name": p.name, "source": p.source, "architecture": p.architecture, "payload_kg": p.payload,
+                    "objective": p.objective, "sense": p.sense, "constraints": list(p.constraint_text),
+                    "overrides": p.overrides},
+        "status": result.status,
+        "best_branch": result.best.branch if result.best else None,
+        "branches": [s.to_dict() for s in result.solutions],
+        "speed_sweep": result.speed_sweep,
+    }
+
+
+def write_result(result: Any, folder: str | Path, *, plots: bool = True) -> list[Path]:
+    """Write ``result.yaml`` (and plots) to ``folder`` atomically: nothing partial is left on failure."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+    data = yaml.safe_dump(result_dict(result), sort_keys=False)
+    target = folder / "result.yaml"
+    with tempfile.NamedTemporaryFile("w", dir=folder, delete=False, suffix=".tmp") as f:
+        f.write(data)
+        tmp = f.name
+    os.replace(tmp, target)
+    written.append(target)
+    if plots and result.best is not None:
+        from hybridopt import plots as plotmod
+
+        written += plotmod.standard_plots(result, folder)
+    return written
+
+
+def write_sweep(result: Any, folder: str | Path, *, plots: bool = True) -> list[Path]:
+    """Write ``sweep.csv`` (SI, one row per branch and point) and a plot of the objective over the sweep."""
+    import csv
+    import io
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    cols = list(result.rows[0]) if result.rows else []
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=cols)
+    w.writeheader()
+    for r in result.rows:
+        w.writerow({k: (f"{v:.10g}" if isinstance(v, float) else v) for k, v in r.items()})
+    target = folder / "sweep.csv"
+    with tempfile.NamedTemporaryFile("w", dir=folder, delete=False, suffix=".tmp") as f:
+        f.write(buf.getvalue())
+        tmp = f.name
+    os.replace(tmp, target)
+    written = [target]
+    if plots and result.rows:
+        from hybridopt import plots as plotmod
+
+        written.append(plotmod.sweep_plot(result, folder / "sweep.png"))
+    return written
+
+
+def sweep_summary(result: Any, system: str = "us") -> str:
+    """One line per branch: points solved, feasible, and the best point."""
+    p = result.problem
+    lines = [f"hybridopt sweep: {p.name} over {' x '.join(result.names)} ({p.sense} {p.objective})"]
+    for br in result.branches:
+        rows = [r for r in result.rows if r["branch"] == br]
+        ok = [r for r in rows if r["status"] in ("optimal", "acceptable")]
+        line = f"  {br:<28} {len(ok)}/{len(rows)} feasible"
+        if ok:
+            best = (max if p.sense == "max" else min)(ok, key=lambda r: r["objective"])
+            v, u = to_display(best["objective"], _objective_kind(p.objective), system)
+            at = ", ".join(f"{k} = {_fmt(to_display(best[k], _objective_kind(k), system)[0])} "
+                           f"{to_display(best[k], _objective_kind(k), system)[1]}" for k in result.names)
+            line += f"; best {p.objective} = {_fmt(v)} {u} at {at}"
+        lines.append(line)
+    return "\n".join(lines)
+
+
+def _objective_kind(name: str) -> str:
+    from hybridopt.architectures.battery_electric import kind_of
+
+    return "mass" if name == "payload" else kind_of(name)
