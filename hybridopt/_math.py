@@ -58,3 +58,8 @@ def fmax(a: Scalar, b: Scalar) -> Scalar:
 def fmin(a: Scalar, b: Scalar) -> Scalar:
     """Elementwise minimum (non-smooth; for post-processing, not inside NLP equalities)."""
     return ca.fmin(a, b) if is_symbolic(a, b) else np.minimum(a, b)
+
+
+def where(cond: Scalar, a: Scalar, b: Scalar) -> Scalar:
+    """``a`` where ``cond`` else ``b`` (non-smooth; numpy ``where`` or CasADi ``if_else``)."""
+    return ca.if_else(cond, a, b) if is_symbolic(cond, a, b) else np.where(cond, a, b)

@@ -94,8 +94,8 @@ def solve_branch(problem: Problem, branch: be.Branch) -> Solution:
 
 def _consistent_guess(start: Mapping[str, float], branch: be.Branch, problem: Problem) -> dict[str, float]:
     """Closed-form hover sizing at a start point, so that every NLP unknown starts consistent."""
-    g = be._guess(start["battery_mass"], problem.payload, start.get("gear_ratio", 1.0),
-                  start.get("cruise_speed", 30.0), branch, problem.params)
+    g = be.initial_guess(start["battery_mass"], problem.payload, start.get("gear_ratio", 1.0),
+                  start.get("cruise_speed", 30.0), branch, problem.params, problem.options())
     out = {"gross_mass": g["gross_mass"], "hover.cell_current": g["hover.cell_current"]}
     if problem.options().needs_cruise:
         out.update({"cruise.induced_velocity": g["cruise.v_i"], "cruise.tip_speed": g["cruise.v_t"],
@@ -118,7 +118,7 @@ def performance_vs_speed(problem: Problem, sol: Solution, speeds: Sequence[float
     """Range and power chain of the solved design (battery, ratio frozen) over cruise speed, warm-started."""
     branch = next(b for b in problem.branches() if b.name == sol.branch)
     opts = be.Options(objective="range", induced_equation=problem.induced_equation,
-                      cap_cruise_torque=problem.cap_cruise_torque)
+                      cap_cruise_torque=problem.cap_cruise_torque, drag_mass_in_lb=problem.drag_mass_in_lb)
     solver = get_solver(branch, opts, guess=problem.initial(branch))
     pv = parameter_values(problem.params, problem.payload)
     v_opt = sol.values.get("cruise_speed", 30.0)

@@ -1,4 +1,4 @@
-"""Command line: ``hybridopt solve FILE``, ``hybridopt schema``, ``hybridopt transmission ...``.
+"""Command line: ``hybridopt solve FILE``, ``schema``, ``validate``, ``transmission ...``.
 
 Exit status: 0 solved, 1 infeasible or failed (the result file says why), 2 bad input (one message, no
 traceback, nothing written).
@@ -17,6 +17,7 @@ EPILOG = """examples:
   hybridopt solve problems/quickstart.yaml
   hybridopt solve problems/fig17_18_table3_wb500.yaml --units si --output out/table3
   hybridopt schema > problem.schema.json
+  hybridopt validate                       # regenerates results/validation.md and results/figures/
   hybridopt transmission --ratio 0.2 --power "100 hp" --speed "5000 RPM" --layout H
 """
 
@@ -34,6 +35,10 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--no-plots", action="store_true", help="write the result file only")
     s.add_argument("--verbose", action="store_true", help="show IPOPT's iteration log")
     sub.add_parser("schema", help="print the JSON Schema of problem files")
+    v = sub.add_parser("validate", help="compare with the report's numbers, redraw its figures, write "
+                       "results/validation.md")
+    v.add_argument("--problems", default="problems", help="folder of the shipped problem files")
+    v.add_argument("--output", default="results", help="folder for validation.md and figures/")
     t = sub.add_parser("transmission", help="minimum-mass stage split of an H or X transmission (Eqs 79-81)")
     t.add_argument("--ratio", type=float, required=True, help="overall ratio n = rotor/engine speed")
     t.add_argument("--power", default="100 hp", help="design input power, e.g. '100 hp'")
@@ -52,6 +57,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     if args.command == "transmission":
         return _transmission(args)
+    if args.command == "validate":
+        from hybridopt.validation import validate
+
+        print(f"wrote {validate(args.problems, args.output)}")
+        return 0
     return _solve(args)
 
 

@@ -102,3 +102,38 @@ def sweep_plot(result: Any, path: Path) -> Path:
         fig.savefig(path)
         plt.close(fig)
     return path
+
+
+def line_figure(series: list[tuple[str, list[float], list[float]]], xlabel: str, ylabel: str, title: str,
+                path: Path, *, logy: bool = False) -> Path:
+    """One axes with labelled curves ``(label, x, y)``, the report's figure type for trade curves."""
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(6.5, 4))
+        for label, x, y in series:
+            ax.plot(x, y, "o-", ms=2.5, label=label)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        if logy:
+            ax.set_yscale("log")
+        ax.set_title(title)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(path)
+        plt.close(fig)
+    return path
+
+
+def panel_figure(x: list[float], panels: list[tuple[str, list[float]]], xlabel: str, title: str, path: Path
+                 ) -> Path:
+    """Stacked panels sharing one x axis (the report's forward-flight performance figures)."""
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(len(panels), 1, figsize=(5.5, 1.8 * len(panels)), sharex=True)
+        for ax, (label, y) in zip(axes, panels, strict=True):
+            ax.plot(x, y, "o-", ms=2.5)
+            ax.set_ylabel(label)
+        axes[-1].set_xlabel(xlabel)
+        fig.suptitle(title)
+        fig.tight_layout()
+        fig.savefig(path)
+        plt.close(fig)
+    return path

@@ -46,14 +46,15 @@ TOP_KEYS = {
     "branches": "mapping {n_rotors: [4, 6, 8], drive: [geared, direct]}",
     "objective": f"one of {list(OBJECTIVE_NAMES)}, or {{maximize|minimize: quantity}}",
     "constraints": "list of strings 'quantity >= value unit', e.g. 'hover_endurance >= 10 min'",
-    "variants": "mapping of model variants: induced_velocity_equation: derived|as_printed; "
-                "cap_cruise_motor_torque: true|false",
+    "variants": "mapping of model variants (MODEL_NOTES V1/V7/V6): induced_velocity_equation: derived|as_printed; "
+                "cap_cruise_motor_torque: true|false; drag_area_mass_unit: kg|lb",
     "solver": "mapping {multistart: int >= 1, verbose: bool}",
     "output": "output folder (relative to the current directory), default out/<file stem>",
     "sweep": "mapping name -> list of values or {from, to, points}; names: payload, a design variable or a "
              "parameter; several names give the full factorial, the last one varies fastest",
 }
-VARIANT_KEYS = {"induced_velocity_equation": ("derived", "as_printed"), "cap_cruise_motor_torque": (True, False)}
+VARIANT_KEYS = {"induced_velocity_equation": ("derived", "as_printed"), "cap_cruise_motor_torque": (True, False),
+                "drag_area_mass_unit": ("kg", "lb")}
 SOLVER_KEYS = {"multistart": "integer >= 1", "verbose": "true or false"}
 
 
@@ -99,6 +100,7 @@ class Problem:
     constraint_text: tuple[str, ...] = ()
     induced_equation: str = "derived"
     cap_cruise_torque: bool = True
+    drag_mass_in_lb: bool = False
     multistart: int = 1
     verbose: bool = False
     output: str = "out/problem"
@@ -109,7 +111,8 @@ class Problem:
     def options(self) -> be.Options:
         """NLP build options of this problem."""
         return be.Options(objective=(self.objective, self.sense), constraints=self.constraints,
-                          induced_equation=self.induced_equation, cap_cruise_torque=self.cap_cruise_torque)
+                          induced_equation=self.induced_equation, cap_cruise_torque=self.cap_cruise_torque,
+                          drag_mass_in_lb=self.drag_mass_in_lb)
 
     def branches(self) -> list[be.Branch]:
         return be.branches(self.n_rotors, self.drives)
@@ -349,7 +352,8 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
                    n_rotors=tuple(nr), drives=tuple(drives), objective=objective, sense=sense,
                    constraints=tuple(cons), constraint_text=tuple(ctext),
                    induced_equation=var.get("induced_velocity_equation", "derived"),
-                   cap_cruise_torque=var.get("cap_cruise_motor_torque", True), multistart=ms, verbose=verbose,
+                   cap_cruise_torque=var.get("cap_cruise_motor_torque", True),
+                   drag_mass_in_lb=var.get("drag_area_mass_unit", "kg") == "lb", multistart=ms, verbose=verbose,
                    output=out, source=source, overrides=overrides, sweep=sweep)
 
 
@@ -443,7 +447,7 @@ def json_schema() -> dict[str, Any]:
                 "description": f"quantity op value; quantities: {sorted(CONSTRAINT_QUANTITIES)}"}},
             "variants": {"type": "object", "additionalProperties": False, "properties": {
                 "induced_velocity_equation": {"enum": ["derived", "as_printed"]},
-                "cap_cruise_motor_torque": {"type": "boolean"}}},
+                "cap_cruise_motor_torque": {"type": "boolean"}, "drag_area_mass_unit": {"enum": ["kg", "lb"]}}},
             "solver": {"type": "object", "additionalProperties": False, "properties": {
                 "multistart": {"type": "integer", "minimum": 1}, "verbose": {"type": "boolean"}}},
             "output": {"type": "string", "description": TOP_KEYS["output"]},

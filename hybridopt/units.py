@@ -157,6 +157,8 @@ def parse_quantity(text: str | float | int, dimension: str | None = None) -> flo
         raise UnitError(f"expected a quantity, got {text!r}")
     if isinstance(text, int | float):
         return float(text)
+    if dimension is not None and dimension not in _DIMS:
+        raise UnitError(f"unknown dimension {dimension!r}; known: {', '.join(_DIMS)}")
     m = _QTY.match(str(text))
     if not m:
         raise UnitError(f"cannot read '{text}' as a number with a unit (e.g. '400 lb', '550 ft/s')")

@@ -206,3 +206,29 @@ def test_v1_as_printed_variant_changes_the_answer():
     a = solve(GEARED)
     b = solve(GEARED, induced_equation="as_printed")
     assert a.success and b.success and not math.isclose(a.objective, b.objective, rel_tol=0.05)
+
+
+@pytest.mark.parametrize("variant", [{"induced_equation": "as_printed"}, {"drag_mass_in_lb": True},
+                                     {"cap_cruise_torque": False}])
+def test_variants_agree_with_reference_at_fixed_design(variant):
+    """V1/V6/V7 are one switch each, honoured alike by the NLP and by the reference trim."""
+    sol = solve(GEARED, bounds=fixed(600, 0.25, 30.0), **variant)
+    d = be.close_design(600 * LB, 400 * LB, 0.25, GEARED, P)
+    kw = {"induced_equation": variant.get("induced_equation", "derived"),
+          "drag_in_lb": variant.get("drag_mass_in_lb", False), "cap_torque": variant.get("cap_cruise_torque", True)}
+    c = be.cruise_numeric(d, 30.0, 0.25, GEARED, P, battery_mass=600 * LB, **kw)
+    assert sol["range"] == pytest.approx(c["range"], rel=1e-8)
+    if "drag_mass_in_lb" in variant:  # V6: (m/lb)^(2/3) = 1.69 x the drag area: a shorter range
+        assert sol["range"] < solve(GEARED, bounds=fixed(600, 0.25, 30.0))["range"]
+
+
+def test_custom_objective_example_runs():
+    """README's Python-API example: custom objective and constraints hold at its optimum."""
+    import runpy
+    from pathlib import Path
+
+    g = runpy.run_path(str(Path(__file__).resolve().parents[1] / "examples" / "custom_objective.py"))
+    sol = g["sol"]
+    assert sol.status == "optimal"
+    assert sol["rotor_diameter"] <= 12 * units.FT * (1 + 1e-8) and sol["hover_endurance"] >= 480 * (1 - 1e-8)
+    assert sol["range"] / sol["gross_mass"] > g["plain"]["range"] / g["plain"]["gross_mass"]

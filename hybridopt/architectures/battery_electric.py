@@ -56,6 +56,7 @@ class Options:
     drag_mass_in_lb: bool = False  # V6
     cap_cruise_torque: bool = True  # V7: False
     custom_objective: Callable[[Mapping[str, Any]], Any] | None = field(default=None, compare=False)
+    custom_scale: float = 1.0  # typical magnitude of the custom objective (SI), for scaling
     custom_constraints: tuple[tuple[str, Callable[[Mapping[str, Any]], Any], float, float], ...] = field(
         default=(), compare=False)
 
@@ -169,13 +170,14 @@ def close_design(battery_mass: float, payload_mass: float, ratio: float, branch:
 
 def cruise_numeric(design: Mapping[str, Any], speed: float, ratio: float, branch: Branch,
                    P: Parameters = DeSmidt2020, *, battery_mass: float, induced_equation: str = "derived",
-                   cap_torque: bool = True) -> dict[str, Any]:
+                   cap_torque: bool = True, drag_in_lb: bool = False) -> dict[str, Any]:
     """Forward flight of a closed design at ``speed`` solved numerically (Eqs 5, 14 roots), with its range.
 
     ``feasible`` is False where a D5 limit (motor torque, current, C-rate) or the battery power is exceeded.
     """
     forces, v_i, v_t = blocks.fixed_pitch_trim_numeric(design["gross_mass"], speed, design["disk_area"],
-                                                       branch.n_rotors, P, induced_equation=induced_equation)
+                                                       branch.n_rotors, P, induced_equation=induced_equation,
+                                                       drag_in_lb=drag_in_lb)
     if not math.isfinite(v_t):
         return {"feasible": False, "range": math.nan, "reason": "rotor cannot trim"}
     c = cruise_performance(design, forces, v_i, v_t, speed, ratio, branch, P)
@@ -197,8 +199,9 @@ def cruise_numeric(design: Mapping[str, Any], speed: float, ratio: float, branch
 
 
 # the NLP --------------------------------------------------------------------------------------------------
-def _guess(battery_mass: float, payload_mass: float, ratio: float, speed: float, branch: Branch,
-           P: Parameters) -> dict[str, float]:
+def initial_guess(battery_mass: float, payload_mass: float, ratio: float, speed: float, branch: Branch,
+           P: Parameters, options: Options | None = None) -> dict[str, float]:
+    """Starting values of every NLP unknown from the closed-form hover sizing and the numeric cruise trim."""
     d = close_design(battery_mass, payload_mass, ratio, branch, P)
     if not d["converged"]:
         d = design_point(3.0 * (battery_mass + payload_mass) + 20.0, battery_mass, payload_mass, ratio, branch, P)
@@ -209,7 +212,9 @@ def _guess(battery_mass: float, payload_mass: float, ratio: float, speed: float,
         "hover.cell_current": float(battery.cell_current(min(p_h * P.cell_mass / battery_mass, 500.0))),
         "motor_torque_max": float(d["motor_torque_max"]),
     }
-    c = cruise_numeric(d, speed, ratio, branch, P, battery_mass=battery_mass)
+    o = options or Options()
+    c = cruise_numeric(d, speed, ratio, branch, P, battery_mass=battery_mass, induced_equation=o.induced_equation,
+                       drag_in_lb=o.drag_mass_in_lb)
     thrust = d["gross_mass"] * P.g / branch.n_rotors
     g["cruise.v_i"] = float(c.get("induced_velocity", 5.0)) if math.isfinite(c.get("range", math.nan)) else 5.0
     g["cruise.v_t"] = float(c.get("tip_speed", P.tip_speed_hover)) if math.isfinite(
@@ -235,7 +240,8 @@ def build(branch: Branch = Branch(), options: Options = Options(), params: Param
     nlp = NLP(f"{NAME} [{branch.name}]")
     P = blocks.declare_parameters(nlp, params)
     m_p = nlp.parameter("payload_mass", g0["payload_mass"], kind="mass", doc="design payload")
-    gs = _guess(g0["battery_mass"], g0["payload_mass"], g0["gear_ratio"], g0["cruise_speed"], branch, params)
+    gs = initial_guess(g0["battery_mass"], g0["payload_mass"], g0["gear_ratio"], g0["cruise_speed"], branch, params,
+                options)
 
     m = nlp.variable("gross_mass", gs["gross_mass"], lb=1.0, ub=1e5, kind="mass", doc="gross mass (Eq 1)")
     m_b = nlp.variable("battery_mass", g0["battery_mass"], scale=max(g0["battery_mass"], 10.0), lb=1e-2,
@@ -266,9 +272,7 @@ def build(branch: Branch = Branch(), options: Options = Options(), params: Param
         trim = blocks.fixed_pitch_trim_block(
             nlp, "cruise", m, v, d["disk_area"], branch.n_rotors, P,
             {"v_i": gs["cruise.v_i"], "v_t": gs["cruise.v_t"], "thrust": gs["thrust"]},
-            induced_equation=options.induced_equation)
-        if options.drag_mass_in_lb:
-            raise ValueError("variant V6 (drag fit in lb) is not available in this build")
+            induced_equation=options.induced_equation, drag_in_lb=options.drag_mass_in_lb)
         c = cruise_performance(d, trim, trim["induced_velocity"], trim["tip_speed"], v, n, branch, P)
         blocks.motor_limits_block(nlp, "cruise", c["motor_torque"], c["motor_current"], d["motor_torque_max"], P,
                                   gs["motor_torque_max"], cap_torque=options.cap_cruise_torque)
@@ -288,7 +292,7 @@ def _objective_and_constraints(nlp: NLP, options: Options) -> None:
     q = {k: nlp[k] for k in nlp.outputs}
     if options.custom_objective is not None:
         sense = options.objective[1] if isinstance(options.objective, tuple) else "max"
-        nlp.set_objective(options.custom_objective(q), sense=sense, scale=1.0, name="custom")
+        nlp.set_objective(options.custom_objective(q), sense=sense, scale=options.custom_scale, name="custom")
     else:
         name, sense = (options.objective, None) if isinstance(options.objective, str) else options.objective
         if name not in nlp.outputs:

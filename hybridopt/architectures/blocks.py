@@ -72,9 +72,10 @@ def rotor_performance(forces: dict[str, Any], v_i: Any, tip_speed: Any, area: An
 
 
 def fixed_pitch_trim_numeric(mass: float, speed: float, area: float, n_rotors: int, P: Parameters, *,
-                             induced_equation: str = "derived") -> tuple[dict[str, float], float, float]:
+                             induced_equation: str = "derived", drag_in_lb: bool = False
+                             ) -> tuple[dict[str, float], float, float]:
     """Numeric trim of a fixed-pitch rotor (Eqs 5 and 14 solved): (forces, v_i, v_t)."""
-    f = flight_forces(mass, speed, n_rotors, P)
+    f = flight_forces(mass, speed, n_rotors, P, drag_in_lb=drag_in_lb)
     v_i = rotor.induced_velocity(f["thrust"], area, speed, f["tilt"], rho=P.rho, equation=induced_equation)
     v_t = rotor.fixed_pitch_tip_speed(f["thrust"], v_i, area, speed, f["tilt"], theta_75=P.theta_75, rho=P.rho,
                                       lift_slope=P.lift_slope, solidity=P.solidity)
@@ -82,13 +83,15 @@ def fixed_pitch_trim_numeric(mass: float, speed: float, area: float, n_rotors: i
 
 
 def fixed_pitch_trim_block(nlp: NLP, tag: str, mass: Any, speed: Any, area: Any, n_rotors: int, P: Params,
-                           guess: dict[str, float], *, induced_equation: str = "derived") -> dict[str, Any]:
+                           guess: dict[str, float], *, induced_equation: str = "derived",
+                           drag_in_lb: bool = False) -> dict[str, Any]:
     """Trim unknowns and equalities of a variable-RPM, fixed-pitch rotor at one flight condition.
 
     Unknowns ``{tag}.induced_velocity`` and ``{tag}.tip_speed``; equalities ``{tag}.momentum`` (Eq 5, E1)
     and ``{tag}.trim`` (Eqs 10/11 equated, E2/E3); the branch condition ``{tag}.trim_branch``.
+    ``drag_in_lb`` is variant V6 (Eq 3 evaluated with the mass in lb).
     """
-    f = flight_forces(mass, speed, n_rotors, P)
+    f = flight_forces(mass, speed, n_rotors, P, drag_in_lb=drag_in_lb)
     v_i = nlp.variable(f"{tag}.induced_velocity", guess["v_i"], lb=1e-3, ub=200.0, kind="speed",
                        doc="rotor induced velocity")
     v_t = nlp.variable(f"{tag}.tip_speed", guess["v_t"], lb=1.0, ub=600.0, kind="speed", doc="blade tip speed")

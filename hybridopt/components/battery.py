@@ -7,7 +7,7 @@ current root. E4: Eq 47 is C_rate = 3600/t_d.
 
 from __future__ import annotations
 
-from hybridopt._math import Scalar, sqrt
+from hybridopt._math import Scalar, sqrt, where
 from hybridopt.parameters import DeSmidt2020 as _P
 
 
@@ -64,9 +64,14 @@ def minimum_mass(power: Scalar, time: Scalar, *, cell_voltage: float = _P.cell_v
                  cell_mass: float = _P.cell_mass) -> Scalar:
     """Minimum battery mass [kg] delivering ``power`` [W] for ``time`` [s] (Eq 45).
 
-    m_b = m_c P t^2 / (Q_c (U_c t - Q_c R_c)); requires t > Q_c R_c / U_c.
+    m_b = m_c P t^2 / (Q_c (U_c t - Q_c R_c)) for t >= 2 Q_c R_c/U_c (25.7 s for the report's cell), the
+    discharge time at the cell's maximum power. Below it Eq 45 inverts Eq 43 on the upper current root that
+    E11 excludes, and the lightest battery is the one run at its maximum power, m_c P/(U_c^2/(4 R_c)) (which
+    lasts longer than asked). The C-rate limit (t >= 360 s) keeps every model use on the first branch.
     """
-    return cell_mass * power * time**2 / (cell_capacity * (cell_voltage * time - cell_capacity * cell_resistance))
+    eq45 = cell_mass * power * time**2 / (cell_capacity * (cell_voltage * time - cell_capacity * cell_resistance))
+    at_max_power = cell_mass * power / (cell_voltage**2 / (4 * cell_resistance))
+    return where(time >= 2 * cell_capacity * cell_resistance / cell_voltage, eq45, at_max_power)
 
 
 def energy_delivered(power: Scalar, time: Scalar) -> Scalar:

@@ -36,6 +36,11 @@ def momentum_thrust(v_i: Scalar, area: Scalar, speed: Scalar, alpha: Scalar, *, 
     return 2 * rho * area * v_i * sqrt(speed**2 + 2 * speed * v_i * sin(alpha) + v_i**2)
 
 
+def _check_equation(equation: str) -> None:
+    if equation not in ("derived", "as_printed"):
+        raise ValueError(f"equation must be 'derived' or 'as_printed' (MODEL_NOTES V1), got {equation!r}")
+
+
 def induced_velocity_residual(v_i: Scalar, thrust: Scalar, area: Scalar, speed: Scalar, alpha: Scalar, *,
                               rho: float = _P.rho, equation: str = "derived") -> Scalar:
     """Residual of the induced-velocity quartic [m^4/s^4] (Eq 5; zero at the momentum solution).
@@ -43,9 +48,8 @@ def induced_velocity_residual(v_i: Scalar, thrust: Scalar, area: Scalar, speed: 
     v_i^4 + 2 v v_i^3 sin(alpha) + v^2 v_i^2 - T^2/(4 rho^2 A^2), with the E1 fix (``v^2 v_i^2``; the report
     prints ``v v_i^2``). ``equation="as_printed"`` is MODEL_NOTES variant V1. thrust T per rotor [N].
     """
+    _check_equation(equation)
     vv = speed**2 if equation == "derived" else speed
-    if equation not in ("derived", "as_printed"):
-        raise ValueError(f"equation must be 'derived' or 'as_printed', got {equation!r}")
     return v_i**4 + 2 * speed * v_i**3 * sin(alpha) + vv * v_i**2 - thrust**2 / (4 * rho**2 * area**2)
 
 
@@ -55,6 +59,7 @@ def induced_velocity(thrust: float, area: float, speed: float, alpha: float, *, 
 
     Same arguments as :func:`induced_velocity_residual`. In hover (speed 0) this is sqrt(T/(2 rho A)).
     """
+    _check_equation(equation)
     vv = speed**2 if equation == "derived" else speed
     c = thrust**2 / (4 * rho**2 * area**2)
     roots = np.roots([1.0, 2 * speed * math.sin(alpha), vv, 0.0, -c])
@@ -134,15 +139,16 @@ def fixed_pitch_tip_speed(thrust: float, v_i: float, area: float, speed: float, 
     Numeric (floats). The root taken is the one continuous with hover (where the quadratic has exactly one
     positive root): the larger root, on which thrust rises with tip speed (:func:`trim_branch_margin` >= 0).
     It is the report's "lowest positive root" wherever that root is unique; a second, smaller positive root
-    appears only when 3/2 mu^2 theta alone exceeds the required C_T (above ~90 m/s for the report's
-    vehicles), where it means a near-stopped rotor and is not physical. NaN if the rotor cannot trim.
+    needs 3/2 mu^2 theta alone to exceed the required C_T, which with the Eq 2-3 drag of level flight was not
+    found below 400 m/s for 100-1500 kg quads: the choice (and the NLP's branch bound) is a safeguard that
+    keeps the solution on the hover branch. NaN if the rotor cannot trim.
     """
     k = lift_slope * solidity / 2 * rho * area
     vx = speed * math.cos(alpha)
     vz = speed * math.sin(alpha) + v_i
     a2, a1, a0 = k * theta_75 / 3, -k * vz / 2, k * theta_75 / 2 * vx**2 - thrust
     disc = a1**2 - 4 * a2 * a0
-    if disc < 0:
+    if a2 <= 0 or disc < 0:
         return math.nan
     root = (-a1 + math.sqrt(disc)) / (2 * a2)
     return root if root > 0 else math.nan

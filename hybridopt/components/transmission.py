@@ -22,7 +22,7 @@ NLP, built once per layout) and, as an independent check, by the brute-force gri
 :func:`minimum_mass_split_grid`. The report calls the search non-convex, and it is in the plain ratios; but
 every stage mass is a posynomial of the stage ratios (positive coefficients, e.g. (1 + n)(1 + 2/n^2) =
 1 + n + 2/n + 2/n^2) and Eq 76 and the bounds of Eq 81 are monomial, so in the log ratios it is a geometric
-program: convex, one minimum. The NLP is posed in log ratios and keeps a few starts anyway (MODEL_NOTES D12).
+program: convex, one minimum. The NLP is posed in log ratios and keeps a few starts anyway, as a safeguard.
 
 Derivation check of Eqs 77-b/78-b (all consistent with Eqs 32-37): a mesh of ratio ``n`` carrying pinion
 torque ``TQ`` needs ``b R_p^2 = kappa (1 + n) TQ`` and weighs ``rho_g pi b (R_p^2 + R_g^2)`` with
@@ -298,10 +298,11 @@ def minimum_mass_split(n: float, power: float, speed: float, layout: str = "H", 
 
     n overall ratio [-]; power design engine power P_e [W]; speed design engine speed Omega_e [rad/s];
     ratio_min, ratio_max stage bounds (Eq 81: 0.2, 2.0); k_gear rho_g pi kappa [kg/(N m)]; n_starts
-    number of IPOPT starts (the equal split and log-spaced first-stage ratios; MODEL_NOTES D12: the problem
-    is non-convex). Solved with IPOPT on a cached NLP (built once per layout); returns the lightest
-    successful start. For the X layout n_II = 1 is fixed. An ``n`` outside the reachable range returns an
-    infeasible :class:`TransmissionSplit` (``success=False``) instead of raising.
+    number of IPOPT starts (the equal split and log-spaced first-stage ratios; the split is non-convex in
+    the plain ratios but convex in their logarithms, so the starts are a safeguard). Solved with IPOPT on a
+    cached NLP (built once per layout); returns the lightest successful start. For the X layout n_II = 1 is
+    fixed. An ``n`` outside the reachable range returns an infeasible :class:`TransmissionSplit`
+    (``success=False``) instead of raising.
     """
     msg = _check_request(layout, n, power, speed, ratio_min, ratio_max)
     if msg is not None:

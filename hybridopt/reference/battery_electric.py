@@ -40,15 +40,20 @@ def hover_endurance(battery_mass: float, payload_mass: float, ratio: float, bran
 
 def max_range(battery_mass: float, payload_mass: float, ratio: float, branch: Branch,
               P: Parameters = DeSmidt2020, *, speeds: Sequence[float] = DEFAULT_SPEEDS, refine: bool = True,
-              induced_equation: str = "derived") -> dict[str, Any]:
-    """Maximum range [m] of the closed design over cruise speed: scan, then golden-section refinement."""
+              induced_equation: str = "derived", cap_torque: bool = True, drag_in_lb: bool = False
+              ) -> dict[str, Any]:
+    """Maximum range [m] of the closed design over cruise speed: scan, then golden-section refinement.
+
+    ``induced_equation``, ``cap_torque`` and ``drag_in_lb`` are the variants V1, V7 and V6.
+    """
+    variants = {"induced_equation": induced_equation, "cap_torque": cap_torque, "drag_in_lb": drag_in_lb}
     hov = hover_endurance(battery_mass, payload_mass, ratio, branch, P)
     if not hov["feasible"]:
         return {"range": math.nan, "speed": math.nan, "feasible": False, "reason": hov["reason"], "design": hov}
     d = hov
 
     def rng(v: float) -> float:
-        c = cruise_numeric(d, v, ratio, branch, P, battery_mass=battery_mass, induced_equation=induced_equation)
+        c = cruise_numeric(d, v, ratio, branch, P, battery_mass=battery_mass, **variants)
         return c["range"] if c["feasible"] else -math.inf
 
     vals = np.array([rng(v) for v in speeds])
@@ -62,8 +67,7 @@ def max_range(battery_mass: float, payload_mass: float, ratio: float, branch: Br
         hi = float(speeds[min(k + 1, len(speeds) - 1)])
         best_v, best = _golden_max(rng, lo, hi, best_v, best)
     return {"range": best, "speed": best_v, "feasible": True, "reason": "", "design": d,
-            "cruise": cruise_numeric(d, best_v, ratio, branch, P, battery_mass=battery_mass,
-                                     induced_equation=induced_equation)}
+            "cruise": cruise_numeric(d, best_v, ratio, branch, P, battery_mass=battery_mass, **variants)}
 
 
 def _golden_max(f, lo: float, hi: float, x_best: float, f_best: float, tol: float = 1e-7) -> tuple[float, float]:
