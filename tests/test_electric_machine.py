@@ -7,6 +7,7 @@ import math
 import casadi as ca
 import numpy as np
 import pytest
+from helpers import assert_float_equals_casadi
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -202,13 +203,7 @@ CASES = [
 ]
 
 
-def _casadi_value(fun, args, sym):
-    xs = [sym.sym(f"x{i}") for i in range(len(args))]
-    return float(ca.Function("f", xs, [fun(*xs)])(*args))
-
-
 @pytest.mark.parametrize("sym", [ca.SX, ca.MX], ids=["SX", "MX"])
 @pytest.mark.parametrize(("fun", "args"), CASES, ids=[c[0].__name__ for c in CASES])
 def test_float_equals_casadi(fun, args, sym):
-    # same formula evaluated twice: agreement to round-off (rel 1e-12)
-    assert _casadi_value(fun, args, sym) == pytest.approx(float(fun(*args)), rel=1e-12)
+    assert_float_equals_casadi(fun, args, sym)
