@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt.architectures import battery_electric as be
+from hybridopt import architectures
 from hybridopt.nlp import Solution, Solver, best_of
 from hybridopt.parameters import Parameters
 from hybridopt.problem import Problem
@@ -23,15 +23,18 @@ from hybridopt.problem import Problem
 _CACHE: dict[tuple[Any, ...], Solver] = {}
 
 
-def get_solver(branch: be.Branch, options: be.Options, guess: Mapping[str, float] | None = None,
-               params: Parameters | None = None) -> Solver:
-    """The (cached) battery-electric solver of a branch and build options; built on first use only."""
-    key = (be.NAME, branch, options)
-    if options.custom_objective is not None or options.custom_constraints:
+def get_solver(branch: Any, options: Any, guess: Mapping[str, float] | None = None,
+               params: Parameters | None = None, architecture: str = "battery_electric") -> Solver:
+    """The (cached) solver of an architecture, branch and build options; built on first use only.
+
+    Parameter values are NLP parameters, so one build serves every parameter set, payload and bound.
+    """
+    key = (architecture, branch, options)
+    if getattr(options, "custom_objective", None) is not None or getattr(options, "custom_constraints", ()):
         key = (*key, id(options.custom_objective), tuple(id(c[1]) for c in options.custom_constraints))
     if key not in _CACHE:
         kwargs = {"params": params} if params is not None else {}
-        _CACHE[key] = be.build(branch, options, guess=guess, **kwargs)
+        _CACHE[key] = architectures.get(architecture).build(branch, options, guess=guess, **kwargs)
     return _CACHE[key]
 
 
@@ -56,7 +59,7 @@ class ProblemResult:
         return "infeasible" if any(s.status == "infeasible" for s in self.solutions) else "failed"
 
 
-def _starts(problem: Problem, branch: be.Branch) -> list[dict[str, float]]:
+def _starts(problem: Problem, branch: Any) -> list[dict[str, float]]:
     g = problem.initial(branch)
     starts = [g]
     if problem.multistart > 1:
@@ -64,7 +67,7 @@ def _starts(problem: Problem, branch: be.Branch) -> list[dict[str, float]]:
         for _ in range(problem.multistart - 1):
             s = dict(g)
             for name, spec in problem.design.items():
-                if "fixed" in spec or (name == "gear_ratio" and not branch.geared):
+                if "fixed" in spec or name in branch.inactive:
                     continue
                 lo, hi = spec["min"], spec["max"]
                 s[name] = float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
@@ -72,35 +75,32 @@ def _starts(problem: Problem, branch: be.Branch) -> list[dict[str, float]]:
     return starts
 
 
-def solve_branch(problem: Problem, branch: be.Branch) -> Solution:
-    """Solve one branch of a problem (multi-start if asked), warm-starting nothing from other branches."""
-    starts = _starts(problem, branch)
+def problem_solver(problem: Problem, branch: Any, options: Any = None) -> Solver:
+    """The solver of one branch of a problem (cached unless IPOPT output is asked for)."""
+    options = options or problem.options()
+    guess = problem.initial(branch)
     if problem.verbose:
-        solver = be.build(branch, problem.options(), problem.params, guess=starts[0], verbose=True)
-    else:
-        solver = get_solver(branch, problem.options(), guess=starts[0])
+        return problem.arch.build(branch, options, problem.params, guess=guess, verbose=True)
+    return get_solver(branch, options, guess=guess, architecture=problem.architecture)
+
+
+def _bounds(problem: Problem, branch: Any, solver: Solver) -> dict[str, tuple[float, float]]:
+    return {k: v for k, v in problem.bounds(branch).items() if k in solver.nlp.variables}
+
+
+def solve_branch(problem: Problem, branch: Any) -> Solution:
+    """Solve one branch of a problem (multi-start if asked), each start consistent with the hover sizing."""
+    starts = _starts(problem, branch)
+    solver = problem_solver(problem, branch)
     pv = parameter_values(problem.params, problem.payload)
-    bounds = problem.bounds(branch)
+    bounds = _bounds(problem, branch, solver)
     sols = []
     for s in starts:
-        x0 = {k: v for k, v in s.items() if k in solver.nlp.variables}
-        if len(starts) > 1 or s is not starts[0]:
-            x0.update(_consistent_guess(s, branch, problem))
-        sols.append(solver.solve(pv, bounds=bounds, x0=x0))
+        x0 = problem.arch.start_point(branch, s, problem.payload, problem.params, problem.options())
+        sols.append(solver.solve(pv, bounds=bounds, x0={k: v for k, v in x0.items() if k in solver.nlp.variables}))
     best = best_of(sols) or sols[0]
     best.branch = branch.name
     return best
-
-
-def _consistent_guess(start: Mapping[str, float], branch: be.Branch, problem: Problem) -> dict[str, float]:
-    """Closed-form hover sizing at a start point, so that every NLP unknown starts consistent."""
-    g = be.initial_guess(start["battery_mass"], problem.payload, start.get("gear_ratio", 1.0),
-                  start.get("cruise_speed", 30.0), branch, problem.params, problem.options())
-    out = {"gross_mass": g["gross_mass"], "hover.cell_current": g["hover.cell_current"]}
-    if problem.options().needs_cruise:
-        out.update({"cruise.induced_velocity": g["cruise.v_i"], "cruise.tip_speed": g["cruise.v_t"],
-                    "cruise.cell_current": g["cruise.cell_current"]})
-    return out
 
 
 def solve(problem: Problem, *, speed_sweep: bool = True) -> ProblemResult:
@@ -117,15 +117,17 @@ def performance_vs_speed(problem: Problem, sol: Solution, speeds: Sequence[float
                          ) -> dict[str, list[float]]:
     """Range and power chain of the solved design (battery, ratio frozen) over cruise speed, warm-started."""
     branch = next(b for b in problem.branches() if b.name == sol.branch)
-    opts = be.Options(objective="range", induced_equation=problem.induced_equation,
-                      cap_cruise_torque=problem.cap_cruise_torque, drag_mass_in_lb=problem.drag_mass_in_lb)
-    solver = get_solver(branch, opts, guess=problem.initial(branch))
+    if "range" not in problem.arch.OBJECTIVES:
+        return {}
+    solver = problem_solver(problem, branch, problem.options("range", "max", constraints=False))
+    if "cruise_speed" not in solver.nlp.variables:
+        return {}
     pv = parameter_values(problem.params, problem.payload)
     v_opt = sol.values.get("cruise_speed", 30.0)
     speeds = list(speeds) if speeds is not None else sorted(set(np.linspace(2.0, 1.8 * v_opt, 30).tolist()))
-    fixed = {"battery_mass": (sol["battery_mass"],) * 2}
-    if branch.geared:
-        fixed["gear_ratio"] = (sol["gear_ratio"],) * 2
+    # freeze the design (every design variable but the speed) at the solution
+    fixed = {k: (sol[k], sol[k]) for k in problem.arch.DESIGN_VARIABLES
+             if k != "cruise_speed" and k in solver.nlp.variables and k in sol.values}
     keys = ["range", "cruise.battery_power", "cruise.tip_speed", "cruise.rotor_speed", "cruise.motor_current",
             "cruise.motor_voltage", "cruise.motor_torque", "cruise.c_rate", "cruise.rotor_power"]
     out: dict[str, list[float]] = {"speed": [], **{k: [] for k in keys}, "feasible": []}
@@ -182,13 +184,12 @@ def run_sweep(problem: Problem) -> SweepResult:
     names = list(problem.sweep)
     rows: list[dict[str, Any]] = []
     for branch in problem.branches():
-        start = problem.initial(branch)
-        solver = get_solver(branch, problem.options(), guess=start)
-        base_bounds = problem.bounds(branch)
+        solver = problem_solver(problem, branch)
+        base_bounds = _bounds(problem, branch, solver)
         prev: Solution | None = None
         for combo in itertools.product(*(problem.sweep[n] for n in names)):
             point = dict(zip(names, combo, strict=True))
-            if "gear_ratio" in point and not branch.geared:
+            if any(k in branch.inactive for k in point):
                 continue
             params = parameter_values(problem.params, point.get("payload", problem.payload))
             bounds = dict(base_bounds)

@@ -16,16 +16,10 @@ from hybridopt import units  # noqa: E402
 STYLE = {"figure.dpi": 110, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9, "axes.titlesize": 10}
 
 
-def _n_rotors(branch: str) -> int:
-    return int(branch.split("=")[1].split(",")[0])
-
-
-def mass_breakdown(sol: Any, path: Path) -> Path:
-    """Horizontal bar chart of the component weights [lb] of a solution (the report's Figs 13/16)."""
-    n = _n_rotors(sol.branch)
-    items = [("rotors", n * sol["rotor_mass"]), ("motors", n * sol["motor_mass"]),
-             ("gearboxes", n * sol["gearbox_mass"]), ("ESC", sol["esc_mass"]), ("structure", sol["structure_mass"]),
-             ("battery", sol["battery_mass"]), ("payload", sol["payload_mass"])]
+def mass_breakdown(sol: Any, path: Path, mass_items: list[tuple[str, str, bool]], n_rotors: int) -> Path:
+    """Horizontal bar chart of the component weights [lb] of a solution (the report's Figs 13/16/57/58)."""
+    items = [(label, (n_rotors if per_rotor else 1) * sol[name]) for label, name, per_rotor in mass_items
+             if name in sol.values]
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(6, 3.2))
         names = [k for k, _ in items]
@@ -64,7 +58,9 @@ def performance_vs_speed(sweep: dict[str, list[float]], path: Path, title: str =
 
 def standard_plots(result: Any, folder: Path) -> list[Path]:
     """The standard plots of a problem result, as PNG files in ``folder``."""
-    out = [mass_breakdown(result.best, folder / "mass_breakdown.png")]
+    p = result.problem
+    n_r = next(b.n_rotors for b in p.branches() if b.name == result.best.branch)
+    out = [mass_breakdown(result.best, folder / "mass_breakdown.png", p.arch.MASS_ITEMS, n_r)]
     if result.speed_sweep and result.speed_sweep.get("speed"):
         out.append(performance_vs_speed(result.speed_sweep, folder / "performance_vs_speed.png",
                                         f"{result.problem.name}: {result.best.branch}"))
@@ -85,15 +81,15 @@ def sweep_plot(result: Any, path: Path) -> Path:
         for r in result.rows:
             groups.setdefault((r["branch"], *(r[k] for k in others)), []).append(r)
         for key, rows in groups.items():
-            xs = [to_display(r[x_name], _objective_kind(x_name), "us")[0] for r in rows]
-            ys = [to_display(r["objective"], _objective_kind(p.objective), "us")[0]
+            xs = [to_display(r[x_name], _objective_kind(x_name, p.arch), "us")[0] for r in rows]
+            ys = [to_display(r["objective"], _objective_kind(p.objective, p.arch), "us")[0]
                   if r["status"] in ("optimal", "acceptable") else math.nan for r in rows]
             label = key[0] + "".join(
-                f", {k} = {to_display(v, _objective_kind(k), 'us')[0]:.3g} "
-                f"{to_display(v, _objective_kind(k), 'us')[1]}" for k, v in zip(others, key[1:], strict=True))
+                f", {k} = {to_display(v, _objective_kind(k, p.arch), 'us')[0]:.3g} "
+                f"{to_display(v, _objective_kind(k, p.arch), 'us')[1]}" for k, v in zip(others, key[1:], strict=True))
             ax.plot(xs, ys, "o-", ms=3, label=label)
-        xu = to_display(1.0, _objective_kind(x_name), "us")[1]
-        yu = to_display(1.0, _objective_kind(p.objective), "us")[1]
+        xu = to_display(1.0, _objective_kind(x_name, p.arch), "us")[1]
+        yu = to_display(1.0, _objective_kind(p.objective, p.arch), "us")[1]
         ax.set_xlabel(f"{x_name} [{xu}]" if xu else x_name)
         ax.set_ylabel(f"{p.objective} [{yu}]" if yu else p.objective)
         ax.set_title(p.name)

@@ -12,49 +12,31 @@ import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import ModuleType
 from typing import Any
 
 import yaml
 
-from hybridopt import units
-from hybridopt.architectures import battery_electric as be
+from hybridopt import architectures, units
 from hybridopt.parameters import DeSmidt2020, Parameters
 
 PARAMETER_SETS: dict[str, Parameters] = {"DeSmidt2020": DeSmidt2020}
-ARCHITECTURES = ("battery_electric",)
-DRIVES = ("geared", "direct")
-ROTOR_COUNTS = (4, 6, 8)
-OBJECTIVE_NAMES = tuple(be.OBJECTIVES)
-CONSTRAINT_QUANTITIES = {
-    "range": "length", "hover_endurance": "time", "gross_mass": "mass", "empty_mass": "mass",
-    "battery_mass": "mass", "cruise_speed": "speed", "gear_ratio": "dimensionless", "rotor_diameter": "length",
-    "hover.motor_current": "current", "cruise.motor_current": "current", "hover.battery_power": "power",
-    "cruise.battery_power": "power", "cruise.c_rate": "dimensionless", "hover.c_rate": "dimensionless",
-    "cruise.tip_speed": "speed",
-}
-DESIGN_DIMENSIONS = {"battery_mass": "mass", "gear_ratio": "dimensionless", "cruise_speed": "speed"}
-DEFAULT_BOUNDS = {"battery_mass": (1.0, 5000.0), "gear_ratio": (0.2, 1.0), "cruise_speed": (1.0, 100.0)}
-DEFAULT_INITIAL = {"battery_mass": None, "gear_ratio": 0.25, "cruise_speed": 30.0}
 TOP_KEYS = {
     "name": "a title for the study (string)",
-    "architecture": f"one of {list(ARCHITECTURES)}",
+    "architecture": "the propulsion architecture (see docs/problem-files.md)",
     "parameters": f"parameter set name, one of {list(PARAMETER_SETS)} (default DeSmidt2020)",
     "overrides": "mapping of parameter name -> value with unit, e.g. {structural_fraction: 0.3}",
     "payload": "design payload, a mass such as '400 lb' (required)",
-    "design": f"mapping of design variables {list(DESIGN_DIMENSIONS)} -> fixed value, 'free' or "
-              "{min, max, initial}",
-    "branches": "mapping {n_rotors: [4, 6, 8], drive: [geared, direct]}",
-    "objective": f"one of {list(OBJECTIVE_NAMES)}, or {{maximize|minimize: quantity}}",
+    "design": "mapping of design variables -> fixed value, 'free' or {min, max, initial}",
+    "branches": "mapping of discrete choices, e.g. {n_rotors: [4, 6, 8], drive: [geared, direct]}",
+    "objective": "a named objective, or {maximize|minimize: quantity}",
     "constraints": "list of strings 'quantity >= value unit', e.g. 'hover_endurance >= 10 min'",
-    "variants": "mapping of model variants (MODEL_NOTES V1/V7/V6): induced_velocity_equation: derived|as_printed; "
-                "cap_cruise_motor_torque: true|false; drag_area_mass_unit: kg|lb",
+    "variants": "mapping of model variants (MODEL_NOTES V1-V8) of the architecture",
     "solver": "mapping {multistart: int >= 1, verbose: bool}",
     "output": "output folder (relative to the current directory), default out/<file stem>",
     "sweep": "mapping name -> list of values or {from, to, points}; names: payload, a design variable or a "
              "parameter; several names give the full factorial, the last one varies fastest",
 }
-VARIANT_KEYS = {"induced_velocity_equation": ("derived", "as_printed"), "cap_cruise_motor_torque": (True, False),
-                "drag_area_mass_unit": ("kg", "lb")}
 SOLVER_KEYS = {"multistart": "integer >= 1", "verbose": "true or false"}
 
 
@@ -92,15 +74,12 @@ class Problem:
     params: Parameters
     payload: float
     design: dict[str, dict[str, Any]]  # name -> {"fixed": value} or {"min", "max", "initial"}
-    n_rotors: tuple[int, ...] = (4,)
-    drives: tuple[str, ...] = ("geared", "direct")
+    branch_spec: dict[str, tuple[Any, ...]] = field(default_factory=dict)
     objective: str = "range"
     sense: str = "max"
     constraints: tuple[tuple[str, str, float], ...] = ()
     constraint_text: tuple[str, ...] = ()
-    induced_equation: str = "derived"
-    cap_cruise_torque: bool = True
-    drag_mass_in_lb: bool = False
+    variants: dict[str, Any] = field(default_factory=dict)
     multistart: int = 1
     verbose: bool = False
     output: str = "out/problem"
@@ -108,35 +87,31 @@ class Problem:
     overrides: dict[str, float] = field(default_factory=dict)
     sweep: dict[str, list[float]] = field(default_factory=dict)
 
-    def options(self) -> be.Options:
-        """NLP build options of this problem."""
-        return be.Options(objective=(self.objective, self.sense), constraints=self.constraints,
-                          induced_equation=self.induced_equation, cap_cruise_torque=self.cap_cruise_torque,
-                          drag_mass_in_lb=self.drag_mass_in_lb)
+    @property
+    def arch(self) -> ModuleType:
+        """The architecture module."""
+        return architectures.get(self.architecture)
 
-    def branches(self) -> list[be.Branch]:
-        return be.branches(self.n_rotors, self.drives)
+    def options(self, objective: str | None = None, sense: str | None = None, constraints: bool = True) -> Any:
+        """NLP build options of this problem (optionally with another objective and without constraints)."""
+        return self.arch.make_options(objective or self.objective, sense if objective else (sense or self.sense),
+                                      self.constraints if constraints else (), self.variants)
 
-    def bounds(self, branch: be.Branch) -> dict[str, tuple[float, float]]:
-        """SI bounds of the design variables for one branch (a fixed value is equal bounds)."""
-        out = {}
-        for name, spec in self.design.items():
-            if name == "gear_ratio" and not branch.geared:
-                continue
-            if name == "cruise_speed" and not self.options().needs_cruise:
-                continue
-            out[name] = (spec["fixed"], spec["fixed"]) if "fixed" in spec else (spec["min"], spec["max"])
-        return out
+    def branches(self) -> list[Any]:
+        return self.arch.branches(self.branch_spec)
 
-    def initial(self, branch: be.Branch) -> dict[str, float]:
-        """SI initial guesses of the design variables."""
+    def bounds(self, branch: Any) -> dict[str, tuple[float, float]]:
+        """SI bounds of the branch's design variables (a fixed value is equal bounds)."""
+        return {name: (spec["fixed"], spec["fixed"]) if "fixed" in spec else (spec["min"], spec["max"])
+                for name, spec in self.design.items() if name not in branch.inactive}
+
+    def initial(self, branch: Any) -> dict[str, float]:
+        """SI initial guesses of the branch's design variables (and the payload)."""
         g: dict[str, float] = {"payload_mass": self.payload}
         for name, spec in self.design.items():
-            g[name] = spec.get("fixed", spec.get("initial"))
-        if g.get("battery_mass") is None:
-            g["battery_mass"] = max(1.2 * self.payload, 20.0)
-        if not branch.geared:
-            g["gear_ratio"] = 1.0
+            if name not in branch.inactive:
+                v = spec.get("fixed", spec.get("initial"))
+                g[name] = v if v is not None else self.arch.default_initial(name, self.payload)
         return g
 
 
@@ -189,10 +164,10 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
 
     arch = data.get("architecture")
     if arch is None:
-        raise err("architecture", f"missing; allowed: {list(ARCHITECTURES)}")
-    if arch not in ARCHITECTURES:
-        raise err("architecture", f"unknown architecture {arch!r}; allowed: {list(ARCHITECTURES)} "
-                  "(ic_engine and series_hybrid arrive with their own issues)")
+        raise err("architecture", f"missing; allowed: {architectures.names()}")
+    if arch not in architectures.names():
+        raise err("architecture", f"unknown architecture {arch!r}; allowed: {architectures.names()}")
+    A = architectures.get(arch)
     pset = data.get("parameters", "DeSmidt2020")
     if pset not in PARAMETER_SETS:
         raise err("parameters", f"unknown parameter set {pset!r}; allowed: {list(PARAMETER_SETS)}")
@@ -237,67 +212,70 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
     if not isinstance(dsec, Mapping):
         raise err("design", "must be a mapping of design variable -> value")
     for k in dsec:
-        if k not in DESIGN_DIMENSIONS:
-            raise err(f"design.{k}", f"unknown design variable; allowed: {list(DESIGN_DIMENSIONS)}")
-    for name, dim in DESIGN_DIMENSIONS.items():
+        if k not in A.DESIGN_VARIABLES:
+            raise err(f"design.{k}", f"unknown design variable; allowed: {list(A.DESIGN_VARIABLES)}")
+    for name, dv in A.DESIGN_VARIABLES.items():
         key = f"design.{name}"
         spec = dsec.get(name, "free")
-        lo, hi = DEFAULT_BOUNDS[name]
+        dim, lo, hi = dv.dimension, dv.lb, dv.ub
+
+        def dq(k: str, v: Any, dim: str = dim) -> float:
+            if dim == "dimensionless" and isinstance(v, int | float) and not isinstance(v, bool):
+                if not math.isfinite(v) or v <= 0:
+                    raise err(k, f"must be a positive number, got {v!r}")
+                return float(v)
+            return qty(k, v, dim)
+
         if spec == "free" or spec is None:
-            design[name] = {"min": lo, "max": hi, "initial": DEFAULT_INITIAL[name]}
+            design[name] = {"min": lo, "max": hi, "initial": dv.initial}
         elif isinstance(spec, Mapping):
             for sk in spec:
                 if sk not in ("min", "max", "initial"):
                     raise err(f"{key}.{sk}", "unknown key; allowed: min, max, initial")
-            d = {"min": qty(f"{key}.min", spec["min"], dim) if "min" in spec else lo,
-                 "max": qty(f"{key}.max", spec["max"], dim) if "max" in spec else hi,
-                 "initial": qty(f"{key}.initial", spec["initial"], dim) if "initial" in spec else
-                 DEFAULT_INITIAL[name]}
+            d = {"min": dq(f"{key}.min", spec["min"]) if "min" in spec else lo,
+                 "max": dq(f"{key}.max", spec["max"]) if "max" in spec else hi,
+                 "initial": dq(f"{key}.initial", spec["initial"]) if "initial" in spec else dv.initial}
             if d["min"] >= d["max"]:
                 raise err(key, f"min must be below max (got {spec.get('min')} .. {spec.get('max')})")
             if d["initial"] is not None and not d["min"] <= d["initial"] <= d["max"]:
                 raise err(f"{key}.initial", "must lie between min and max")
             design[name] = d
         else:
-            design[name] = {"fixed": qty(key, spec, dim)}
-        if name == "gear_ratio":
-            v = design[name].get("fixed", design[name].get("max"))
-            if v is not None and v > 2.0:
-                raise err(key, "a gear ratio (output/input speed) above 2 is outside the gear model (Eq 81)")
+            design[name] = {"fixed": dq(key, spec)}
+        limit = getattr(dv, "hard_max", None) or (2.0 if "ratio" in name else None)
+        v = design[name].get("fixed", design[name].get("max"))
+        if limit is not None and v is not None and v > limit:
+            raise err(key, f"a gear ratio (output/input speed) above {limit:g} is outside the gear model (Eq 81)")
 
     br = data.get("branches") or {}
     if not isinstance(br, Mapping):
-        raise err("branches", "must be a mapping {n_rotors: [...], drive: [...]}")
+        raise err("branches", f"must be a mapping with keys {list(A.BRANCH_KEYS)}")
+    branch_spec: dict[str, tuple[Any, ...]] = {}
     for k in br:
-        if k not in ("n_rotors", "drive"):
-            raise err(f"branches.{k}", "unknown key; allowed: n_rotors, drive")
-    nr = br.get("n_rotors", [4])
-    nr = [nr] if isinstance(nr, int) else nr
-    if not isinstance(nr, list) or not nr or any(isinstance(x, bool) or x not in ROTOR_COUNTS for x in nr):
-        raise err("branches.n_rotors", f"must be one or a list of {list(ROTOR_COUNTS)}, got {nr!r}")
-    drives = br.get("drive", list(DRIVES))
-    drives = [drives] if isinstance(drives, str) else drives
-    if not isinstance(drives, list) or not drives or any(d not in DRIVES for d in drives):
-        raise err("branches.drive", f"must be one or a list of {list(DRIVES)}, got {drives!r}")
-    if "fixed" in design["gear_ratio"]:
-        if design["gear_ratio"]["fixed"] == 1.0:
-            drives = ["direct"]
-        elif "direct" in drives and "drive" not in br:
-            drives = ["geared"]
+        if k not in A.BRANCH_KEYS:
+            raise err(f"branches.{k}", f"unknown key; allowed: {', '.join(A.BRANCH_KEYS)}")
+    for k, (allowed, default) in A.BRANCH_KEYS.items():
+        v = br.get(k, list(default))
+        v = v if isinstance(v, list) else [v]
+        if not v or any(isinstance(x, bool) or x not in allowed for x in v):
+            raise err(f"branches.{k}", f"must be one or a list of {list(allowed)}, got {br.get(k)!r}")
+        branch_spec[k] = tuple(v)
+    if hasattr(A, "adjust_branches"):
+        branch_spec = A.adjust_branches(branch_spec, design, explicit=set(br))
 
-    obj = data.get("objective", "range")
+    obj = data.get("objective", next(iter(A.OBJECTIVES)))
     if isinstance(obj, str):
-        if obj not in be.OBJECTIVES:
-            raise err("objective", f"unknown objective {obj!r}; allowed: {list(OBJECTIVE_NAMES)} or "
+        if obj not in A.OBJECTIVES:
+            raise err("objective", f"unknown objective {obj!r}; allowed: {list(A.OBJECTIVES)} or "
                       "{maximize|minimize: quantity}")
-        objective, sense = obj, be.OBJECTIVES[obj][0]
+        objective, sense = obj, A.OBJECTIVES[obj][0]
     elif isinstance(obj, Mapping) and len(obj) == 1 and next(iter(obj)) in ("maximize", "minimize"):
         sense = "max" if next(iter(obj)) == "maximize" else "min"
         objective = next(iter(obj.values()))
-        if objective not in CONSTRAINT_QUANTITIES:
-            raise err("objective", f"unknown quantity {objective!r}; allowed: {sorted(CONSTRAINT_QUANTITIES)}")
+        if objective not in A.QUANTITIES:
+            raise err("objective", f"unknown quantity {objective!r}; allowed: {sorted(A.QUANTITIES)}")
     else:
-        raise err("objective", f"must be one of {list(OBJECTIVE_NAMES)} or {{maximize|minimize: quantity}}")
+        raise err("objective", f"must be one of {list(A.OBJECTIVES)} or {{maximize|minimize: quantity}}")
 
     cons, ctext = [], []
     csec = data.get("constraints") or []
@@ -309,9 +287,9 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         if not m:
             raise err(key, f"cannot read {c!r}; write 'quantity >= value unit' (operators >=, <=, ==)")
         q, op, val = m.groups()
-        if q not in CONSTRAINT_QUANTITIES:
-            raise err(key, f"unknown quantity {q!r}; allowed: {sorted(CONSTRAINT_QUANTITIES)}")
-        dim = CONSTRAINT_QUANTITIES[q]
+        if q not in A.QUANTITIES:
+            raise err(key, f"unknown quantity {q!r}; allowed: {sorted(A.QUANTITIES)}")
+        dim = A.QUANTITIES[q]
         try:
             v = units.parse_quantity(val, dim) if dim != "dimensionless" else float(val)
         except (units.UnitError, ValueError) as e:
@@ -323,10 +301,10 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
     if not isinstance(var, Mapping):
         raise err("variants", "must be a mapping")
     for k, v in var.items():
-        if k not in VARIANT_KEYS:
-            raise err(f"variants.{k}", f"unknown variant; allowed: {list(VARIANT_KEYS)}")
-        if v not in VARIANT_KEYS[k] or isinstance(v, bool) != isinstance(VARIANT_KEYS[k][0], bool):
-            raise err(f"variants.{k}", f"allowed values: {list(VARIANT_KEYS[k])}, got {v!r}")
+        if k not in A.VARIANTS:
+            raise err(f"variants.{k}", f"unknown variant; allowed: {list(A.VARIANTS)}")
+        if v not in A.VARIANTS[k] or isinstance(v, bool) != isinstance(A.VARIANTS[k][0], bool):
+            raise err(f"variants.{k}", f"allowed values: {list(A.VARIANTS[k])}, got {v!r}")
 
     sol = data.get("solver") or {}
     if not isinstance(sol, Mapping):
@@ -346,23 +324,20 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
     name = data.get("name", Path(source).stem)
     if not isinstance(name, str):
         raise err("name", "must be a string")
-    sweep = _sweep(data.get("sweep"), params, err, qty)
+    sweep = _sweep(data.get("sweep"), params, A, err, qty)
 
     return Problem(name=name, architecture=arch, params=params, payload=payload, design=design,
-                   n_rotors=tuple(nr), drives=tuple(drives), objective=objective, sense=sense,
-                   constraints=tuple(cons), constraint_text=tuple(ctext),
-                   induced_equation=var.get("induced_velocity_equation", "derived"),
-                   cap_cruise_torque=var.get("cap_cruise_motor_torque", True),
-                   drag_mass_in_lb=var.get("drag_area_mass_unit", "kg") == "lb", multistart=ms, verbose=verbose,
-                   output=out, source=source, overrides=overrides, sweep=sweep)
+                   branch_spec=branch_spec, objective=objective, sense=sense, constraints=tuple(cons),
+                   constraint_text=tuple(ctext), variants=dict(var), multistart=ms, verbose=verbose, output=out,
+                   source=source, overrides=overrides, sweep=sweep)
 
 
-def sweep_dimension(name: str, params: Parameters) -> str | None:
+def sweep_dimension(name: str, params: Parameters, arch: ModuleType) -> str | None:
     """Dimension of a sweepable name (payload, design variable or parameter), None if not sweepable."""
     if name == "payload":
         return "mass"
-    if name in DESIGN_DIMENSIONS:
-        return DESIGN_DIMENSIONS[name]
+    if name in arch.DESIGN_VARIABLES:
+        return arch.DESIGN_VARIABLES[name].dimension
     if name in params.names():
         try:
             return units.dimension_of(params.info(name)["unit"])
@@ -371,7 +346,7 @@ def sweep_dimension(name: str, params: Parameters) -> str | None:
     return None
 
 
-def _sweep(sec: Any, params: Parameters, err: Any, qty: Any) -> dict[str, list[float]]:
+def _sweep(sec: Any, params: Parameters, arch: ModuleType, err: Any, qty: Any) -> dict[str, list[float]]:
     if sec is None:
         return {}
     if not isinstance(sec, Mapping) or not sec:
@@ -379,9 +354,9 @@ def _sweep(sec: Any, params: Parameters, err: Any, qty: Any) -> dict[str, list[f
     out: dict[str, list[float]] = {}
     for name, spec in sec.items():
         key = f"sweep.{name}"
-        dim = sweep_dimension(str(name), params)
+        dim = sweep_dimension(str(name), params, arch)
         if dim is None:
-            raise err(key, f"cannot sweep {name!r}; allowed: payload, {', '.join(DESIGN_DIMENSIONS)} or a "
+            raise err(key, f"cannot sweep {name!r}; allowed: payload, {', '.join(arch.DESIGN_VARIABLES)} or a "
                       "parameter name")
 
         def val(k: str, v: Any, dim: str = dim) -> float:
@@ -412,42 +387,58 @@ _FRACTION_PARAMETERS = {"esc_efficiency", "gear_efficiency", "unit_ratio_efficie
 
 
 def json_schema() -> dict[str, Any]:
-    """JSON Schema (draft 2020-12) of the problem-file format, for editor completion and checking."""
+    """JSON Schema (draft 2020-12) of the problem-file format, for editor completion and checking.
+
+    The common keys are described once; what depends on the architecture (design variables, branches,
+    objectives, constraint quantities, variants) is given per architecture with ``if``/``then``.
+    """
     quantity = {"type": ["string", "number"], "description": "number with a unit, e.g. '400 lb'"}
     design_var = {"oneOf": [
         {"const": "free"}, quantity,
         {"type": "object", "additionalProperties": False,
          "properties": {"min": quantity, "max": quantity, "initial": quantity}}]}
+
+    def one_or_list(allowed: tuple[Any, ...]) -> dict[str, Any]:
+        return {"oneOf": [{"enum": list(allowed)},
+                          {"type": "array", "items": {"enum": list(allowed)}, "minItems": 1}]}
+
+    per_arch = []
+    for name in architectures.names():
+        A = architectures.get(name)
+        per_arch.append({"if": {"properties": {"architecture": {"const": name}}}, "then": {"properties": {
+            "design": {"type": "object", "additionalProperties": False,
+                       "properties": {n: {**design_var, "description": f"{dv.doc} [{dv.dimension}]"}
+                                      for n, dv in A.DESIGN_VARIABLES.items()}},
+            "branches": {"type": "object", "additionalProperties": False,
+                         "properties": {k: one_or_list(allowed) for k, (allowed, _) in A.BRANCH_KEYS.items()}},
+            "objective": {"oneOf": [
+                {"enum": list(A.OBJECTIVES)},
+                {"type": "object", "maxProperties": 1, "minProperties": 1, "additionalProperties": False,
+                 "properties": {"maximize": {"enum": sorted(A.QUANTITIES)},
+                                "minimize": {"enum": sorted(A.QUANTITIES)}}}]},
+            "constraints": {"type": "array", "items": {
+                "type": "string", "pattern": r"^\s*[A-Za-z_.]+\s*(>=|<=|==)\s*.+$",
+                "description": f"quantity op value; quantities: {sorted(A.QUANTITIES)}"}},
+            "variants": {"type": "object", "additionalProperties": False,
+                         "properties": {k: {"enum": list(v)} for k, v in A.VARIANTS.items()}},
+        }}})
     return {
         "$schema": "https://json-schema.org/draft/2020-12/schema",
         "title": "hybridopt problem file", "type": "object", "additionalProperties": False,
         "required": ["architecture", "payload"],
         "properties": {
             "name": {"type": "string", "description": TOP_KEYS["name"]},
-            "architecture": {"enum": list(ARCHITECTURES), "description": TOP_KEYS["architecture"]},
+            "architecture": {"enum": architectures.names(), "description": TOP_KEYS["architecture"]},
             "parameters": {"enum": list(PARAMETER_SETS), "default": "DeSmidt2020"},
             "overrides": {"type": "object", "additionalProperties": False,
                           "properties": {n: {**quantity, "description": f"{DeSmidt2020.info(n)['doc']} "
                                              f"[{DeSmidt2020.info(n)['unit']}]"} for n in DeSmidt2020.names()}},
             "payload": {**quantity, "description": TOP_KEYS["payload"]},
-            "design": {"type": "object", "additionalProperties": False,
-                       "properties": {n: design_var for n in DESIGN_DIMENSIONS}},
-            "branches": {"type": "object", "additionalProperties": False, "properties": {
-                "n_rotors": {"oneOf": [{"enum": list(ROTOR_COUNTS)},
-                                       {"type": "array", "items": {"enum": list(ROTOR_COUNTS)}, "minItems": 1}]},
-                "drive": {"oneOf": [{"enum": list(DRIVES)},
-                                    {"type": "array", "items": {"enum": list(DRIVES)}, "minItems": 1}]}}},
-            "objective": {"oneOf": [
-                {"enum": list(OBJECTIVE_NAMES)},
-                {"type": "object", "maxProperties": 1, "minProperties": 1, "additionalProperties": False,
-                 "properties": {"maximize": {"enum": sorted(CONSTRAINT_QUANTITIES)},
-                                "minimize": {"enum": sorted(CONSTRAINT_QUANTITIES)}}}]},
-            "constraints": {"type": "array", "items": {
-                "type": "string", "pattern": r"^\s*[A-Za-z_.]+\s*(>=|<=|==)\s*.+$",
-                "description": f"quantity op value; quantities: {sorted(CONSTRAINT_QUANTITIES)}"}},
-            "variants": {"type": "object", "additionalProperties": False, "properties": {
-                "induced_velocity_equation": {"enum": ["derived", "as_printed"]},
-                "cap_cruise_motor_torque": {"type": "boolean"}, "drag_area_mass_unit": {"enum": ["kg", "lb"]}}},
+            "design": {"type": "object", "description": TOP_KEYS["design"]},
+            "branches": {"type": "object", "description": TOP_KEYS["branches"]},
+            "objective": {"description": TOP_KEYS["objective"]},
+            "constraints": {"type": "array", "items": {"type": "string"}, "description": TOP_KEYS["constraints"]},
+            "variants": {"type": "object", "description": TOP_KEYS["variants"]},
             "solver": {"type": "object", "additionalProperties": False, "properties": {
                 "multistart": {"type": "integer", "minimum": 1}, "verbose": {"type": "boolean"}}},
             "output": {"type": "string", "description": TOP_KEYS["output"]},
@@ -456,4 +447,5 @@ def json_schema() -> dict[str, Any]:
                 {"type": "object", "required": ["from", "to", "points"], "additionalProperties": False,
                  "properties": {"from": quantity, "to": quantity, "points": {"type": "integer", "minimum": 2}}}]}},
         },
+        "allOf": per_arch,
     }

@@ -14,14 +14,6 @@ from hybridopt import units
 from hybridopt.nlp import Solution, to_display
 from hybridopt.parameters import Parameters
 
-DESIGN_ROWS = ["battery_mass", "gear_ratio", "cruise_speed", "rotor_diameter", "motor_torque_max", "motor_kv"]
-MASS_ROWS = [("rotor_mass", True), ("motor_mass", True), ("gearbox_mass", True), ("esc_mass", False),
-             ("structure_mass", False), ("battery_mass", False), ("payload_mass", False)]
-PERFORMANCE_ROWS = ["range", "hover_endurance", "cruise_speed", "hover.battery_power", "cruise.battery_power",
-                    "hover.motor_current", "cruise.motor_current", "hover.motor_voltage", "cruise.motor_voltage",
-                    "hover.rotor_speed", "cruise.rotor_speed", "cruise.tip_speed", "hover.c_rate", "cruise.c_rate",
-                    "cruise.discharge_time"]
-
 
 def _fmt(v: float) -> str:
     if not math.isfinite(v):
@@ -88,21 +80,21 @@ def summary(result: Any, system: str = "us") -> str:
                 lines.append(f"  {s.branch}: {name} (violation {viol:.3g})")
         return "\n".join(lines)
     lines.append(f"best: {best.branch}")
+    rows = p.arch.SUMMARY
+    n_r = next(b.n_rotors for b in p.branches() if b.name == best.branch)
     lines.append("design:")
-    lines += [r for n in DESIGN_ROWS if (r := _row(best, n, system))]
+    lines += [r for n in rows["design"] if (r := _row(best, n, system))]
     lines.append("masses:")
-    n_r = p.n_rotors[0]
-    for n, per_rotor in MASS_ROWS:
+    for n, per_rotor in rows["masses"]:
         if n in best.values:
             v, u = best.display(n, system)
             if per_rotor:
-                n_r = int(best.branch.split("=")[1].split(",")[0])
                 lines.append(f"  {n + f' (x{n_r})':<28} {_fmt(v * n_r):>12} {u}")
             else:
                 lines.append(f"  {n:<28} {_fmt(v):>12} {u}")
     lines += [r for n in ("empty_mass", "gross_mass") if (r := _row(best, n, system))]
     lines.append("performance:")
-    lines += [r for n in PERFORMANCE_ROWS if (r := _row(best, n, system))]
+    lines += [r for n in rows["performance"] if (r := _row(best, n, system))]
     if best.active:
         obj_v, obj_u = to_display(1.0, best.objective_kind, system)
         lines.append(f"active constraints (d objective / d limit, {obj_u or '-'} per SI unit of the limit):")
@@ -183,15 +175,17 @@ def sweep_summary(result: Any, system: str = "us") -> str:
         line = f"  {br:<28} {len(ok)}/{len(rows)} feasible"
         if ok:
             best = (max if p.sense == "max" else min)(ok, key=lambda r: r["objective"])
-            v, u = to_display(best["objective"], _objective_kind(p.objective), system)
-            at = ", ".join(f"{k} = {_fmt(to_display(best[k], _objective_kind(k), system)[0])} "
-                           f"{to_display(best[k], _objective_kind(k), system)[1]}" for k in result.names)
+            v, u = to_display(best["objective"], _objective_kind(p.objective, p.arch), system)
+            at = ", ".join(f"{k} = {_fmt(to_display(best[k], _objective_kind(k, p.arch), system)[0])} "
+                           f"{to_display(best[k], _objective_kind(k, p.arch), system)[1]}" for k in result.names)
             line += f"; best {p.objective} = {_fmt(v)} {u} at {at}"
         lines.append(line)
     return "\n".join(lines)
 
 
-def _objective_kind(name: str) -> str:
-    from hybridopt.architectures.battery_electric import kind_of
-
-    return "mass" if name == "payload" else kind_of(name)
+def _objective_kind(name: str, arch: Any = None) -> str:
+    if name == "payload":
+        return "mass"
+    if arch is None:
+        from hybridopt.architectures import battery_electric as arch
+    return arch.kind_of(name)

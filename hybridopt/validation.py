@@ -27,7 +27,7 @@ LB, MI = units.LB, units.MILE
 def _sweep(folder: Path, name: str, variant: str = "derived") -> SweepResult:
     p = load_problem(folder / f"{name}.yaml")
     if variant != "derived":
-        p = dataclasses.replace(p, induced_equation=variant)
+        p = dataclasses.replace(p, variants={**p.variants, "induced_velocity_equation": variant})
     return run_sweep(p)
 
 

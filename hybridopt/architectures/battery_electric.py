@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt.architectures import blocks
+from hybridopt.architectures import DesignVariable, blocks
 from hybridopt.components import battery, electric_machine, esc, gears, structure
 from hybridopt.nlp import NLP, Solver
 from hybridopt.parameters import DeSmidt2020, Parameters
@@ -30,8 +30,38 @@ NAME = "battery_electric"
 #: objectives understood by name, with their sense and a typical magnitude (for scaling)
 OBJECTIVES = {"range": ("max", 3e4), "hover_endurance": ("max", 1e3), "gross_mass": ("min", 1e3),
               "empty_mass": ("min", 1e3), "battery_mass": ("min", 1e3)}
-#: design variables a problem may fix or bound
-DESIGN_VARIABLES = ("battery_mass", "gear_ratio", "cruise_speed")
+#: design variables a problem may fix or bound (SI defaults; Table 2 for the ratio)
+DESIGN_VARIABLES = {
+    "battery_mass": DesignVariable("mass", 1.0, 5000.0, None, "battery mass m_b"),
+    "gear_ratio": DesignVariable("dimensionless", 0.2, 1.0, 0.25, "motor/rotor ratio n_gb (Table 2: 0.2..1)"),
+    "cruise_speed": DesignVariable("speed", 1.0, 100.0, 30.0, "cruise speed"),
+}
+#: problem-file branch keys: allowed values and defaults
+BRANCH_KEYS = {"n_rotors": ((4, 6, 8), (4,)), "drive": (("geared", "direct"), ("geared", "direct"))}
+#: quantities usable in constraints and objectives, with their dimension
+QUANTITIES = {
+    "range": "length", "hover_endurance": "time", "gross_mass": "mass", "empty_mass": "mass",
+    "battery_mass": "mass", "cruise_speed": "speed", "gear_ratio": "dimensionless", "rotor_diameter": "length",
+    "hover.motor_current": "current", "cruise.motor_current": "current", "hover.battery_power": "power",
+    "cruise.battery_power": "power", "cruise.c_rate": "dimensionless", "hover.c_rate": "dimensionless",
+    "cruise.tip_speed": "speed",
+}
+#: problem-file variants (MODEL_NOTES V1, V7, V6): allowed values, default first
+VARIANTS = {"induced_velocity_equation": ("derived", "as_printed"), "cap_cruise_motor_torque": (True, False),
+            "drag_area_mass_unit": ("kg", "lb")}
+#: rows of the printed summary
+SUMMARY = {
+    "design": ["battery_mass", "gear_ratio", "cruise_speed", "rotor_diameter", "motor_torque_max", "motor_kv"],
+    "masses": [("rotor_mass", True), ("motor_mass", True), ("gearbox_mass", True), ("esc_mass", False),
+               ("structure_mass", False), ("battery_mass", False), ("payload_mass", False)],
+    "performance": ["range", "hover_endurance", "cruise_speed", "hover.battery_power", "cruise.battery_power",
+                    "hover.motor_current", "cruise.motor_current", "hover.motor_voltage", "cruise.motor_voltage",
+                    "hover.rotor_speed", "cruise.rotor_speed", "cruise.tip_speed", "hover.c_rate", "cruise.c_rate",
+                    "cruise.discharge_time"],
+}
+MASS_ITEMS = [("rotors", "rotor_mass", True), ("motors", "motor_mass", True), ("gearboxes", "gearbox_mass", True),
+              ("ESC", "esc_mass", False), ("structure", "structure_mass", False), ("battery", "battery_mass", False),
+              ("payload", "payload_mass", False)]
 
 
 @dataclass(frozen=True)
@@ -44,6 +74,11 @@ class Branch:
     @property
     def name(self) -> str:
         return f"N_r={self.n_rotors}, {'geared' if self.geared else 'direct drive'}"
+
+    @property
+    def inactive(self) -> frozenset[str]:
+        """Design variables this branch does not have (direct drive: the ratio is exactly 1)."""
+        return frozenset() if self.geared else frozenset({"gear_ratio"})
 
 
 @dataclass(frozen=True)
@@ -317,6 +352,52 @@ def _objective_and_constraints(nlp: NLP, options: Options) -> None:
                                                                      abs(ub) if np.isfinite(ub) else 1.0))
 
 
-def branches(n_rotors: Sequence[int] = (4,), drive: Sequence[str] = ("geared", "direct")) -> list[Branch]:
-    """The discrete branches to enumerate (``drive`` items 'geared' and/or 'direct')."""
-    return [Branch(nr, d == "geared") for nr in n_rotors for d in drive]
+def branches(spec: Mapping[str, Sequence[Any]] | None = None) -> list[Branch]:
+    """The discrete branches to enumerate: ``{"n_rotors": [4, 6, 8], "drive": ["geared", "direct"]}``."""
+    spec = spec or {}
+    n_rotors = spec.get("n_rotors", BRANCH_KEYS["n_rotors"][1])
+    drive = spec.get("drive", BRANCH_KEYS["drive"][1])
+    return [Branch(int(nr), d == "geared") for nr in n_rotors for d in drive]
+
+
+def make_options(objective: str = "range", sense: str | None = None,
+                 constraints: Sequence[tuple[str, str, float]] = (), variants: Mapping[str, Any] | None = None
+                 ) -> Options:
+    """Build options from problem-file terms (variant keys of :data:`VARIANTS`)."""
+    v = {k: vals[0] for k, vals in VARIANTS.items()} | dict(variants or {})
+    return Options(objective=(objective, sense or OBJECTIVES.get(objective, ("max",))[0]),
+                   constraints=tuple(constraints), induced_equation=v["induced_velocity_equation"],
+                   cap_cruise_torque=bool(v["cap_cruise_motor_torque"]),
+                   drag_mass_in_lb=v["drag_area_mass_unit"] == "lb")
+
+
+def default_initial(name: str, payload: float) -> float:
+    """Initial guess of a design variable when the problem gives none."""
+    if name == "battery_mass":
+        return max(1.2 * payload, 20.0)
+    return float(DESIGN_VARIABLES[name].initial)
+
+
+def start_point(branch: Branch, design: Mapping[str, float], payload: float, params: Parameters = DeSmidt2020,
+                options: Options | None = None) -> dict[str, float]:
+    """SI starting values of every NLP unknown at the given design values (closed-form hover sizing)."""
+    mb = design.get("battery_mass") or default_initial("battery_mass", payload)
+    n = design.get("gear_ratio", 0.25) if branch.geared else 1.0
+    v = design.get("cruise_speed", 30.0)
+    g = initial_guess(mb, payload, n, v, branch, params, options)
+    return {"gross_mass": g["gross_mass"], "battery_mass": mb, "gear_ratio": n, "cruise_speed": v,
+            "hover.cell_current": g["hover.cell_current"], "cruise.induced_velocity": g["cruise.v_i"],
+            "cruise.tip_speed": g["cruise.v_t"], "cruise.cell_current": g["cruise.cell_current"]}
+
+
+def adjust_branches(spec: dict[str, tuple[Any, ...]], design: Mapping[str, Mapping[str, Any]], *,
+                    explicit: set[str]) -> dict[str, tuple[Any, ...]]:
+    """A fixed gear ratio of exactly 1 means direct drive; another fixed ratio with no explicit drive list
+    keeps only the geared branch."""
+    fixed = design.get("gear_ratio", {}).get("fixed")
+    if fixed is not None:
+        if fixed == 1.0:
+            spec = {**spec, "drive": ("direct",)}
+        elif "drive" not in explicit:
+            spec = {**spec, "drive": ("geared",)}
+    return spec
