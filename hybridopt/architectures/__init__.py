@@ -20,6 +20,7 @@ reports and the studies use without knowing the architecture:
 from __future__ import annotations
 
 import importlib
+import importlib.util
 from dataclasses import dataclass
 from types import ModuleType
 
@@ -35,12 +36,14 @@ class DesignVariable:
     doc: str
 
 
-_MODULES = {"battery_electric": "hybridopt.architectures.battery_electric"}
+_MODULES = {"battery_electric": "hybridopt.architectures.battery_electric",
+            "ic_engine": "hybridopt.architectures.ic_engine",
+            "series_hybrid": "hybridopt.architectures.series_hybrid"}
 
 
 def names() -> list[str]:
-    """Names of the available architectures."""
-    return list(_MODULES)
+    """Names of the available (installed) architectures."""
+    return [n for n, m in _MODULES.items() if importlib.util.find_spec(m) is not None]
 
 
 def get(name: str) -> ModuleType:
