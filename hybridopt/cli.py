@@ -1,7 +1,7 @@
-"""Command line: ``hybridopt solve FILE``, ``schema``, ``validate``, ``transmission ...``.
+"""Command line: ``hybridopt solve | sweep | pareto | sensitivity | plot | schema | validate | transmission``.
 
-Exit status: 0 solved, 1 infeasible or failed (the result file says why), 2 bad input (one message, no
-traceback, nothing written).
+Exit status: 0 solved; 1 infeasible or failed (the result file says why); 2 bad input (one message, no
+traceback, nothing written); 130 interrupted (the points solved so far are written).
 """
 
 from __future__ import annotations
@@ -10,12 +10,19 @@ import argparse
 import json
 import sys
 from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
 
 from hybridopt import units
 
 EPILOG = """examples:
   hybridopt solve problems/quickstart.yaml
-  hybridopt solve problems/fig17_18_table3_wb500.yaml --units si --output out/table3
+  hybridopt solve problems/fig11_12_direct_drive.yaml --units si       # a file with a sweep runs it
+  hybridopt sweep problems/quickstart.yaml --set payload=100lb:400lb:7 --set battery_mass=500lb,1000lb
+  hybridopt pareto problems/quickstart.yaml --versus hover_endurance --points 50
+  hybridopt pareto problems/quickstart.yaml --versus payload --points 30 --workers 2
+  hybridopt sensitivity problems/quickstart.yaml
+  hybridopt plot out/quickstart_pareto --format png,pdf
   hybridopt schema > problem.schema.json
   hybridopt validate                       # regenerates results/validation.md and results/figures/
   hybridopt transmission --ratio 0.2 --power "100 hp" --speed "5000 RPM" --layout H
@@ -23,17 +30,52 @@ EPILOG = """examples:
 
 
 def _parser() -> argparse.ArgumentParser:
+    fmt = argparse.RawDescriptionHelpFormatter
     ap = argparse.ArgumentParser(prog="hybridopt", description="Joint sizing and optimisation of multirotor "
-                                 "VTOL UAV propulsion (after ARL-CR-0850).", epilog=EPILOG,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+                                 "VTOL UAV propulsion (after ARL-CR-0850).", epilog=EPILOG, formatter_class=fmt)
     sub = ap.add_subparsers(dest="command", required=True)
-    s = sub.add_parser("solve", help="solve a YAML problem file", epilog=EPILOG,
-                       formatter_class=argparse.RawDescriptionHelpFormatter)
-    s.add_argument("file", help="problem file (YAML), see docs/problem-files.md")
-    s.add_argument("--units", choices=("us", "si"), default="us", help="display units of the summary")
-    s.add_argument("--output", help="output folder (overrides the file's 'output')")
-    s.add_argument("--no-plots", action="store_true", help="write the result file only")
-    s.add_argument("--verbose", action="store_true", help="show IPOPT's iteration log")
+
+    def common(p: argparse.ArgumentParser, many: bool = False) -> None:
+        if many:
+            p.add_argument("files", nargs="+", help="problem file(s) (YAML), see docs/problem-files.md")
+        else:
+            p.add_argument("file", help="problem file (YAML), see docs/problem-files.md")
+        p.add_argument("--units", choices=("us", "si"), default="us", help="display units of the summary")
+        p.add_argument("--output", help="output folder (default: the file's 'output', plus a suffix for studies)")
+        p.add_argument("--no-plots", action="store_true", help="write the result files only")
+        p.add_argument("--format", default="png", help="plot formats, comma separated (png,pdf)")
+        p.add_argument("--verbose", action="store_true", help="show IPOPT's iteration log")
+
+    def parallel(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--workers", type=int, help="local processes (default: all cores for >= 64 points)")
+        p.add_argument("--scheduler", help="address of a Dask distributed scheduler, e.g. tcp://10.0.0.5:8786")
+        p.add_argument("--quiet", action="store_true", help="no progress line")
+
+    s = sub.add_parser("solve", help="solve a problem file (runs its sweep or front if it has one)", epilog=EPILOG,
+                       formatter_class=fmt)
+    common(s)
+    parallel(s)
+    w = sub.add_parser("sweep", help="sweep parameters / design values (1-D or full factorial)", epilog=EPILOG,
+                       formatter_class=fmt)
+    common(w)
+    parallel(w)
+    w.add_argument("--set", action="append", default=[], metavar="NAME=VALUES",
+                   help="values as 'a,b,c' or 'from:to:points' with units, e.g. payload=100lb:400lb:7; "
+                        "replaces the file's sweep")
+    pa = sub.add_parser("pareto", help="Pareto front of the objective vs a second quantity (epsilon constraint); "
+                        "several files (e.g. architectures) share one plot", epilog=EPILOG, formatter_class=fmt)
+    common(pa, many=True)
+    parallel(pa)
+    pa.add_argument("--versus", help="second quantity (or 'payload'); default: the file's pareto.versus")
+    pa.add_argument("--sense", choices=("max", "min"), help="sense of the second quantity")
+    pa.add_argument("--points", type=int, help="points on the front (default 50)")
+    se = sub.add_parser("sensitivity", help="d(objective)/d(parameter) of every parameter at the optimum",
+                        epilog=EPILOG, formatter_class=fmt)
+    common(se)
+    se.add_argument("--top", type=int, default=0, help="show only the N largest")
+    pl = sub.add_parser("plot", help="redraw the plots of a result folder (result.yaml or a study)")
+    pl.add_argument("folder", help="a folder written by solve / sweep / pareto")
+    pl.add_argument("--format", default="png", help="plot formats, comma separated (png,pdf)")
     sub.add_parser("schema", help="print the JSON Schema of problem files")
     v = sub.add_parser("validate", help="compare with the report's numbers, redraw its figures, write "
                        "results/validation.md")
@@ -49,6 +91,14 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``hybridopt`` console script."""
+    try:
+        return _main(argv)
+    except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
+        sys.stderr.close()
+        return 141
+
+
+def _main(argv: Sequence[str] | None) -> int:
     args = _parser().parse_args(argv)
     if args.command == "schema":
         from hybridopt.problem import json_schema
@@ -62,35 +112,184 @@ def main(argv: Sequence[str] | None = None) -> int:
 
         print(f"wrote {validate(args.problems, args.output)}")
         return 0
-    return _solve(args)
-
-
-def _solve(args: argparse.Namespace) -> int:
-    from hybridopt import report
-    from hybridopt.api import solve
+    if args.command == "plot":
+        return _plot(args)
     from hybridopt.problem import ProblemError, load_problem
 
+    files = getattr(args, "files", None) or [args.file]
     try:
-        problem = load_problem(args.file)
+        problems = [load_problem(f) for f in files]
+        if args.command == "sweep":
+            problems[0] = _with_sweep(problems[0], args.set)
     except ProblemError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    if args.verbose:
-        problem.verbose = True
-    out = args.output or problem.output
-    if problem.sweep:
-        from hybridopt.api import run_sweep
+    for p in problems:
+        p.verbose = p.verbose or args.verbose
+    formats = tuple(f.strip() for f in args.format.split(",") if f.strip())
+    if any(f not in ("png", "pdf", "svg") for f in formats):
+        print(f"error: --format: allowed png, pdf, svg; got {args.format!r}", file=sys.stderr)
+        return 2
+    if args.command == "sensitivity":
+        return _sensitivity(args, problems[0], formats)
+    if args.command == "pareto" or (args.command == "solve" and problems[0].pareto):
+        return _pareto(args, problems, formats)
+    if args.command == "sweep" or problems[0].sweep:
+        return _sweep(args, problems[0], formats)
+    return _solve(args, problems[0], formats)
 
-        sweep = run_sweep(problem)
-        print(report.sweep_summary(sweep, args.units))
-        written = report.write_sweep(sweep, out, plots=not args.no_plots)
-        print("wrote: " + ", ".join(str(w) for w in written))
-        return 0 if any(r["status"] in ("optimal", "acceptable") for r in sweep.rows) else 1
+
+def _with_sweep(problem: Any, sets: list[str]) -> Any:
+    """The problem with the sweep given on the command line (``NAME=a,b,c`` or ``NAME=from:to:points``)."""
+    from dataclasses import replace
+
+    from hybridopt.problem import ProblemError, sweep_dimension
+
+    if not sets:
+        if not problem.sweep:
+            raise ProblemError(problem.source, "sweep", "the file has no sweep; give one with --set NAME=VALUES")
+        return problem
+    sweep: dict[str, list[float]] = {}
+    for item in sets:
+        if "=" not in item:
+            raise ProblemError("--set", item, "write NAME=a,b,c or NAME=from:to:points")
+        name, spec = (x.strip() for x in item.split("=", 1))
+        dim = sweep_dimension(name, problem.params, problem.arch)
+        if dim is None:
+            raise ProblemError("--set", name, f"cannot sweep {name!r}; allowed: payload, "
+                               f"{', '.join(problem.arch.DESIGN_VARIABLES)} or a parameter name")
+
+        def q(text: str, name: str = name, dim: str = dim) -> float:
+            try:
+                return units.parse_quantity(text.strip(), dim if dim != "dimensionless" else None)
+            except units.UnitError as e:
+                raise ProblemError("--set", name, str(e)) from None
+
+        parts = spec.split(":")
+        if len(parts) == 3:
+            a, b = q(parts[0]), q(parts[1])
+            try:
+                n = int(parts[2])
+            except ValueError:
+                raise ProblemError("--set", name, f"points must be an integer, got {parts[2]!r}") from None
+            if n < 2:
+                raise ProblemError("--set", name, "points must be >= 2")
+            sweep[name] = [a + (b - a) * i / (n - 1) for i in range(n)]
+        else:
+            sweep[name] = [q(x) for x in spec.split(",") if x.strip()]
+    return replace(problem, sweep=sweep, pareto={})
+
+
+def _out(args: argparse.Namespace, problem: Any, suffix: str = "") -> str:
+    return args.output or (problem.output + suffix)
+
+
+def _solve(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> int:
+    from hybridopt import report
+    from hybridopt.api import solve
+
     result = solve(problem)
     print(report.summary(result, args.units))
-    written = report.write_result(result, out, plots=not args.no_plots)
+    written = report.write_result(result, _out(args, problem), plots=not args.no_plots)
     print("wrote: " + ", ".join(str(w) for w in written))
     return 0 if result.best is not None else 1
+
+
+def _study_exit(result: Any) -> int:
+    if result.interrupted:
+        return 130
+    return 0 if any(r["status"] in ("optimal", "acceptable") for r in result.rows) else 1
+
+
+def _sweep(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> int:
+    from hybridopt import report, studies
+
+    result = studies.run_sweep(problem, workers=args.workers, scheduler=args.scheduler, progress=not args.quiet)
+    print(report.sweep_summary(result, args.units))
+    written = report.write_study(result, _out(args, problem), plots=not args.no_plots, formats=formats)
+    print("wrote: " + ", ".join(str(w) for w in written))
+    return _study_exit(result)
+
+
+def _pareto(args: argparse.Namespace, problems: list[Any], formats: tuple[str, ...]) -> int:
+    from hybridopt import plots, report, studies
+
+    results = []
+    for p in problems:
+        versus = getattr(args, "versus", None) or p.pareto.get("versus")
+        if versus is None:
+            print(f"error: {p.source}: pareto: give --versus QUANTITY or a 'pareto' key in the file", file=sys.stderr)
+            return 2
+        if versus != "payload" and versus not in p.arch.QUANTITIES:
+            print(f"error: --versus: unknown quantity {versus!r} for {p.architecture}; allowed: payload, "
+                  f"{', '.join(sorted(p.arch.QUANTITIES))}", file=sys.stderr)
+            return 2
+        sense = getattr(args, "sense", None) or p.pareto.get("sense")
+        points = getattr(args, "points", None) or p.pareto.get("points", 50)
+        r = studies.pareto(p, versus, sense=sense, points=points, workers=args.workers, scheduler=args.scheduler,
+                           progress=not args.quiet)
+        print(report.sweep_summary(r, args.units))
+        written = report.write_study(r, _out(args, p, "_pareto") if len(problems) == 1 else
+                                     f"{p.output}_pareto", plots=not args.no_plots, formats=formats)
+        print("wrote: " + ", ".join(str(w) for w in written))
+        results.append(r)
+    if len(results) > 1 and not args.no_plots:
+        folder = Path(args.output or "out/pareto_comparison")
+        folder.mkdir(parents=True, exist_ok=True)
+        studies_meta = [(f"{r.problem.architecture}", report.study_meta(r), r.rows) for r in results]
+        print("wrote: " + ", ".join(str(w) for w in plots.pareto_plot(studies_meta, folder, "pareto", formats)))
+    return max(_study_exit(r) for r in results)
+
+
+def _sensitivity(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> int:
+    import csv
+    import io
+
+    from hybridopt import plots, report
+    from hybridopt.api import solve
+
+    result = solve(problem, speed_sweep=False)
+    if result.best is None:
+        print(report.summary(result, args.units))
+        return 1
+    rows = report.sensitivity_table(result.best, problem.params, args.units)
+    best = result.best
+    print(f"hybridopt sensitivity: {problem.name}, {best.branch}, {problem.sense} {problem.objective} = "
+          f"{report.fmt_objective(best, args.units)}")
+    print(f"  {'parameter':<30} {'value':>12} {'% obj / % par':>14} {'d obj / d par':>14}  unit")
+    for r in rows[: args.top or None]:
+        print(f"  {r['name']:<30} {r['value']:>12.5g} {r['log_sensitivity']:>+14.4f} {r['per_user_unit']:>14.5g}  "
+              f"{r['unit']}")
+    folder = Path(_out(args, problem, "_sensitivity"))
+    folder.mkdir(parents=True, exist_ok=True)
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=list(rows[0]) if rows else ["name"])
+    w.writeheader()
+    w.writerows(rows)
+    report._atomic_write(folder / "sensitivity.csv", buf.getvalue())
+    written = [folder / "sensitivity.csv"]
+    if not args.no_plots and rows:
+        written += plots.sensitivity_bars(rows, folder / "sensitivity", f"{problem.name}: {best.branch}", formats)
+    print("wrote: " + ", ".join(str(p) for p in written))
+    return 0
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from hybridopt import plots, report
+
+    folder = Path(args.folder)
+    formats = tuple(f.strip() for f in args.format.split(",") if f.strip())
+    if (folder / "study.yaml").exists():
+        meta, rows = report.read_study(folder)
+        written = plots.study_plots(meta, rows, folder, formats)
+    elif (folder / "result.yaml").exists():
+        written = plots.result_plots(folder, formats)
+    else:
+        print(f"error: {folder}: no study.yaml or result.yaml (a folder written by hybridopt solve/sweep/pareto)",
+              file=sys.stderr)
+        return 2
+    print("wrote: " + ", ".join(str(w) for w in written))
+    return 0
 
 
 def _transmission(args: argparse.Namespace) -> int:

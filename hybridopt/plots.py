@@ -16,10 +16,14 @@ from hybridopt import units  # noqa: E402
 STYLE = {"figure.dpi": 110, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9, "axes.titlesize": 10}
 
 
-def mass_breakdown(sol: Any, path: Path, mass_items: list[tuple[str, str, bool]], n_rotors: int) -> Path:
-    """Horizontal bar chart of the component weights [lb] of a solution (the report's Figs 13/16/57/58)."""
-    items = [(label, (n_rotors if per_rotor else 1) * sol[name]) for label, name, per_rotor in mass_items
-             if name in sol.values]
+def mass_breakdown(values: Any, path: Path, mass_items: list[tuple[str, str, bool]], n_rotors: int,
+                   branch: str) -> Path:
+    """Horizontal bar chart of the component weights [lb] of a solution (the report's Figs 13/16/57/58).
+
+    ``values``: SI values by name (a :class:`~hybridopt.nlp.Solution`'s ``values``).
+    """
+    items = [(label, (n_rotors if per_rotor else 1) * values[name]) for label, name, per_rotor in mass_items
+             if name in values]
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(6, 3.2))
         names = [k for k, _ in items]
@@ -28,7 +32,7 @@ def mass_breakdown(sol: Any, path: Path, mass_items: list[tuple[str, str, bool]]
         for i, v in enumerate(vals):
             ax.text(v, i, f" {v:.0f}", va="center")
         ax.set_xlabel("weight [lb]")
-        ax.set_title(f"Component weights, gross {units.convert(sol['gross_mass'], 'lb'):.0f} lb ({sol.branch})")
+        ax.set_title(f"Component weights, gross {units.convert(values['gross_mass'], 'lb'):.0f} lb ({branch})")
         ax.invert_yaxis()
         fig.tight_layout()
         fig.savefig(path)
@@ -60,39 +64,184 @@ def standard_plots(result: Any, folder: Path) -> list[Path]:
     """The standard plots of a problem result, as PNG files in ``folder``."""
     p = result.problem
     n_r = next(b.n_rotors for b in p.branches() if b.name == result.best.branch)
-    out = [mass_breakdown(result.best, folder / "mass_breakdown.png", p.arch.MASS_ITEMS, n_r)]
+    out = [mass_breakdown(result.best.values, folder / "mass_breakdown.png", p.arch.MASS_ITEMS, n_r,
+                          result.best.branch)]
     if result.speed_sweep and result.speed_sweep.get("speed"):
         out.append(performance_vs_speed(result.speed_sweep, folder / "performance_vs_speed.png",
                                         f"{result.problem.name}: {result.best.branch}"))
     return out
 
 
-def sweep_plot(result: Any, path: Path) -> Path:
-    """Objective over the last swept name, one curve per branch and combination of the other names."""
-    from hybridopt.nlp import to_display
-    from hybridopt.report import _objective_kind
+def result_plots(folder: Path, formats: tuple[str, ...] = ("png",)) -> list[Path]:
+    """Redraw the standard plots of a written ``result.yaml`` (no solve)."""
+    import yaml
 
-    p = result.problem
-    x_name = result.names[-1]
-    others = result.names[:-1]
+    from hybridopt import architectures
+
+    data = yaml.safe_load((Path(folder) / "result.yaml").read_text())
+    if data.get("best_branch") is None:
+        return []
+    best = next(b for b in data["branches"] if b["branch"] == data["best_branch"])
+    values = {k: (v["value"] if v["value"] is not None else math.nan) for k, v in best["values"].items()}
+    arch = architectures.get(data["problem"]["architecture"])
+    out = []
+    for fmt in formats:
+        out.append(mass_breakdown(values, Path(folder) / f"mass_breakdown.{fmt}", arch.MASS_ITEMS,
+                                  data["best_n_rotors"], data["best_branch"]))
+        sweep = {k: [math.nan if x is None else x for x in v] for k, v in (data.get("speed_sweep") or {}).items()}
+        if sweep.get("speed"):
+            out.append(performance_vs_speed(sweep, Path(folder) / f"performance_vs_speed.{fmt}",
+                                            f"{data['problem']['name']}: {data['best_branch']}"))
+    return out
+
+
+def _disp(v: float, kind: str) -> float:
+    from hybridopt.nlp import to_display
+
+    return to_display(v, kind, "us")[0] if math.isfinite(v) else math.nan
+
+
+def _label(name: str, kind: str) -> str:
+    from hybridopt.nlp import to_display
+
+    u = to_display(1.0, kind, "us")[1]
+    return f"{name} [{u}]" if u else name
+
+
+def _save(fig: Any, folder: Path, stem: str, formats: tuple[str, ...]) -> list[Path]:
+    out = []
+    for fmt in formats:
+        path = folder / f"{stem}.{fmt}"
+        fig.savefig(path)
+        out.append(path)
+    plt.close(fig)
+    return out
+
+
+def study_plots(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
+                formats: tuple[str, ...] = ("png",)) -> list[Path]:
+    """The plots of a written study: the objective over the sweep (or the front), and component weights."""
+    folder = Path(folder)
+    out = []
+    if meta["kind"] == "pareto":
+        out += pareto_plot([(meta["name"], meta, rows)], folder, "pareto", formats)
+    else:
+        out += sweep_plot(meta, rows, folder, formats)
+        if any(f"{k}" in rows[0] for k in ("structure_mass",)):
+            out += weights_plot(meta, rows, folder, formats)
+    return out
+
+
+def sweep_plot(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
+               formats: tuple[str, ...] = ("png",)) -> list[Path]:
+    """Objective over the last swept name, one curve per branch and combination of the other names."""
+    kinds = meta["kinds"]
+    x_name, others = meta["names"][-1], meta["names"][:-1]
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(6.5, 4))
         groups: dict[tuple[Any, ...], list[dict[str, Any]]] = {}
-        for r in result.rows:
+        for r in rows:
             groups.setdefault((r["branch"], *(r[k] for k in others)), []).append(r)
-        for key, rows in groups.items():
-            xs = [to_display(r[x_name], _objective_kind(x_name, p.arch), "us")[0] for r in rows]
-            ys = [to_display(r["objective"], _objective_kind(p.objective, p.arch), "us")[0]
-                  if r["status"] in ("optimal", "acceptable") else math.nan for r in rows]
-            label = key[0] + "".join(
-                f", {k} = {to_display(v, _objective_kind(k, p.arch), 'us')[0]:.3g} "
-                f"{to_display(v, _objective_kind(k, p.arch), 'us')[1]}" for k, v in zip(others, key[1:], strict=True))
+        for key, grp in groups.items():
+            xs = [_disp(r[x_name], kinds.get(x_name, "dimensionless")) for r in grp]
+            ys = [_disp(r["objective"], kinds["objective"]) if r["status"] in ("optimal", "acceptable")
+                  else math.nan for r in grp]
+            label = key[0] + "".join(f", {k} = {_disp(v, kinds.get(k, 'dimensionless')):.3g}"
+                                     for k, v in zip(others, key[1:], strict=True))
             ax.plot(xs, ys, "o-", ms=3, label=label)
-        xu = to_display(1.0, _objective_kind(x_name, p.arch), "us")[1]
-        yu = to_display(1.0, _objective_kind(p.objective, p.arch), "us")[1]
-        ax.set_xlabel(f"{x_name} [{xu}]" if xu else x_name)
-        ax.set_ylabel(f"{p.objective} [{yu}]" if yu else p.objective)
-        ax.set_title(p.name)
+        ax.set_xlabel(_label(x_name, kinds.get(x_name, "dimensionless")))
+        ax.set_ylabel(_label(meta["objective"], kinds["objective"]))
+        ax.set_title(meta["name"])
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        return _save(fig, folder, "sweep", formats)
+
+
+def weights_plot(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
+                 formats: tuple[str, ...] = ("png",)) -> list[Path]:
+    """Component weights over the last swept name for the first branch and group (the report's Figs 13/16/37)."""
+    x_name = meta["names"][-1]
+    first = rows[0]
+    grp = [r for r in rows if r["branch"] == first["branch"]
+           and all(r[k] == first[k] for k in meta["names"][:-1])]
+    parts = [k for k in ("rotor_mass", "motor_mass", "gearbox_mass", "transmission_mass", "engine_mass",
+                         "generator_mass", "esc_mass", "battery_mass", "fuel_mass", "structure_mass", "gross_mass")
+             if k in first and k != x_name]
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(6.5, 4))
+        xs = [_disp(r[x_name], meta["kinds"].get(x_name, "dimensionless")) for r in grp]
+        for k in parts:
+            ax.plot(xs, [_disp(r.get(k, math.nan), "mass") for r in grp], "o-", ms=2.5,
+                    label=k.replace("_mass", "") + (" (each)" if k in ("rotor_mass", "motor_mass", "gearbox_mass")
+                                                    else ""))
+        ax.set_yscale("log")
+        ax.set_xlabel(_label(x_name, meta["kinds"].get(x_name, "dimensionless")))
+        ax.set_ylabel("weight [lb]")
+        ax.set_title(f"Component weights: {meta['name']} ({first['branch']})")
+        ax.legend(fontsize=7, ncol=2)
+        fig.tight_layout()
+        return _save(fig, folder, "weights", formats)
+
+
+def pareto_plot(studies: list[tuple[str, dict[str, Any], list[dict[str, Any]]]], folder: Path, stem: str = "pareto",
+                formats: tuple[str, ...] = ("png",)) -> list[Path]:
+    """Pareto fronts (objective vs the second quantity), several studies and branches on one axes; dominated
+    points hollow. Answers "which architecture wins where" when the studies are of different architectures."""
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(6.5, 4.2))
+        meta0 = studies[0][1]
+        versus = meta0["names"][0]
+        for label, meta, rows in studies:
+            kx, ky = meta["kinds"].get(versus, "dimensionless"), meta["kinds"]["objective"]
+            for br in dict.fromkeys(r["branch"] for r in rows):
+                ok = [r for r in rows if r["branch"] == br and r["status"] in ("optimal", "acceptable")]
+                nd = [r for r in ok if not r.get("dominated")]
+                line, = ax.plot([_disp(r[versus], kx) for r in nd], [_disp(r["objective"], ky) for r in nd], "o-",
+                                ms=3, label=f"{label}: {br}" if len(studies) > 1 else br)
+                dom = [r for r in ok if r.get("dominated")]
+                if dom:
+                    ax.plot([_disp(r[versus], kx) for r in dom], [_disp(r["objective"], ky) for r in dom], "o",
+                            mfc="none", color=line.get_color(), ms=4)
+        ax.set_xlabel(_label(versus, meta0["kinds"].get(versus, "dimensionless")))
+        ax.set_ylabel(_label(meta0["objective"], meta0["kinds"]["objective"]))
+        ax.set_title("Pareto front" + ("" if len(studies) > 1 else f": {meta0['name']}"))
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        return _save(fig, folder, stem, formats)
+
+
+def sensitivity_bars(rows: list[dict[str, Any]], path_stem: Path, title: str, formats: tuple[str, ...] = ("png",),
+                     top: int = 15) -> list[Path]:
+    """Bar chart of the largest log sensitivities (% objective per % parameter)."""
+    rows = rows[:top][::-1]
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(6.5, 0.3 * len(rows) + 1.2))
+        vals = [r["log_sensitivity"] for r in rows]
+        ax.barh([r["name"] for r in rows], vals, color=["tab:green" if v > 0 else "tab:red" for v in vals])
+        ax.axvline(0, color="k", lw=0.8)
+        ax.set_xlabel("% objective per % parameter")
+        ax.set_title(title)
+        fig.tight_layout()
+        return _save(fig, path_stem.parent, path_stem.name, formats)
+
+
+def ragone(masses: list[float], path: Path) -> Path:
+    """Battery Ragone curves: energy delivered vs power for several pack masses (the report's Fig 9, Eqs 43-44)."""
+    import numpy as np
+
+    from hybridopt.components import battery
+    from hybridopt.parameters import DeSmidt2020 as P
+
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for m in masses:
+            p_max = P.cell_voltage**2 / (4 * P.cell_resistance) * m / P.cell_mass
+            p = np.linspace(1e-3, 0.999, 200) * p_max
+            t = battery.discharge_time(p, m)
+            ax.plot(p / 1e3, battery.energy_delivered(p, t) / 3.6e6, label=f"{m:.0f} kg")
+        ax.set_xlabel("battery power [kW]")
+        ax.set_ylabel("energy delivered [kWh]")
+        ax.set_title("Ragone curves (Eqs 43-44)")
         ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(path)

@@ -36,6 +36,8 @@ TOP_KEYS = {
     "output": "output folder (relative to the current directory), default out/<file stem>",
     "sweep": "mapping name -> list of values or {from, to, points}; names: payload, a design variable or a "
              "parameter; several names give the full factorial, the last one varies fastest",
+    "pareto": "mapping {versus: quantity or payload, sense: max|min, points: int >= 3}: the Pareto front of the "
+              "objective against a second quantity (epsilon constraint)",
 }
 SOLVER_KEYS = {"multistart": "integer >= 1", "verbose": "true or false"}
 
@@ -86,6 +88,7 @@ class Problem:
     source: str = "<dict>"
     overrides: dict[str, float] = field(default_factory=dict)
     sweep: dict[str, list[float]] = field(default_factory=dict)
+    pareto: dict[str, Any] = field(default_factory=dict)
 
     @property
     def arch(self) -> ModuleType:
@@ -325,11 +328,30 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
     if not isinstance(name, str):
         raise err("name", "must be a string")
     sweep = _sweep(data.get("sweep"), params, A, err, qty)
+    par = data.get("pareto")
+    pareto: dict[str, Any] = {}
+    if par is not None:
+        if not isinstance(par, Mapping) or "versus" not in par:
+            raise err("pareto", "must be a mapping {versus: quantity, sense: max|min, points: N}")
+        for k in par:
+            if k not in ("versus", "sense", "points"):
+                raise err(f"pareto.{k}", "unknown key; allowed: versus, sense, points")
+        if par["versus"] != "payload" and par["versus"] not in A.QUANTITIES:
+            raise err("pareto.versus", f"unknown quantity {par['versus']!r}; allowed: payload, "
+                      f"{', '.join(sorted(A.QUANTITIES))}")
+        if par.get("sense", "max") not in ("max", "min"):
+            raise err("pareto.sense", "must be max or min")
+        n = par.get("points", 50)
+        if isinstance(n, bool) or not isinstance(n, int) or n < 3:
+            raise err("pareto.points", "must be an integer >= 3")
+        if sweep:
+            raise err("pareto", "a problem has either a sweep or a pareto front, not both")
+        pareto = {"versus": par["versus"], "sense": par.get("sense"), "points": n}
 
     return Problem(name=name, architecture=arch, params=params, payload=payload, design=design,
                    branch_spec=branch_spec, objective=objective, sense=sense, constraints=tuple(cons),
                    constraint_text=tuple(ctext), variants=dict(var), multistart=ms, verbose=verbose, output=out,
-                   source=source, overrides=overrides, sweep=sweep)
+                   source=source, overrides=overrides, sweep=sweep, pareto=pareto)
 
 
 def sweep_dimension(name: str, params: Parameters, arch: ModuleType) -> str | None:
@@ -446,6 +468,10 @@ def json_schema() -> dict[str, Any]:
                 {"type": "array", "items": quantity, "minItems": 1},
                 {"type": "object", "required": ["from", "to", "points"], "additionalProperties": False,
                  "properties": {"from": quantity, "to": quantity, "points": {"type": "integer", "minimum": 2}}}]}},
+            "pareto": {"type": "object", "description": TOP_KEYS["pareto"], "required": ["versus"],
+                       "additionalProperties": False, "properties": {
+                           "versus": {"type": "string"}, "sense": {"enum": ["max", "min"]},
+                           "points": {"type": "integer", "minimum": 3}}},
         },
         "allOf": per_arch,
     }

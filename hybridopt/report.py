@@ -42,9 +42,19 @@ def parameter_user_unit(params: Parameters, name: str) -> tuple[str, float]:
         return "SI", 1.0
 
 
+def fmt_objective(sol: Solution, system: str = "us") -> str:
+    """The objective value of a solution in display units, e.g. '62.97 mi'."""
+    v, u = to_display(sol.objective, sol.objective_kind, system)
+    return f"{_fmt(v)} {u}".strip()
+
+
 def sensitivity_table(sol: Solution, params: Parameters, system: str = "us", top: int | None = None
                       ) -> list[dict[str, Any]]:
-    """d(objective)/d(parameter) in user units and log sensitivities (% per %), sorted by |log sensitivity|."""
+    """d(objective)/d(parameter) in user units and log sensitivities (% per %), sorted by |log sensitivity|.
+
+    Each row: name, value (user unit), d_objective (SI per SI), per_user_unit (objective display unit per
+    parameter user unit), unit, log_sensitivity.
+    """
     obj_unit_v, obj_unit = to_display(1.0, sol.objective_kind, system)
     rows = []
     for name, d in sol.sensitivities.items():
@@ -54,7 +64,7 @@ def sensitivity_table(sol: Solution, params: Parameters, system: str = "us", top
             v, unit = sol.display(name, system)
             size = sol.values[name] / v if v else 1.0
         log_s = d * value / sol.objective if sol.objective and math.isfinite(value) else math.nan
-        rows.append({"name": name, "value": value, "d_objective": d, "per_user_unit": d * size * obj_unit_v,
+        rows.append({"name": name, "value": value / size, "d_objective": d, "per_user_unit": d * size * obj_unit_v,
                      "unit": f"{obj_unit or '-'}/{unit}", "log_sensitivity": log_s})
     rows = [r for r in rows if math.isfinite(r["log_sensitivity"])]
     rows.sort(key=lambda r: -abs(r["log_sensitivity"]))
@@ -115,6 +125,8 @@ def result_dict(result: Any) -> dict[str, Any]:
                     "overrides": p.overrides},
         "status": result.status,
         "best_branch": result.best.branch if result.best else None,
+        "best_n_rotors": next((b.n_rotors for b in p.branches() if result.best and b.name == result.best.branch),
+                              None),
         "branches": [s.to_dict() for s in result.solutions],
         "speed_sweep": result.speed_sweep,
     }
@@ -139,40 +151,83 @@ def write_result(result: Any, folder: str | Path, *, plots: bool = True) -> list
     return written
 
 
-def write_sweep(result: Any, folder: str | Path, *, plots: bool = True) -> list[Path]:
-    """Write ``sweep.csv`` (SI, one row per branch and point) and a plot of the objective over the sweep."""
+def _atomic_write(target: Path, text: str) -> None:
+    with tempfile.NamedTemporaryFile("w", dir=target.parent, delete=False, suffix=".tmp") as f:
+        f.write(text)
+        tmp = f.name
+    os.replace(tmp, target)
+
+
+def study_meta(result: Any) -> dict[str, Any]:
+    """What a study's plots need besides its rows: names, objective, senses and the kind of every column."""
+    p = result.problem
+    cols = list(dict.fromkeys(k for r in result.rows for k in r))
+    return {"kind": result.kind, "name": p.name, "architecture": p.architecture, "source": p.source,
+            "objective": p.objective, "sense": p.sense, "names": list(result.names),
+            "branches": result.branches, "interrupted": result.interrupted, "wall_time_s": result.wall_time,
+            "points": len(result.rows), **{k: v for k, v in result.meta.items() if k != "anchors"},
+            "kinds": {c: _objective_kind(c if c != "objective" else p.objective, p.arch) for c in cols
+                      if c not in ("branch", "status", "violated", "dominated")}}
+
+
+def write_study(result: Any, folder: str | Path, *, plots: bool = True, formats: tuple[str, ...] = ("png",)
+                ) -> list[Path]:
+    """Write ``<kind>.csv`` (SI, one row per branch and point), ``study.yaml`` (metadata) and the plots."""
     import csv
     import io
 
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    cols = list(result.rows[0]) if result.rows else []
+    cols = list(dict.fromkeys(k for r in result.rows for k in r))
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=cols)
     w.writeheader()
     for r in result.rows:
         w.writerow({k: (f"{v:.10g}" if isinstance(v, float) else v) for k, v in r.items()})
-    target = folder / "sweep.csv"
-    with tempfile.NamedTemporaryFile("w", dir=folder, delete=False, suffix=".tmp") as f:
-        f.write(buf.getvalue())
-        tmp = f.name
-    os.replace(tmp, target)
-    written = [target]
+    target = folder / f"{result.kind}.csv"
+    _atomic_write(target, buf.getvalue())
+    meta = study_meta(result)
+    _atomic_write(folder / "study.yaml", yaml.safe_dump(meta, sort_keys=False))
+    written = [target, folder / "study.yaml"]
     if plots and result.rows:
         from hybridopt import plots as plotmod
 
-        written.append(plotmod.sweep_plot(result, folder / "sweep.png"))
+        written += plotmod.study_plots(meta, result.rows, folder, formats)
     return written
 
 
+def read_study(folder: str | Path) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+    """Metadata and rows of a written study (numbers back as floats)."""
+    import csv
+
+    folder = Path(folder)
+    meta = yaml.safe_load((folder / "study.yaml").read_text())
+    with open(folder / f"{meta['kind']}.csv", newline="") as f:
+        rows = []
+        for r in csv.DictReader(f):
+            row: dict[str, Any] = {}
+            for k, v in r.items():
+                try:
+                    row[k] = float(v) if k not in ("branch", "status", "violated") else v
+                except ValueError:
+                    row[k] = v == "True" if v in ("True", "False") else v
+            rows.append(row)
+    return meta, rows
+
+
 def sweep_summary(result: Any, system: str = "us") -> str:
-    """One line per branch: points solved, feasible, and the best point."""
+    """One line per branch: points solved, feasible, and the best point (sweeps and Pareto fronts)."""
     p = result.problem
-    lines = [f"hybridopt sweep: {p.name} over {' x '.join(result.names)} ({p.sense} {p.objective})"]
+    what = "front vs" if result.kind == "pareto" else "sweep over"
+    lines = [f"hybridopt {result.kind}: {p.name}, {what} {' x '.join(result.names)} ({p.sense} {p.objective}); "
+             f"{len(result.rows)} points in {result.wall_time:.2f} s"
+             + (" - INTERRUPTED, the points solved so far are kept" if result.interrupted else "")]
     for br in result.branches:
         rows = [r for r in result.rows if r["branch"] == br]
         ok = [r for r in rows if r["status"] in ("optimal", "acceptable")]
         line = f"  {br:<28} {len(ok)}/{len(rows)} feasible"
+        if result.kind == "pareto":
+            line += f", {sum(1 for r in ok if not r.get('dominated'))} on the front"
         if ok:
             best = (max if p.sense == "max" else min)(ok, key=lambda r: r["objective"])
             v, u = to_display(best["objective"], _objective_kind(p.objective, p.arch), system)

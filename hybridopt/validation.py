@@ -17,9 +17,10 @@ from typing import Any
 import numpy as np
 
 from hybridopt import units
-from hybridopt.api import SweepResult, run_sweep
 from hybridopt.components import transmission
-from hybridopt.problem import Problem, load_problem
+from hybridopt.problem import load_problem
+from hybridopt.studies import StudyResult as SweepResult
+from hybridopt.studies import run_sweep
 
 LB, MI = units.LB, units.MILE
 
@@ -266,7 +267,3 @@ def validate(problems: str | Path = "problems", output: str | Path = "results") 
     path = output / "validation.md"
     path.write_text("\n".join(lines))
     return path
-
-
-def main_rows(problem: Problem) -> None:  # pragma: no cover - convenience for interactive use
-    print(run_sweep(problem).rows[:3])

@@ -18,8 +18,6 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
-
 from hybridopt.architectures import DesignVariable, blocks
 from hybridopt.components import battery, electric_machine, esc, gears, structure
 from hybridopt.nlp import NLP, Solver
@@ -92,6 +90,7 @@ class Options:
     cap_cruise_torque: bool = True  # V7: False
     custom_objective: Callable[[Mapping[str, Any]], Any] | None = field(default=None, compare=False)
     custom_scale: float = 1.0  # typical magnitude of the custom objective (SI), for scaling
+    epsilon: tuple[tuple[str, str], ...] = ()  # (quantity, ">=" | "<="): bounds set per solve (Pareto fronts)
     custom_constraints: tuple[tuple[str, Callable[[Mapping[str, Any]], Any], float, float], ...] = field(
         default=(), compare=False)
 
@@ -318,38 +317,8 @@ def build(branch: Branch = Branch(), options: Options = Options(), params: Param
         nlp.output("cruise.c_rate", cb["c_rate"], "c_rate")
         nlp.output("range", v * cb["discharge_time"], "distance", "range = speed x discharge time")
 
-    _objective_and_constraints(nlp, options)
+    blocks.objective_and_constraints(nlp, options, OBJECTIVES, kind_of)
     return nlp.build(verbose=verbose)
-
-
-def _objective_and_constraints(nlp: NLP, options: Options) -> None:
-    """Objective by name (or a custom function of the named quantities) and the problem's extra constraints."""
-    q = {k: nlp[k] for k in nlp.outputs}
-    if options.custom_objective is not None:
-        sense = options.objective[1] if isinstance(options.objective, tuple) else "max"
-        nlp.set_objective(options.custom_objective(q), sense=sense, scale=options.custom_scale, name="custom")
-    else:
-        name, sense = (options.objective, None) if isinstance(options.objective, str) else options.objective
-        if name not in nlp.outputs:
-            raise KeyError(f"unknown objective {name!r}; allowed: {sorted(nlp.outputs)}")
-        default_sense, scale = OBJECTIVES.get(name, ("max", 1.0))
-        nlp.set_objective(nlp[name], sense=sense or default_sense, scale=scale, name=name, kind=kind_of(name))
-    for name, op, value in options.constraints:
-        if name not in nlp.outputs:
-            raise KeyError(f"unknown quantity {name!r} in a constraint; allowed: {sorted(nlp.outputs)}")
-        scale = max(abs(value), 1e-6)
-        label = f"user: {name} {op} {value:g}"
-        if op == ">=":
-            nlp.bound(label, nlp[name], lb=value, scale=scale)
-        elif op == "<=":
-            nlp.bound(label, nlp[name], ub=value, scale=scale)
-        elif op == "==":
-            nlp.equal(label, nlp[name] - value, scale=scale)
-        else:
-            raise ValueError(f"constraint operator must be >=, <= or ==, got {op!r}")
-    for label, fun, lb, ub in options.custom_constraints:
-        nlp.bound(f"user: {label}", fun(q), lb=lb, ub=ub, scale=max(abs(lb) if np.isfinite(lb) else 1.0,
-                                                                     abs(ub) if np.isfinite(ub) else 1.0))
 
 
 def branches(spec: Mapping[str, Sequence[Any]] | None = None) -> list[Branch]:

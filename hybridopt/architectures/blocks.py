@@ -8,6 +8,8 @@ equalities in an :class:`~hybridopt.nlp.NLP`. Mission segments of later issues i
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable, Mapping
 from types import SimpleNamespace
 from typing import Any
 
@@ -267,3 +269,54 @@ def fuel_range(speeds: list[Any], fuel_flows: list[Any], fuel_burned: Any) -> An
         w = [1.0] + [4.0 if i % 2 else 2.0 for i in range(1, k - 1)] + [1.0]
         return h / 3 * sum(wi * fi for wi, fi in zip(w, f, strict=True))
     return h * (sum(f) - 0.5 * (f[0] + f[-1]))
+
+
+# objective and constraints ----------------------------------------------------------------------------------
+def epsilon_parameter(name: str) -> str:
+    """Name of the NLP parameter holding the epsilon-constraint bound on quantity ``name``."""
+    return f"epsilon.{name}"
+
+
+def objective_and_constraints(nlp: NLP, options: Any, objectives: Mapping[str, tuple[str, float]],
+                              kind_of: Callable[[str], str]) -> None:
+    """Objective by name (or a custom function of the named quantities) and the problem's extra constraints.
+
+    ``options`` provides ``objective`` (name or (name, sense)), ``constraints`` ((name, op, SI value), ...),
+    ``custom_objective``/``custom_scale``/``custom_constraints`` and ``epsilon`` ((name, ">=" | "<="), ...):
+    epsilon constraints whose bound is an NLP parameter ``epsilon.<name>``, so that a Pareto front is a sweep
+    of parameter values on one built solver.
+    """
+    q = {k: nlp[k] for k in nlp.outputs}
+    if getattr(options, "custom_objective", None) is not None:
+        sense = options.objective[1] if isinstance(options.objective, tuple) else "max"
+        nlp.set_objective(options.custom_objective(q), sense=sense, scale=options.custom_scale, name="custom")
+    else:
+        name, sense = (options.objective, None) if isinstance(options.objective, str) else options.objective
+        if name not in nlp.outputs:
+            raise KeyError(f"unknown objective {name!r}; allowed: {sorted(nlp.outputs)}")
+        default_sense, scale = objectives.get(name, ("max", 1.0))
+        nlp.set_objective(nlp[name], sense=sense or default_sense, scale=scale, name=name, kind=kind_of(name))
+    for name, op, value in options.constraints:
+        if name not in nlp.outputs:
+            raise KeyError(f"unknown quantity {name!r} in a constraint; allowed: {sorted(nlp.outputs)}")
+        scale = max(abs(value), 1e-6)
+        label = f"user: {name} {op} {value:g}"
+        if op == ">=":
+            nlp.bound(label, nlp[name], lb=value, scale=scale)
+        elif op == "<=":
+            nlp.bound(label, nlp[name], ub=value, scale=scale)
+        elif op == "==":
+            nlp.equal(label, nlp[name] - value, scale=scale)
+        else:
+            raise ValueError(f"constraint operator must be >=, <= or ==, got {op!r}")
+    for label, fun, lb, ub in getattr(options, "custom_constraints", ()):
+        nlp.bound(f"user: {label}", fun(q), lb=lb, ub=ub,
+                  scale=max(abs(lb) if math.isfinite(lb) else 1.0, abs(ub) if math.isfinite(ub) else 1.0))
+    for name, op in getattr(options, "epsilon", ()):
+        if name not in nlp.outputs:
+            raise KeyError(f"unknown quantity {name!r} for an epsilon constraint; allowed: {sorted(nlp.outputs)}")
+        scale = objectives.get(name, ("max", 1.0))[1]
+        eps = nlp.parameter(epsilon_parameter(name), -1e30 if op == ">=" else 1e30, kind=kind_of(name),
+                            doc=f"epsilon bound: {name} {op} epsilon")
+        margin = nlp[name] - eps if op == ">=" else eps - nlp[name]
+        nlp.bound(f"epsilon: {name} {op} bound", margin, lb=0.0, scale=scale)

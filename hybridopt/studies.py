@@ -1,0 +1,310 @@
+"""Trade studies on built solvers: sweeps (1-D and full factorial), Pareto fronts by the epsilon-constraint
+method with continuation, sensitivity tables; serial, over local processes, or on a Dask cluster.
+
+Every study is a list of *points* (parameter values, fixed design values, epsilon bounds) solved per branch in
+order, each warm-started from its neighbour on a solver built once per process. Parallel runs split the
+points into contiguous chunks (one continuation each), so the numbers equal the serial run to solver
+tolerance.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import os
+import sys
+import time
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any, TextIO
+
+from hybridopt.api import _bounds, parameter_values, problem_solver, solve_branch
+from hybridopt.architectures.blocks import epsilon_parameter
+from hybridopt.nlp import Solution
+from hybridopt.problem import Problem
+
+#: quantities recorded for every point of a study (those the architecture has)
+OUTPUTS = ("gross_mass", "empty_mass", "battery_mass", "fuel_mass", "gear_ratio", "gear_ratio_I", "gear_ratio_II",
+           "overall_ratio", "battery_power_fraction", "cruise_speed", "range", "hover_endurance", "rotor_diameter",
+           "rotor_mass", "motor_mass", "gearbox_mass", "esc_mass", "structure_mass", "engine_mass",
+           "generator_mass", "transmission_mass", "hover.battery_power", "hover.engine_power",
+           "hover.motor_current", "hover.motor_voltage", "cruise.battery_power", "cruise.motor_current",
+           "cruise.motor_voltage", "cruise.tip_speed", "cruise.engine_power", "cruise.fuel_flow",
+           "cruise.collective", "cruise.throttle")
+OK = ("optimal", "acceptable")
+
+
+@dataclass
+class StudyResult:
+    """The rows of a study (one per branch and point; infeasible points kept as such)."""
+
+    problem: Problem
+    kind: str  # "sweep" | "pareto"
+    names: list[str]  # the swept names (sweep) or [secondary objective] (pareto)
+    rows: list[dict[str, Any]]
+    interrupted: bool = False
+    wall_time: float = 0.0
+    meta: dict[str, Any] = field(default_factory=dict)
+
+    def column(self, key: str, branch: str | None = None, **where: float) -> list[float]:
+        """Values of ``key`` over the rows of one branch whose swept values equal ``where``."""
+        return [r.get(key, math.nan) for r in self.rows if (branch is None or r["branch"] == branch)
+                and all(math.isclose(r[k], v, rel_tol=1e-12, abs_tol=1e-12) for k, v in where.items())]
+
+    @property
+    def branches(self) -> list[str]:
+        return list(dict.fromkeys(r["branch"] for r in self.rows))
+
+
+SweepResult = StudyResult
+
+
+class Progress:
+    """Points done, rate and time left on one updating line - only when ``stream`` is a terminal."""
+
+    def __init__(self, total: int, label: str = "points", stream: TextIO | None = None) -> None:
+        self.total, self.label, self.done = total, label, 0
+        self.stream = stream if stream is not None else sys.stderr
+        self.enabled = bool(getattr(self.stream, "isatty", lambda: False)())
+        self.t0 = time.perf_counter()
+
+    def update(self, n: int = 1) -> None:
+        self.done += n
+        if not self.enabled:
+            return
+        dt = time.perf_counter() - self.t0
+        rate = self.done / dt if dt > 0 else 0.0
+        left = (self.total - self.done) / rate if rate > 0 else math.nan
+        self.stream.write(f"\r  {self.done}/{self.total} {self.label}, {rate:.1f}/s, {left:.0f} s left   ")
+        self.stream.flush()
+
+    def close(self) -> None:
+        if self.enabled:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+# points ------------------------------------------------------------------------------------------------------
+def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[str, float]],
+                  options: Any = None, on_point: Callable[[], None] | None = None,
+                  record: Sequence[str] = (), out: list[dict[str, Any]] | None = None) -> list[dict[str, Any]]:
+    """Solve one branch at each point in order, warm-starting each from the last success (a continuation).
+
+    Each row holds the point, status, objective and the values of :data:`OUTPUTS` and ``record``; rows are
+    appended to ``out`` as they are solved, so an interruption keeps them.
+    """
+    keys = list(dict.fromkeys([*OUTPUTS, problem.objective, *record]))
+    branch = problem.branches()[branch_index]
+    solver = problem_solver(problem, branch, options)
+    base_bounds = _bounds(problem, branch, solver)
+    start = problem.arch.start_point(branch, problem.initial(branch), problem.payload, problem.params,
+                                     options or problem.options())
+    start = {k: v for k, v in start.items() if k in solver.nlp.variables}
+    rows = out if out is not None else []
+    prev: Solution | None = None
+    for point in points:
+        params = parameter_values(problem.params, point.get("payload", problem.payload))
+        bounds = dict(base_bounds)
+        for k, v in point.items():
+            if k == "payload":
+                continue
+            if k in solver.nlp.parameters:
+                params[k] = v
+            elif k in solver.nlp.variables:
+                bounds[k] = (v, v)
+        sol = solver.solve(params, bounds=bounds, x0=prev if prev is not None else start)
+        if not sol.success and prev is not None:  # a bad warm start must not hide a feasible point
+            cold = solver.solve(params, bounds=bounds, x0=start)
+            sol = cold if cold.success else sol
+        if sol.success:
+            prev = sol
+        row = {**point, "branch": branch.name, "status": sol.status, "objective": sol.objective,
+               "iterations": sol.iterations, "violated": "; ".join(n for n, _ in sol.violated[:3])}
+        row.update({k: (sol.values[k] if sol.success else math.nan) for k in keys
+                    if k in sol.values and k not in point})
+        rows.append(row)
+        if on_point is not None:
+            on_point()
+    return rows
+
+
+def _chunk_task(args: tuple[Problem, int, list[dict[str, float]], Any, tuple[str, ...]]) -> list[dict[str, Any]]:
+    problem, bi, points, options, record = args
+    return _solve_points(problem, bi, points, options, record=record)
+
+
+def _chunks(points: list[dict[str, float]], n: int) -> list[list[dict[str, float]]]:
+    n = max(1, min(n, len(points)))
+    size = math.ceil(len(points) / n)
+    return [points[i:i + size] for i in range(0, len(points), size)]
+
+
+def default_workers(n_points: int) -> int:
+    """Local processes for a study: all cores for large studies, 1 (serial) for small ones."""
+    cores = os.cpu_count() or 1
+    return 1 if n_points < 64 else cores
+
+
+def run_points(problem: Problem, tasks: list[tuple[int, list[dict[str, float]]]], *, options: Any = None,
+               workers: int | None = None, scheduler: str | None = None, progress: Progress | None = None,
+               record: Sequence[str] = ()) -> tuple[list[dict[str, Any]], bool]:
+    """Solve per-branch point lists; serial, local processes or a Dask cluster. Returns (rows, interrupted).
+
+    Ctrl-C stops cleanly: the rows solved so far are returned with ``interrupted`` True.
+    """
+    total = sum(len(p) for _, p in tasks)
+    workers = default_workers(total) if workers is None else workers
+    rows: list[dict[str, Any]] = []
+    if scheduler is None and workers <= 1:
+        try:
+            for bi, points in tasks:
+                _solve_points(problem, bi, points, options, progress.update if progress else None,
+                              record=record, out=rows)
+        except KeyboardInterrupt:
+            return rows, True
+        return rows, False
+    jobs = [(problem, bi, chunk, options, tuple(record)) for bi, points in tasks
+            for chunk in _chunks(points, workers if scheduler is None else max(workers, 2))]
+    if scheduler is not None:
+        from dask.distributed import Client
+
+        with Client(scheduler) as client:
+            futures = client.map(_chunk_task, jobs, pure=False)
+            results = []
+            try:
+                for f in futures:
+                    results.append(f.result())
+                    if progress:
+                        progress.update(len(results[-1]))
+            except KeyboardInterrupt:
+                client.cancel(futures)
+                return [r for res in results for r in res], True
+        return [r for res in results for r in res], False
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    # fork (Linux) starts workers in milliseconds and needs no import guard in user scripts
+    ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as ex:
+        futures = [ex.submit(_chunk_task, j) for j in jobs]
+        results: list[list[dict[str, Any]]] = []
+        try:
+            for f in futures:
+                results.append(f.result())
+                if progress:
+                    progress.update(len(results[-1]))
+        except KeyboardInterrupt:
+            for f in futures:
+                f.cancel()
+            ex.shutdown(wait=False, cancel_futures=True)
+            return [r for res in results for r in res], True
+    return [r for res in results for r in res], False
+
+
+# sweeps ------------------------------------------------------------------------------------------------------
+def sweep_points(problem: Problem, branch: Any, sweep: Mapping[str, Sequence[float]] | None = None
+                 ) -> list[dict[str, float]]:
+    """The full-factorial points of a sweep (last name fastest), without names the branch lacks."""
+    sweep = sweep if sweep is not None else problem.sweep
+    names = [n for n in sweep if n not in branch.inactive]
+    return [dict(zip(names, combo, strict=True)) for combo in itertools.product(*(sweep[n] for n in names))]
+
+
+def run_sweep(problem: Problem, sweep: Mapping[str, Sequence[float]] | None = None, *, workers: int | None = 1,
+              scheduler: str | None = None, progress: bool | Progress = False) -> StudyResult:
+    """Solve the problem at every point of a sweep (the problem's own, or ``sweep``), per branch."""
+    sweep = dict(sweep if sweep is not None else problem.sweep)
+    if not sweep:
+        raise ValueError("the problem has no sweep; give one (name -> values)")
+    tasks = [(bi, sweep_points(problem, br, sweep)) for bi, br in enumerate(problem.branches())]
+    prog = progress if isinstance(progress, Progress) else (
+        Progress(sum(len(p) for _, p in tasks)) if progress else None)
+    t0 = time.perf_counter()
+    rows, interrupted = run_points(problem, tasks, workers=workers, scheduler=scheduler, progress=prog)
+    if prog:
+        prog.close()
+    return StudyResult(problem, "sweep", list(sweep), rows, interrupted, time.perf_counter() - t0)
+
+
+# Pareto fronts -----------------------------------------------------------------------------------------------
+def _sense_of(problem: Problem, name: str) -> str:
+    return problem.arch.OBJECTIVES.get(name, ("max",))[0]
+
+
+def pareto(problem: Problem, versus: str, *, sense: str | None = None, points: int = 50,
+           workers: int | None = 1, scheduler: str | None = None, progress: bool | Progress = False,
+           limits: tuple[float, float] | None = None) -> StudyResult:
+    """Pareto front of the problem's objective against a second quantity ``versus`` (epsilon constraint).
+
+    The anchors are the optimum of each objective alone; the front places ``points`` epsilon bounds between
+    them (``limits`` overrides the range, SI) and solves the primary objective with ``versus >= eps`` (or
+    ``<=`` when ``versus`` is minimised) on ONE built solver per branch, each point warm-started from its
+    neighbour. ``versus: payload`` sweeps the design payload instead (payload is a problem input).
+    Dominated and failed points are kept in the rows but flagged (``dominated``, ``status``).
+    """
+    sense2 = sense or ("max" if versus == "payload" else _sense_of(problem, versus))
+    tasks = []
+    anchors: dict[str, tuple[float, float]] = {}
+    if versus == "payload":
+        lo, hi = limits or (0.0, problem.payload)
+        eps_values = [lo + (hi - lo) * i / (points - 1) for i in range(points)]
+        for bi, _ in enumerate(problem.branches()):
+            tasks.append((bi, [{"payload": v} for v in eps_values]))
+        options = None
+    else:
+        op = ">=" if sense2 == "max" else "<="
+        options = replace(problem.options(), epsilon=((versus, op),))
+        for bi, br in enumerate(problem.branches()):
+            a = solve_branch(problem, br)
+            b = solve_branch(replace(problem, objective=versus, sense=sense2), br)
+            if not (a.success and b.success):
+                tasks.append((bi, []))
+                continue
+            lo, hi = limits or (a.values[versus], b.values[versus])
+            anchors[br.name] = (lo, hi)
+            eps = [lo + (hi - lo) * i / (points - 1) for i in range(points)]
+            tasks.append((bi, [{epsilon_parameter(versus): e} for e in eps]))
+    prog = progress if isinstance(progress, Progress) else (
+        Progress(sum(len(p) for _, p in tasks), "front points") if progress else None)
+    t0 = time.perf_counter()
+    rows, interrupted = run_points(problem, tasks, options=options, workers=workers, scheduler=scheduler,
+                                   progress=prog, record=(versus,))
+    if prog:
+        prog.close()
+    for r in rows:
+        r[versus] = r.get("payload", r.get(versus, math.nan)) if versus == "payload" else r.get(versus, math.nan)
+    flag_dominated(rows, [(problem.objective, problem.sense), (versus, sense2)],
+                   key_of={problem.objective: "objective"})
+    return StudyResult(problem, "pareto", [versus], rows, interrupted, time.perf_counter() - t0,
+                       {"versus": versus, "sense": sense2, "anchors": anchors})
+
+
+def flag_dominated(rows: list[dict[str, Any]], objectives: Sequence[tuple[str, str]],
+                   key_of: Mapping[str, str] | None = None) -> None:
+    """Mark each feasible row ``dominated`` True/False (per branch) for the given (name, sense) objectives."""
+    key_of = key_of or {}
+
+    def vec(r: dict[str, Any]) -> list[float]:
+        return [(1 if s == "max" else -1) * r[key_of.get(n, n)] for n, s in objectives]
+
+    for br in dict.fromkeys(r["branch"] for r in rows):
+        feas = [r for r in rows if r["branch"] == br and r["status"] in OK]
+        for r in rows:
+            if r["branch"] == br and r["status"] not in OK:
+                r["dominated"] = True
+        for r in feas:
+            v = vec(r)
+            r["dominated"] = any(all(a >= b - 1e-9 * max(1.0, abs(b)) for a, b in zip(vec(o), v, strict=True))
+                                 and any(a > b + 1e-9 * max(1.0, abs(b)) for a, b in zip(vec(o), v, strict=True))
+                                 for o in feas if o is not r)
+
+
+def front(result: StudyResult, branch: str | None = None) -> list[dict[str, Any]]:
+    """The non-dominated feasible rows of a Pareto study (optionally of one branch)."""
+    return [r for r in result.rows if r["status"] in OK and not r.get("dominated")
+            and (branch is None or r["branch"] == branch)]
+
+
+def iter_branch_rows(result: StudyResult) -> Iterable[tuple[str, list[dict[str, Any]]]]:
+    for br in result.branches:
+        yield br, [r for r in result.rows if r["branch"] == br]
