@@ -136,7 +136,8 @@ def main() -> None:
     ap.add_argument("--output", default=str(ROOT / "results" / "benchmarks.md"))
     args = ap.parse_args()
     repeats = 3 if args.quick else 7
-    archs = [bench_architecture(a, repeats) for a in architectures.names() if (ROOT / "problems" / PROBLEMS[a]).exists()]
+    archs = [bench_architecture(a, repeats) for a in architectures.names()
+             if (ROOT / "problems" / PROBLEMS[a]).exists()]
     front = bench_front(repeats)
     refb = bench_reference(repeats)
     mem = bench_memory()

@@ -66,7 +66,8 @@ def _parser() -> argparse.ArgumentParser:
                         "several files (e.g. architectures) share one plot", epilog=EPILOG, formatter_class=fmt)
     common(pa, many=True)
     parallel(pa)
-    pa.add_argument("--versus", help="second quantity (or 'payload'); default: the file's pareto.versus")
+    pa.add_argument("--versus", help="second quantity (or 'payload'), or two comma-separated quantities for a "
+                    "three-objective front; default: the file's pareto.versus")
     pa.add_argument("--sense", choices=("max", "min"), help="sense of the second quantity")
     pa.add_argument("--points", type=int, help="points on the front (default 50)")
     se = sub.add_parser("sensitivity", help="d(objective)/d(parameter) of every parameter at the optimum",
@@ -220,10 +221,13 @@ def _pareto(args: argparse.Namespace, problems: list[Any], formats: tuple[str, .
         if versus is None:
             print(f"error: {p.source}: pareto: give --versus QUANTITY or a 'pareto' key in the file", file=sys.stderr)
             return 2
-        if versus != "payload" and versus not in p.arch.QUANTITIES:
-            print(f"error: --versus: unknown quantity {versus!r} for {p.architecture}; allowed: payload, "
-                  f"{', '.join(sorted(p.arch.QUANTITIES))}", file=sys.stderr)
-            return 2
+        versus = [v.strip() for v in versus.split(",")] if isinstance(versus, str) else list(versus)
+        for v in versus:
+            if v != "payload" and v not in p.arch.QUANTITIES:
+                print(f"error: --versus: unknown quantity {v!r} for {p.architecture}; allowed: payload, "
+                      f"{', '.join(sorted(p.arch.QUANTITIES))}", file=sys.stderr)
+                return 2
+        versus = versus[0] if len(versus) == 1 else versus
         sense = getattr(args, "sense", None) or p.pareto.get("sense")
         points = getattr(args, "points", None) or p.pareto.get("points", 50)
         r = studies.pareto(p, versus, sense=sense, points=points, workers=args.workers, scheduler=args.scheduler,

@@ -123,7 +123,9 @@ def study_plots(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
     """The plots of a written study: the objective over the sweep (or the front), and component weights."""
     folder = Path(folder)
     out = []
-    if meta["kind"] == "pareto":
+    if meta["kind"] == "pareto" and len(meta["names"]) > 1:
+        out += pareto3_plot(meta, rows, folder, formats)
+    elif meta["kind"] == "pareto":
         out += pareto_plot([(meta["name"], meta, rows)], folder, "pareto", formats)
     else:
         out += sweep_plot(meta, rows, folder, formats)
@@ -208,6 +210,30 @@ def pareto_plot(studies: list[tuple[str, dict[str, Any], list[dict[str, Any]]]],
         ax.legend(fontsize=7)
         fig.tight_layout()
         return _save(fig, folder, stem, formats)
+
+
+def pareto3_plot(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
+                 formats: tuple[str, ...] = ("png",)) -> list[Path]:
+    """A three-objective front: objective vs the first quantity, coloured by the second (non-dominated only)."""
+    a, b = meta["names"]
+    kinds = meta["kinds"]
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(6.5, 4.2))
+        markers = "os^dv"
+        for i, br in enumerate(dict.fromkeys(r["branch"] for r in rows)):
+            nd = [r for r in rows if r["branch"] == br and r["status"] in ("optimal", "acceptable")
+                  and not r.get("dominated")]
+            sc = ax.scatter([_disp(r[a], kinds.get(a, "dimensionless")) for r in nd],
+                            [_disp(r["objective"], kinds["objective"]) for r in nd],
+                            c=[_disp(r[b], kinds.get(b, "dimensionless")) for r in nd], marker=markers[i % 5],
+                            label=br, cmap="viridis")
+        fig.colorbar(sc, ax=ax, label=_label(b, kinds.get(b, "dimensionless")))
+        ax.set_xlabel(_label(a, kinds.get(a, "dimensionless")))
+        ax.set_ylabel(_label(meta["objective"], kinds["objective"]))
+        ax.set_title(f"Three-objective front: {meta['name']}")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        return _save(fig, folder, "pareto", formats)
 
 
 def sensitivity_bars(rows: list[dict[str, Any]], path_stem: Path, title: str, formats: tuple[str, ...] = ("png",),

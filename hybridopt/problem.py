@@ -336,9 +336,10 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         for k in par:
             if k not in ("versus", "sense", "points"):
                 raise err(f"pareto.{k}", "unknown key; allowed: versus, sense, points")
-        if par["versus"] != "payload" and par["versus"] not in A.QUANTITIES:
-            raise err("pareto.versus", f"unknown quantity {par['versus']!r}; allowed: payload, "
-                      f"{', '.join(sorted(A.QUANTITIES))}")
+        vs = par["versus"] if isinstance(par["versus"], list) else [par["versus"]]
+        if not 1 <= len(vs) <= 2 or any(v != "payload" and v not in A.QUANTITIES for v in vs):
+            raise err("pareto.versus", f"one or two of: payload, {', '.join(sorted(A.QUANTITIES))}; "
+                      f"got {par['versus']!r}")
         if par.get("sense", "max") not in ("max", "min"):
             raise err("pareto.sense", "must be max or min")
         n = par.get("points", 50)

@@ -231,52 +231,64 @@ def _sense_of(problem: Problem, name: str) -> str:
     return problem.arch.OBJECTIVES.get(name, ("max",))[0]
 
 
-def pareto(problem: Problem, versus: str, *, sense: str | None = None, points: int = 50,
-           workers: int | None = 1, scheduler: str | None = None, progress: bool | Progress = False,
-           limits: tuple[float, float] | None = None) -> StudyResult:
-    """Pareto front of the problem's objective against a second quantity ``versus`` (epsilon constraint).
+def pareto(problem: Problem, versus: str | Sequence[str], *, sense: str | Sequence[str | None] | None = None,
+           points: int = 50, workers: int | None = 1, scheduler: str | None = None,
+           progress: bool | Progress = False, limits: tuple[float, float] | None = None) -> StudyResult:
+    """Pareto front of the problem's objective against one or two more quantities (epsilon constraints).
 
     The anchors are the optimum of each objective alone; the front places ``points`` epsilon bounds between
-    them (``limits`` overrides the range, SI) and solves the primary objective with ``versus >= eps`` (or
-    ``<=`` when ``versus`` is minimised) on ONE built solver per branch, each point warm-started from its
-    neighbour. ``versus: payload`` sweeps the design payload instead (payload is a problem input).
-    Dominated and failed points are kept in the rows but flagged (``dominated``, ``status``).
+    them (``limits`` overrides the range of a single ``versus``, SI) and solves the primary objective with
+    ``versus >= eps`` (or ``<=`` when ``versus`` is minimised) on ONE built solver per branch, each point
+    warm-started from its neighbour. With two quantities (a three-objective front) the epsilon bounds form a
+    grid of about ``points`` pairs. ``versus: payload`` sweeps the design payload instead (payload is a
+    problem input). Dominated and failed points are kept in the rows but flagged (``dominated``, ``status``).
     """
-    sense2 = sense or ("max" if versus == "payload" else _sense_of(problem, versus))
+    names = [versus] if isinstance(versus, str) else list(versus)
+    if not 1 <= len(names) <= 2 or ("payload" in names and len(names) > 1):
+        raise ValueError("versus: one quantity (or 'payload'), or two quantities for a three-objective front")
+    senses_in = list(sense) if isinstance(sense, list | tuple) else [sense] * len(names)
+    senses = [s or ("max" if n == "payload" else _sense_of(problem, n)) for n, s in zip(names, senses_in,
+                                                                                            strict=True)]
     tasks = []
-    anchors: dict[str, tuple[float, float]] = {}
-    if versus == "payload":
+    anchors: dict[str, list[tuple[float, float]]] = {}
+    per_axis = points if len(names) == 1 else max(2, round(math.sqrt(points)))
+    if names == ["payload"]:
         lo, hi = limits or (0.0, problem.payload)
-        eps_values = [lo + (hi - lo) * i / (points - 1) for i in range(points)]
-        for bi, _ in enumerate(problem.branches()):
-            tasks.append((bi, [{"payload": v} for v in eps_values]))
+        values = [lo + (hi - lo) * i / (points - 1) for i in range(points)]
+        tasks = [(bi, [{"payload": v} for v in values]) for bi, _ in enumerate(problem.branches())]
         options = None
     else:
-        op = ">=" if sense2 == "max" else "<="
-        options = replace(problem.options(), epsilon=((versus, op),))
+        options = replace(problem.options(), epsilon=tuple(
+            (n, ">=" if s == "max" else "<=") for n, s in zip(names, senses, strict=True)))
         for bi, br in enumerate(problem.branches()):
             a = solve_branch(problem, br)
-            b = solve_branch(replace(problem, objective=versus, sense=sense2), br)
-            if not (a.success and b.success):
+            ends = [solve_branch(replace(problem, objective=n, sense=s), br) for n, s in zip(names, senses,
+                                                                                            strict=True)]
+            if not (a.success and all(e.success for e in ends)):
                 tasks.append((bi, []))
                 continue
-            lo, hi = limits or (a.values[versus], b.values[versus])
-            anchors[br.name] = (lo, hi)
-            eps = [lo + (hi - lo) * i / (points - 1) for i in range(points)]
-            tasks.append((bi, [{epsilon_parameter(versus): e} for e in eps]))
+            ranges = [limits if limits and len(names) == 1 else (a.values[n], e.values[n])
+                      for n, e in zip(names, ends, strict=True)]
+            anchors[br.name] = ranges
+            axes = [[lo + (hi - lo) * i / (per_axis - 1) for i in range(per_axis)] for lo, hi in ranges]
+            grid = itertools.product(*axes)
+            tasks.append((bi, [{epsilon_parameter(n): e for n, e in zip(names, combo, strict=True)}
+                               for combo in grid]))
     prog = progress if isinstance(progress, Progress) else (
         Progress(sum(len(p) for _, p in tasks), "front points") if progress else None)
     t0 = time.perf_counter()
     rows, interrupted = run_points(problem, tasks, options=options, workers=workers, scheduler=scheduler,
-                                   progress=prog, record=(versus,))
+                                   progress=prog, record=tuple(n for n in names if n != "payload"))
     if prog:
         prog.close()
     for r in rows:
-        r[versus] = r.get("payload", r.get(versus, math.nan)) if versus == "payload" else r.get(versus, math.nan)
-    flag_dominated(rows, [(problem.objective, problem.sense), (versus, sense2)],
+        for n in names:
+            r.setdefault(n, math.nan)
+    flag_dominated(rows, [(problem.objective, problem.sense), *zip(names, senses, strict=True)],
                    key_of={problem.objective: "objective"})
-    return StudyResult(problem, "pareto", [versus], rows, interrupted, time.perf_counter() - t0,
-                       {"versus": versus, "sense": sense2, "anchors": anchors})
+    return StudyResult(problem, "pareto", names, rows, interrupted, time.perf_counter() - t0,
+                       {"versus": names if len(names) > 1 else names[0], "sense": senses if len(names) > 1
+                        else senses[0], "anchors": anchors})
 
 
 def flag_dominated(rows: list[dict[str, Any]], objectives: Sequence[tuple[str, str]],

@@ -153,5 +153,16 @@ def test_cli_bad_study_input(tmp_path, capsys):
 def test_gross_mass_front_trades_range_for_mass(problem):
     res = studies.pareto(problem, "gross_mass", points=8)
     f = sorted(studies.front(res, "N_r=4, geared"), key=lambda r: r["gross_mass"])
-    assert all(b["objective"] >= a["objective"] - 1e-6 * a["objective"] for a, b in zip(f, f[1:]))
+    assert all(b["objective"] >= a["objective"] - 1e-6 * a["objective"] for a, b in zip(f, f[1:], strict=False))
     assert not math.isclose(f[0]["gross_mass"], f[-1]["gross_mass"], rel_tol=0.05)
+
+
+def test_three_objective_front(problem):
+    res = studies.pareto(problem, ["hover_endurance", "gross_mass"], points=9)
+    f = studies.front(res, "N_r=4, geared")
+    assert len(f) >= 3
+    for r in f:  # each front point satisfies both epsilon bounds it was solved with
+        assert r["hover_endurance"] >= r["epsilon.hover_endurance"] * (1 - 1e-8)
+        assert r["gross_mass"] <= r["epsilon.gross_mass"] * (1 + 1e-8)
+    # infeasible corners of the epsilon grid are reported as such, not dropped
+    assert any(r["status"] == "infeasible" for r in res.rows) or len(f) == len(res.rows) // 2
