@@ -51,6 +51,7 @@ class ProblemResult:
     solutions: list[Solution]
     best: Solution | None
     speed_sweep: dict[str, list[float]] = field(default_factory=dict)
+    off_design: list[tuple[str, Solution]] = field(default_factory=list)
 
     @property
     def status(self) -> str:
@@ -75,8 +76,33 @@ def _starts(problem: Problem, branch: Any) -> list[dict[str, float]]:
     return starts
 
 
+def mission_solver(problem: Problem, branch: Any, mission: Any, objective: str, sense: str,
+                   options: Any = None) -> Solver:
+    """The (cached) solver of a mission flown by one branch of the problem's architecture."""
+    from hybridopt import mission as mission_mod
+
+    options = options or problem.options()
+    key = ("mission", problem.architecture, branch, options, mission, objective, sense)
+    if key not in _CACHE or problem.verbose:
+        _CACHE[key] = mission_mod.build(problem.architecture, branch, options, mission, problem.params,
+                                        guess=problem.initial(branch), objective=objective, sense=sense,
+                                        verbose=problem.verbose)
+    return _CACHE[key]
+
+
+def problem_parameters(problem: Problem, payload: float | None = None) -> dict[str, float]:
+    """NLP parameter values of a problem: the model's, the design payload and, with a mission, its payload."""
+    pv = parameter_values(problem.params, problem.payload if payload is None else payload)
+    if problem.mission is not None:
+        pv["mission.payload"] = problem.mission_payload if problem.mission_payload is not None else pv["payload_mass"]
+        pv["mission.fuel_fraction"] = 1.0
+    return pv
+
+
 def problem_solver(problem: Problem, branch: Any, options: Any = None) -> Solver:
     """The solver of one branch of a problem (cached unless IPOPT output is asked for)."""
+    if problem.mission is not None:
+        return mission_solver(problem, branch, problem.mission, problem.objective, problem.sense, options)
     options = options or problem.options()
     guess = problem.initial(branch)
     if problem.verbose:
@@ -92,7 +118,7 @@ def solve_branch(problem: Problem, branch: Any) -> Solution:
     """Solve one branch of a problem (multi-start if asked), each start consistent with the hover sizing."""
     starts = _starts(problem, branch)
     solver = problem_solver(problem, branch)
-    pv = parameter_values(problem.params, problem.payload)
+    pv = problem_parameters(problem)
     bounds = _bounds(problem, branch, solver)
     sols = []
     for s in starts:
@@ -108,9 +134,32 @@ def solve(problem: Problem, *, speed_sweep: bool = True) -> ProblemResult:
     sols = [solve_branch(problem, br) for br in problem.branches()]
     best = best_of(sols)
     res = ProblemResult(problem, sols, best)
-    if best is not None and speed_sweep:
+    if best is not None and speed_sweep and problem.mission is None:
         res.speed_sweep = performance_vs_speed(problem, best)
+    if best is not None:
+        res.off_design = [(case["name"], solve_off_design(problem, best, case)) for case in problem.off_design]
     return res
+
+
+def solve_off_design(problem: Problem, design: Solution, case: Mapping[str, Any]) -> Solution:
+    """Fly another mission with the design frozen: its sizing variables fixed at ``design``'s values, the
+    design payload as designed; only operating variables (speeds, trims, engine points) are free."""
+    branch = next(b for b in problem.branches() if b.name == design.branch)
+    solver = mission_solver(problem, branch, case["mission"], case["objective"], case["sense"])
+    pv = parameter_values(problem.params, problem.payload)
+    pv["mission.payload"] = case["payload"] if case.get("payload") is not None else problem.payload
+    pv["mission.fuel_fraction"] = case.get("fuel_fraction", 1.0)
+    frozen = {k: (design[k], design[k]) for k in problem.arch.SIZING_VARIABLES
+              if k in solver.nlp.variables and k in design.values}
+    x0 = {k: design.values[k] for k in solver.nlp.variables if k in design.values}
+    sol = solver.solve(pv, bounds=frozen, x0=x0)
+    sol.branch = branch.name
+    return sol
+
+
+#: outputs of the speed sweep at the optimum, unless the architecture names its own (``SPEED_SWEEP_KEYS``)
+SPEED_SWEEP_KEYS = ("range", "cruise.battery_power", "cruise.tip_speed", "cruise.rotor_speed", "cruise.motor_current",
+                    "cruise.motor_voltage", "cruise.motor_torque", "cruise.c_rate", "cruise.rotor_power")
 
 
 def performance_vs_speed(problem: Problem, sol: Solution, speeds: Sequence[float] | None = None
@@ -128,8 +177,7 @@ def performance_vs_speed(problem: Problem, sol: Solution, speeds: Sequence[float
     # freeze the design (every design variable but the speed) at the solution
     fixed = {k: (sol[k], sol[k]) for k in problem.arch.DESIGN_VARIABLES
              if k != "cruise_speed" and k in solver.nlp.variables and k in sol.values}
-    keys = ["range", "cruise.battery_power", "cruise.tip_speed", "cruise.rotor_speed", "cruise.motor_current",
-            "cruise.motor_voltage", "cruise.motor_torque", "cruise.c_rate", "cruise.rotor_power"]
+    keys = list(getattr(problem.arch, "SPEED_SWEEP_KEYS", SPEED_SWEEP_KEYS))
     out: dict[str, list[float]] = {"speed": [], **{k: [] for k in keys}, "feasible": []}
     prev: Solution | None = None
     order = list(speeds)
@@ -148,5 +196,5 @@ def performance_vs_speed(problem: Problem, sol: Solution, speeds: Sequence[float
         out["speed"].append(v)
         out["feasible"].append(bool(s.success))
         for k in keys:
-            out[k].append(s.values[k] if s.success else math.nan)
+            out[k].append(s.values.get(k, math.nan) if s.success else math.nan)
     return out

@@ -114,6 +114,7 @@ class NLP:
         self._glb: list[float] = []
         self._gub: list[float] = []
         self._expr: dict[str, Any] = {}
+        self.checks: dict[str, tuple[Any, float, float]] = {}
         self.objective: Any = None
         self.objective_name = ""
         self.objective_kind = "dimensionless"
@@ -167,6 +168,11 @@ class NLP:
               doc: str = "") -> None:
         """Add the inequality group ``lb <= expr <= ub`` (SI)."""
         self._constrain(name, expr, lb, ub, scale, False, doc)
+
+    def check(self, name: str, expr: Any, lb: float = -math.inf, ub: float = math.inf) -> None:
+        """A condition ``lb <= expr <= ub`` on parameters only (no unknowns): checked at every solve and
+        reported as a violated constraint, not posed to IPOPT (whose Jacobian would have a zero row)."""
+        self.checks[name] = (expr, lb, ub)
 
     def output(self, name: str, expr: Any, kind: str = "dimensionless", doc: str = "") -> Any:
         """Register a derived quantity (SI) under ``name``; returns ``expr``."""
@@ -282,6 +288,8 @@ class Solver:
         lam = ca.SX.sym("lam_g", g.shape[0])
         lag = f + ca.dot(lam, g)
         self._dlag_dp = ca.Function("dlag_dp", [x, p, lam], [ca.gradient(lag, p)])
+        self._checks = [(name, ca.Function(f"check{i}", [p], [ca.SX(e)]), lo, hi)
+                        for i, (name, (e, lo, hi)) in enumerate(nlp.checks.items())]
         self._x0 = np.array([v.init / v.scale for v in nlp.variables.values()])
         self._scales = np.array([v.scale for v in nlp.variables.values()])
         self._lbx = np.array([v.lb for v in nlp.variables.values()]) / self._scales
@@ -385,6 +393,10 @@ class Solver:
         for var in nlp.variables.values():
             if xb_viol[var.index] > feas_tol:
                 violated.append((f"bounds of {var.name}", float(xb_viol[var.index] * var.scale)))
+        for name, fun, lo, hi in self._checks:
+            v = float(np.array(fun(p)).ravel()[0])
+            if v < lo - feas_tol or v > hi + feas_tol:
+                violated.append((name, max(lo - v, v - hi)))
         ipopt_status = str(stats.get("return_status", "unknown"))
         ok = bool(stats.get("success", False)) and not violated
         if ok:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -40,11 +41,14 @@ def mass_breakdown(values: Any, path: Path, mass_items: list[tuple[str, str, boo
     return path
 
 
-def performance_vs_speed(sweep: dict[str, list[float]], path: Path, title: str = "") -> Path:
-    """Range, battery power, tip speed and motor current vs forward speed (the report's Figs 19-22)."""
+def performance_vs_speed(sweep: dict[str, list[float]], path: Path, title: str = "",
+                         panels: Sequence[tuple[str, str, str]] | None = None) -> Path:
+    """Four panels (key, display unit, label) vs forward speed: the architecture's ``SPEED_PANELS``, by default
+    range, battery power, tip speed and motor current (the report's Figs 19-22)."""
     v = [units.convert(s, "kt") for s in sweep["speed"]]
-    panels = [("range", "mi", "range [mi]"), ("cruise.battery_power", "kW", "battery power [kW]"),
-              ("cruise.tip_speed", "ft/s", "tip speed [ft/s]"), ("cruise.motor_current", "A", "motor current [A]")]
+    panels = panels or [("range", "mi", "range [mi]"), ("cruise.battery_power", "kW", "battery power [kW]"),
+                        ("cruise.tip_speed", "ft/s", "tip speed [ft/s]"),
+                        ("cruise.motor_current", "A", "motor current [A]")]
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(2, 2, figsize=(8, 5.5), sharex=True)
         for ax, (key, unit, label) in zip(axes.flat, panels, strict=True):
@@ -68,7 +72,8 @@ def standard_plots(result: Any, folder: Path) -> list[Path]:
                           result.best.branch)]
     if result.speed_sweep and result.speed_sweep.get("speed"):
         out.append(performance_vs_speed(result.speed_sweep, folder / "performance_vs_speed.png",
-                                        f"{result.problem.name}: {result.best.branch}"))
+                                        f"{result.problem.name}: {result.best.branch}",
+                                        getattr(p.arch, "SPEED_PANELS", None)))
     return out
 
 
@@ -91,7 +96,8 @@ def result_plots(folder: Path, formats: tuple[str, ...] = ("png",)) -> list[Path
         sweep = {k: [math.nan if x is None else x for x in v] for k, v in (data.get("speed_sweep") or {}).items()}
         if sweep.get("speed"):
             out.append(performance_vs_speed(sweep, Path(folder) / f"performance_vs_speed.{fmt}",
-                                            f"{data['problem']['name']}: {data['best_branch']}"))
+                                            f"{data['problem']['name']}: {data['best_branch']}",
+                                            getattr(arch, "SPEED_PANELS", None)))
     return out
 
 

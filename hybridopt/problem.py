@@ -38,6 +38,11 @@ TOP_KEYS = {
              "parameter; several names give the full factorial, the last one varies fastest",
     "pareto": "mapping {versus: quantity or payload, sense: max|min, points: int >= 3}: the Pareto front of the "
               "objective against a second quantity (epsilon constraint)",
+    "mission": "the design mission: a list of segments (hover, cruise, payload_change, reserve), see "
+               "docs/problem-files.md",
+    "mission_payload": "payload at takeoff on the design mission (default: the design payload)",
+    "off_design": "list of off-design missions flown by the frozen design: {name, mission, payload, "
+                  "fuel_fraction, objective}",
 }
 SOLVER_KEYS = {"multistart": "integer >= 1", "verbose": "true or false"}
 
@@ -89,6 +94,9 @@ class Problem:
     overrides: dict[str, float] = field(default_factory=dict)
     sweep: dict[str, list[float]] = field(default_factory=dict)
     pareto: dict[str, Any] = field(default_factory=dict)
+    mission: Any = None  # hybridopt.mission.Mission
+    mission_payload: float | None = None
+    off_design: tuple[dict[str, Any], ...] = ()
 
     @property
     def arch(self) -> ModuleType:
@@ -266,12 +274,23 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
     if hasattr(A, "adjust_branches"):
         branch_spec = A.adjust_branches(branch_spec, design, explicit=set(br))
 
-    obj = data.get("objective", next(iter(A.OBJECTIVES)))
+    from hybridopt import mission as mission_mod
+
+    mission = None
+    if "mission" in data:
+        mission = mission_mod.parse_mission(data["mission"], err, qty)
+    named = {**A.OBJECTIVES, **mission_mod.MISSION_OBJECTIVES} if mission else A.OBJECTIVES
+    allowed_obj = ([o for o in named if o in mission.objectives or o in A.OBJECTIVES and o != "range"]
+                   if mission else list(A.OBJECTIVES))
+    default_obj = next(iter(A.OBJECTIVES))
+    if mission:
+        default_obj = next((o for o in ("range", "radius", "hover_time") if o in mission.objectives), "gross_mass")
+    obj = data.get("objective", default_obj)
     if isinstance(obj, str):
-        if obj not in A.OBJECTIVES:
-            raise err("objective", f"unknown objective {obj!r}; allowed: {list(A.OBJECTIVES)} or "
+        if obj not in allowed_obj:
+            raise err("objective", f"unknown objective {obj!r}; allowed: {allowed_obj} or "
                       "{maximize|minimize: quantity}")
-        objective, sense = obj, A.OBJECTIVES[obj][0]
+        objective, sense = obj, named[obj][0]
     elif isinstance(obj, Mapping) and len(obj) == 1 and next(iter(obj)) in ("maximize", "minimize"):
         sense = "max" if next(iter(obj)) == "maximize" else "min"
         objective = next(iter(obj.values()))
@@ -349,10 +368,41 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
             raise err("pareto", "a problem has either a sweep or a pareto front, not both")
         pareto = {"versus": par["versus"], "sense": par.get("sense"), "points": n}
 
+    mission_payload = None
+    if "mission_payload" in data:
+        if mission is None:
+            raise err("mission_payload", "only meaningful with a 'mission'")
+        mission_payload = qty("mission_payload", data["mission_payload"], "mass", positive=False)
+    off: list[dict[str, Any]] = []
+    osec = data.get("off_design") or []
+    if osec and mission is None and not isinstance(osec, list):
+        raise err("off_design", "must be a list of off-design missions")
+    if not isinstance(osec, list):
+        raise err("off_design", "must be a list of off-design missions")
+    for i, od in enumerate(osec):
+        key = f"off_design[{i}]"
+        if not isinstance(od, Mapping) or "mission" not in od:
+            raise err(key, "each off-design case is a mapping with at least a 'mission' list")
+        unknown = set(od) - {"name", "mission", "payload", "fuel_fraction", "objective"}
+        if unknown:
+            raise err(key, f"unknown key(s) {sorted(unknown)}; allowed: name, mission, payload, fuel_fraction, "
+                      "objective")
+        m = mission_mod.parse_mission(od["mission"], lambda k, msg, i=i: err(f"off_design[{i}].{k}", msg), qty)
+        o = od.get("objective", m.objectives[3] if len(m.objectives) > 3 else "mission_time")
+        if o not in m.objectives:
+            raise err(f"{key}.objective", f"allowed for this mission: {m.objectives}")
+        ff = od.get("fuel_fraction", 1.0)
+        if isinstance(ff, bool) or not isinstance(ff, int | float) or not 0 < ff <= 1:
+            raise err(f"{key}.fuel_fraction", f"must be in (0, 1], got {ff!r}")
+        off.append({"name": str(od.get("name", f"off-design {i + 1}")), "mission": m, "objective": o,
+                    "sense": mission_mod.MISSION_OBJECTIVES.get(o, ("max",))[0],
+                    "payload": qty(f"{key}.payload", od["payload"], "mass", positive=False) if "payload" in od
+                    else None, "fuel_fraction": float(ff)})
     return Problem(name=name, architecture=arch, params=params, payload=payload, design=design,
                    branch_spec=branch_spec, objective=objective, sense=sense, constraints=tuple(cons),
                    constraint_text=tuple(ctext), variants=dict(var), multistart=ms, verbose=verbose, output=out,
-                   source=source, overrides=overrides, sweep=sweep, pareto=pareto)
+                   source=source, overrides=overrides, sweep=sweep, pareto=pareto, mission=mission,
+                   mission_payload=mission_payload, off_design=tuple(off))
 
 
 def sweep_dimension(name: str, params: Parameters, arch: ModuleType) -> str | None:

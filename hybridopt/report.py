@@ -33,7 +33,7 @@ def _row(sol: Solution, name: str, system: str, label: str | None = None) -> str
 
 def parameter_user_unit(params: Parameters, name: str) -> tuple[str, float]:
     """Display unit of a parameter and its size in SI (1 if the unit is not a parsable one)."""
-    if name == "payload_mass":
+    if name in ("payload_mass", "mission.payload"):
         return "lb", units.LB
     try:
         unit = params.info(name)["user_unit"]
@@ -105,6 +105,16 @@ def summary(result: Any, system: str = "us") -> str:
     lines += [r for n in ("empty_mass", "gross_mass") if (r := _row(best, n, system))]
     lines.append("performance:")
     lines += [r for n in rows["performance"] if (r := _row(best, n, system))]
+    if p.mission is not None:
+        lines += mission_lines(best, p.mission, system)
+    for name, sol in getattr(result, "off_design", []):
+        v, u = to_display(sol.objective, sol.objective_kind, system)
+        lines.append(f"off-design '{name}' (design frozen): {sol.status}, {sol.objective_name} = {_fmt(v)} {u}")
+        case = next(c for c in p.off_design if c["name"] == name)
+        if sol.success:
+            lines += mission_lines(sol, case["mission"], system)
+        else:
+            lines += [f"  violated: {n} ({viol:.3g})" for n, viol in sol.violated[:5]]
     if best.active:
         obj_v, obj_u = to_display(1.0, best.objective_kind, system)
         lines.append(f"active constraints (d objective / d limit, {obj_u or '-'} per SI unit of the limit):")
@@ -114,6 +124,36 @@ def summary(result: Any, system: str = "us") -> str:
     for r in sensitivity_table(best, p.params, system, top=8):
         lines.append(f"  {r['name']:<28} {r['log_sensitivity']:>+9.3f}   d/d = {r['per_user_unit']:.4g} {r['unit']}")
     return "\n".join(lines)
+
+
+def mission_lines(sol: Solution, mission: Any, system: str = "us") -> list[str]:
+    """One line per mission segment: speed, distance, time and fuel burned where the segment has them."""
+    out = [f"mission (takeoff {_fmt(sol.display('takeoff_mass', system)[0])} "
+           f"{sol.display('takeoff_mass', system)[1]}):"]
+    for j, seg in enumerate(mission.segments):
+        tag = f"mission.{j}.{seg.kind}"
+        if seg.kind == "payload_change":
+            v, u = to_display(seg.mass_change, "mass", system)
+            out.append(f"  {j}: payload change {_fmt(v)} {u}")
+            continue
+        parts = []
+        for key, label in ((f"{tag}.speed", "speed"), (f"{tag}.distance", "distance"), (f"{tag}.time", "time"),
+                           (f"{tag}.fuel_burned", "fuel")):
+            if key in sol.values:
+                v, u = sol.display(key, system)
+                parts.append(f"{label} {_fmt(v)} {u}")
+        if seg.kind == "reserve":
+            parts.append(f"keeps {100 * seg.energy_fraction:.0f} % of the energy")
+        if seg.kind == "cruise" and seg.speed is not None:
+            v, u = to_display(seg.speed, "speed", system)
+            parts.insert(0, f"speed {_fmt(v)} {u} (fixed)")
+        out.append(f"  {j}: {seg.label:<10} " + ", ".join(parts))
+    if "mission.battery_charge_used" in sol.values:
+        out.append(f"  battery charge used: {100 * sol['mission.battery_charge_used']:.1f} %")
+    if "fuel_used" in sol.values and sol["fuel_used"] > 0:
+        v, u = sol.display("fuel_used", system)
+        out.append(f"  fuel used: {_fmt(v)} {u}")
+    return out
 
 
 def result_dict(result: Any) -> dict[str, Any]:
@@ -129,6 +169,7 @@ def result_dict(result: Any) -> dict[str, Any]:
                               None),
         "branches": [s.to_dict() for s in result.solutions],
         "speed_sweep": result.speed_sweep,
+        "off_design": [{"name": n, **s.to_dict()} for n, s in getattr(result, "off_design", [])],
     }
 
 

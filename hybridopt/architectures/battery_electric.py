@@ -24,6 +24,7 @@ from hybridopt.nlp import NLP, Solver
 from hybridopt.parameters import DeSmidt2020, Parameters
 
 NAME = "battery_electric"
+ENERGY = ("battery",)  # what a mission draws on
 
 #: objectives understood by name, with their sense and a typical magnitude (for scaling)
 OBJECTIVES = {"range": ("max", 3e4), "hover_endurance": ("max", 1e3), "gross_mass": ("min", 1e3),
@@ -34,6 +35,8 @@ DESIGN_VARIABLES = {
     "gear_ratio": DesignVariable("dimensionless", 0.2, 1.0, 0.25, "motor/rotor ratio n_gb (Table 2: 0.2..1)"),
     "cruise_speed": DesignVariable("speed", 1.0, 100.0, 30.0, "cruise speed"),
 }
+#: the variables that define the sized vehicle (frozen for off-design missions)
+SIZING_VARIABLES = ("battery_mass", "gear_ratio")
 #: problem-file branch keys: allowed values and defaults
 BRANCH_KEYS = {"n_rotors": ((4, 6, 8), (4,)), "drive": (("geared", "direct"), ("geared", "direct"))}
 #: quantities usable in constraints and objectives, with their dimension
@@ -260,23 +263,17 @@ def initial_guess(battery_mass: float, payload_mass: float, ratio: float, speed:
     return g
 
 
-def build(branch: Branch = Branch(), options: Options = Options(), params: Parameters = DeSmidt2020, *,
-          guess: Mapping[str, float] | None = None, verbose: bool = False) -> Solver:
-    """Build the battery-electric NLP of one branch once; solve it many times with :meth:`Solver.solve`.
+def design_block(nlp: NLP, branch: Branch, options: Options, params: Parameters,
+                 g0: Mapping[str, float]) -> tuple[Any, dict[str, Any], dict[str, float]]:
+    """The sized vehicle: parameters, design unknowns, closure (Eq 1) and the hover design point's limits.
 
-    Variables (SI): ``gross_mass``, ``battery_mass``, ``gear_ratio`` (geared branch), ``cruise_speed`` and
-    the operating-point unknowns. Parameters: ``payload_mass`` and every field of :class:`Parameters`.
-    ``guess`` may give SI starting values for ``battery_mass``, ``gear_ratio``, ``cruise_speed``,
-    ``payload_mass``.
+    Returns (parameter symbols, design quantities, numeric guess). Shared by :func:`build` (the report's
+    range / endurance problems) and :mod:`hybridopt.mission` (any mission).
     """
-    g0 = {"battery_mass": 200.0, "gear_ratio": 0.25 if branch.geared else 1.0, "cruise_speed": 30.0,
-          "payload_mass": 181.4, **(guess or {})}
-    nlp = NLP(f"{NAME} [{branch.name}]")
     P = blocks.declare_parameters(nlp, params)
     m_p = nlp.parameter("payload_mass", g0["payload_mass"], kind="mass", doc="design payload")
     gs = initial_guess(g0["battery_mass"], g0["payload_mass"], g0["gear_ratio"], g0["cruise_speed"], branch, params,
-                options)
-
+                       options)
     m = nlp.variable("gross_mass", gs["gross_mass"], lb=1.0, ub=1e5, kind="mass", doc="gross mass (Eq 1)")
     m_b = nlp.variable("battery_mass", g0["battery_mass"], scale=max(g0["battery_mass"], 10.0), lb=1e-2,
                        ub=1e5, kind="mass", doc="battery mass")
@@ -292,27 +289,86 @@ def build(branch: Branch = Branch(), options: Options = Options(), params: Param
         if k != "mass_sum":
             nlp.output(k, v, kind_of(k))
     nlp.output("payload_mass", m_p, "mass")
-
     # hover design point: the sizing condition itself, plus its current and battery limits
     blocks.motor_limits_block(nlp, "hover", d["hover.motor_torque"], d["hover.motor_current"],
                               d["motor_torque_max"], P, gs["motor_torque_max"], cap_torque=False)
     hb = blocks.battery_block(nlp, "hover", d["hover.battery_power"], m_b, P, gs["hover.cell_current"])
     nlp.output("hover_endurance", hb["discharge_time"], "time", "hover endurance at the design point")
     nlp.output("hover.c_rate", hb["c_rate"], "c_rate")
+    d = {**d, "gross_mass": m, "battery_mass": m_b, "gear_ratio": n, "payload_mass": m_p, "fuel_capacity": 0.0}
+    return P, d, gs
 
+
+def point_block(nlp: NLP, tag: str, d: Mapping[str, Any], mass: Any, speed: Any, mode: str, branch: Branch,
+                options: Options, P: Any, guess: Mapping[str, float]) -> dict[str, Any]:
+    """One operating point of the sized vehicle (hover or forward flight at ``mass`` and ``speed``).
+
+    Trim unknowns and equalities, the drive chain and the motor limits of D5; returns the performance with
+    the energy drains ``battery_power`` [W] and ``fuel_flow`` (None: no fuel). ``mode`` is 'hover' or
+    'cruise' (the battery-electric vehicle flies both alike). ``guess``: from :func:`point_guess`.
+    """
+    trim = blocks.fixed_pitch_trim_block(nlp, tag, mass, speed, d["disk_area"], branch.n_rotors, P, guess,
+                                         induced_equation=options.induced_equation,
+                                         drag_in_lb=options.drag_mass_in_lb)
+    c = cruise_performance(d, trim, trim["induced_velocity"], trim["tip_speed"], speed, d["gear_ratio"], branch, P)
+    blocks.motor_limits_block(nlp, tag, c["motor_torque"], c["motor_current"], d["motor_torque_max"], P,
+                              guess["motor_torque_max"], cap_torque=options.cap_cruise_torque)
+    return {**c, "fuel_flow": None}
+
+
+def point_guess(design: Mapping[str, float], mass: float, speed: float, branch: Branch, params: Parameters,
+                options: Options) -> dict[str, float]:
+    """Numeric trim and battery power at an operating point of a closed design (starting values)."""
+    forces, v_i, v_t = blocks.fixed_pitch_trim_numeric(mass, speed, float(design["disk_area"]), branch.n_rotors,
+                                                       params, induced_equation=options.induced_equation,
+                                                       drag_in_lb=options.drag_mass_in_lb)
+    if not (math.isfinite(v_i) and math.isfinite(v_t)):
+        v_i, v_t = 5.0, params.tip_speed_hover
+    c = cruise_performance(design, forces, v_i, v_t, speed, design["gear_ratio"], branch, params)
+    return {"v_i": v_i, "v_t": v_t, "thrust": float(forces["thrust"]), "battery_power": float(c["battery_power"]),
+            "fuel_flow": 0.0, "motor_torque_max": float(design["motor_torque_max"]),
+            "battery_mass": float(design["battery_mass"])}
+
+
+def default_guess(branch: Branch) -> dict[str, float]:
+    """Starting design values when a problem gives none (SI)."""
+    return {"battery_mass": 200.0, "gear_ratio": 0.25 if branch.geared else 1.0, "cruise_speed": 30.0,
+            "payload_mass": 181.4}
+
+
+def design_guess(branch: Branch, g0: Mapping[str, float], params: Parameters, options: Options) -> dict[str, Any]:
+    """The numeric closed design at starting values (for the starting values of mission points)."""
+    n = g0.get("gear_ratio", 0.25) if branch.geared else 1.0
+    d = close_design(g0["battery_mass"], g0["payload_mass"], n, branch, params)
+    if not d["converged"]:
+        d = design_point(3.0 * (g0["battery_mass"] + g0["payload_mass"]) + 20.0, g0["battery_mass"],
+                         g0["payload_mass"], n, branch, params)
+        d["gross_mass"] = float(d["mass_sum"])
+    return {**d, "battery_mass": g0["battery_mass"], "gear_ratio": n, "fuel_capacity": 0.0}
+
+
+def build(branch: Branch = Branch(), options: Options = Options(), params: Parameters = DeSmidt2020, *,
+          guess: Mapping[str, float] | None = None, verbose: bool = False) -> Solver:
+    """Build the battery-electric NLP of one branch once; solve it many times with :meth:`Solver.solve`.
+
+    Variables (SI): ``gross_mass``, ``battery_mass``, ``gear_ratio`` (geared branch), ``cruise_speed`` and
+    the operating-point unknowns. Parameters: ``payload_mass`` and every field of :class:`Parameters`.
+    ``guess`` may give SI starting values for ``battery_mass``, ``gear_ratio``, ``cruise_speed``,
+    ``payload_mass``.
+    """
+    g0 = {**default_guess(branch), **(guess or {})}
+    nlp = NLP(f"{NAME} [{branch.name}]")
+    P, d, gs = design_block(nlp, branch, options, params, g0)
     if options.needs_cruise:
         v = nlp.variable("cruise_speed", g0["cruise_speed"], scale=30.0, lb=1.0, ub=120.0, kind="speed",
                          doc="cruise speed")
-        trim = blocks.fixed_pitch_trim_block(
-            nlp, "cruise", m, v, d["disk_area"], branch.n_rotors, P,
-            {"v_i": gs["cruise.v_i"], "v_t": gs["cruise.v_t"], "thrust": gs["thrust"]},
-            induced_equation=options.induced_equation, drag_in_lb=options.drag_mass_in_lb)
-        c = cruise_performance(d, trim, trim["induced_velocity"], trim["tip_speed"], v, n, branch, P)
-        blocks.motor_limits_block(nlp, "cruise", c["motor_torque"], c["motor_current"], d["motor_torque_max"], P,
-                                  gs["motor_torque_max"], cap_torque=options.cap_cruise_torque)
-        cb = blocks.battery_block(nlp, "cruise", c["battery_power"], m_b, P, gs["cruise.cell_current"])
+        c = point_block(nlp, "cruise", d, d["gross_mass"], v, "cruise", branch, options, P,
+                        {"v_i": gs["cruise.v_i"], "v_t": gs["cruise.v_t"], "thrust": gs["thrust"],
+                         "motor_torque_max": gs["motor_torque_max"]})
+        cb = blocks.battery_block(nlp, "cruise", c["battery_power"], d["battery_mass"], P, gs["cruise.cell_current"])
         for k, val in c.items():
-            nlp.output(f"cruise.{k}", val, kind_of(k))
+            if val is not None:
+                nlp.output(f"cruise.{k}", val, kind_of(k))
         nlp.output("cruise.discharge_time", cb["discharge_time"], "time")
         nlp.output("cruise.c_rate", cb["c_rate"], "c_rate")
         nlp.output("range", v * cb["discharge_time"], "distance", "range = speed x discharge time")

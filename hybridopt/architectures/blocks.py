@@ -130,9 +130,14 @@ def motor_electrics(motor_torque: Any, motor_speed: Any, torque_constant: Any, P
 
 def motor_limits_block(nlp: NLP, tag: str, motor_torque: Any, motor_current: Any, torque_max: Any,
                        P: Params, torque_scale: float, cap_torque: bool = True) -> None:
-    """Operating limits of the hover-sized motors at another point (MODEL_NOTES D5; V7 drops the torque cap)."""
+    """Operating limits of the hover-sized motors at another point (MODEL_NOTES D5; V7 drops the torque cap).
+
+    The cap carries a relative tolerance of 1e-6 (far below any model accuracy): a mission hover at the design
+    mass reproduces the sizing point exactly, and an exactly-tight copy of the sizing condition would make the
+    constraint Jacobian rank-deficient (non-unique multipliers, wrong sensitivities, slow IPOPT).
+    """
     if cap_torque:
-        nlp.bound(f"{tag}.motor_torque_limit", torque_max - motor_torque, lb=0.0, scale=torque_scale,
+        nlp.bound(f"{tag}.motor_torque_limit", (1 + 1e-6) * torque_max - motor_torque, lb=0.0, scale=torque_scale,
                   doc="motor torque <= its hover-sized maximum (D5)")
     nlp.bound(f"{tag}.motor_current_limit", P.motor_current_max - motor_current, lb=0.0, scale=100.0,
               doc="motor current <= i_m,max (Table 2)")

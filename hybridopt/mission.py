@@ -1,0 +1,309 @@
+"""Missions: an ordered list of segments flown by a sized vehicle, posed in the same NLP as its sizing.
+
+Segments (shared by every architecture): ``hover`` (a duration, or free to maximise), ``cruise`` (a distance,
+or ``max`` / ``radius`` to maximise; speed fixed or free), ``payload_change`` (drop or pick up mass) and
+``reserve`` (an energy fraction kept unused, and/or a hover time kept in hand). The vehicle is the
+architecture's design block (sized at hover, closed on its design payload); each segment instantiates the
+architecture's operating-point block at its own mass and speed, so the same physics serves the report's
+range problems and any mission.
+
+Energy bookkeeping (MODEL_NOTES D7): fuel is burned segment by segment over a few mass nodes (the vehicle
+gets lighter; time = integral of dm/mdot, distance = integral of v dm/mdot); the battery's charge use is
+summed over segments with each segment's own per-cell current (for one constant-power segment this is
+Eq 43: t = Q_c/i_c). The takeoff mass is the design's empty mass plus its battery, the fuel loaded and the
+mission payload, so an off-design mission (another payload, less fuel, the design frozen by fixing its
+design variables) is the same NLP with other parameter values and bounds: no rebuild.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from hybridopt import architectures
+from hybridopt.architectures import blocks
+from hybridopt.nlp import NLP, Solver
+
+SEGMENT_KINDS = ("hover", "cruise", "payload_change", "reserve")
+MISSION_OBJECTIVES = {"range": ("max", 3e4), "radius": ("max", 1.5e4), "hover_time": ("max", 1e3),
+                      "gross_mass": ("min", 1e3), "empty_mass": ("min", 1e3), "fuel_used": ("min", 10.0),
+                      "mission_time": ("min", 1e3)}
+
+
+@dataclass(frozen=True)
+class Segment:
+    """One mission segment (SI). ``distance``: metres, or "max" / "radius"; ``duration`` None = free."""
+
+    kind: str
+    duration: float | None = None
+    distance: float | str | None = None
+    speed: float | None = None
+    mass_change: float = 0.0
+    energy_fraction: float = 0.0
+    time: float = 0.0
+    name: str = ""
+
+    def __post_init__(self) -> None:
+        if self.kind not in SEGMENT_KINDS:
+            raise ValueError(f"segment kind must be one of {SEGMENT_KINDS}, got {self.kind!r}")
+
+    @property
+    def label(self) -> str:
+        return self.name or self.kind
+
+
+@dataclass(frozen=True)
+class Mission:
+    """An ordered, hashable list of segments; ``nodes`` mass nodes per fuel-burning segment (odd: Simpson)."""
+
+    segments: tuple[Segment, ...]
+    nodes: int = 3
+
+    def __post_init__(self) -> None:
+        if not self.segments:
+            raise ValueError("a mission needs at least one segment")
+        if self.nodes < 2:
+            raise ValueError("nodes must be >= 2")
+
+    @property
+    def objectives(self) -> list[str]:
+        """The mission objectives this mission has a free quantity for."""
+        out = ["gross_mass", "empty_mass", "mission_time"]
+        if any(s.kind == "cruise" and s.distance == "max" for s in self.segments):
+            out.append("range")
+        if any(s.kind == "cruise" and s.distance == "radius" for s in self.segments):
+            out.append("radius")
+        if any(s.kind == "hover" and s.duration is None for s in self.segments):
+            out.append("hover_time")
+        return out + ["fuel_used"]
+
+
+def build(architecture: str, branch: Any, options: Any, mission: Mission, params: Any, *,
+          guess: Mapping[str, float] | None = None, objective: str = "range", sense: str | None = None,
+          verbose: bool = False) -> Solver:
+    """Build the NLP of ``mission`` flown by the ``architecture``'s vehicle (design block + segments), once.
+
+    Parameters besides the model's: ``payload_mass`` (design payload), ``mission.payload`` (payload at
+    takeoff) and ``mission.fuel_fraction`` (fuel loaded / capacity). ``objective`` is one of
+    :data:`MISSION_OBJECTIVES` or any output name; ``options.constraints`` apply to mission outputs too.
+    """
+    A = architectures.get(architecture)
+    g0 = {**A.default_guess(branch), **(guess or {})}
+    nlp = NLP(f"{A.NAME} mission [{branch.name}]")
+    P, d, gs = A.design_block(nlp, branch, options, params, g0)
+    dnum = A.design_guess(branch, g0, params, options)
+    payload0 = g0.get("mission.payload", g0["payload_mass"])
+    m_pl = nlp.parameter("mission.payload", payload0, kind="mass", doc="payload at takeoff")
+    frac = nlp.parameter("mission.fuel_fraction", 1.0, doc="fuel loaded / fuel capacity")
+    fuel_loaded = frac * d["fuel_capacity"]
+    has_fuel = getattr(A, "ENERGY", ("battery",)).count("fuel") > 0
+    has_battery = "battery" in getattr(A, "ENERGY", ("battery",))
+    mass = d["empty_mass"] + d["battery_mass"] + fuel_loaded + m_pl
+    nlp.output("takeoff_mass", mass, "mass", "mass at takeoff")
+    mass_num = float(dnum["empty_mass"]) + float(dnum["battery_mass"]) + float(dnum.get("fuel_capacity", 0.0)) \
+        + payload0
+    payload_now, payload_num = m_pl, payload0
+    fuel_used: Any = 0.0
+    charge: Any = 0.0
+    times: list[Any] = []
+    distances: dict[str, list[Any]] = {"max": [], "radius": []}
+    free_hover: list[Any] = []
+    radius = None
+    reserve_fraction: Any = 0.0
+    fuel_num = float(dnum.get("fuel_capacity", 0.0))
+    K = mission.nodes
+
+    def energy_segment(tag: str, seg_mass: Any, seg_mass_num: float, speed: Any, speed_num: float, mode: str,
+                       length: Any | None, duration: Any | None) -> tuple[Any, Any, Any]:
+        """Declare one flown segment; returns (mass at its end, fuel burned, time). ``length`` [m] or
+        ``duration`` [s] (one of them) is what the segment must achieve."""
+        nonlocal charge
+        pg = A.point_guess(dnum, seg_mass_num, speed_num, branch, params, options)
+        if has_fuel and pg.get("fuel_flow"):
+            burn_guess = max(pg["fuel_flow"] * (pg.get("time_guess", 600.0)), 1e-3)
+            burn = nlp.variable(f"{tag}.fuel_burned", burn_guess, scale=max(fuel_num, 1.0), lb=0.0, kind="mass",
+                                doc="fuel burned in the segment")
+            flows, speeds, ones, currents = [], [], [], []
+            for k in range(K):
+                mk = seg_mass - (k / (K - 1)) * burn
+                pt = A.point_block(nlp, f"{tag}.{k}", d, mk, speed, mode, branch, options, P, pg)
+                flows.append(pt["fuel_flow"])
+                speeds.append(speed)
+                ones.append(1.0)
+                if has_battery and pt.get("battery_power") is not None:
+                    currents.append(_cell_current(nlp, f"{tag}.{k}", pt["battery_power"], d, P, pg))
+                if k == 0:
+                    _register(nlp, tag, pt, A)
+            t = blocks.fuel_range(ones, flows, burn)
+            if currents:
+                charge = charge + blocks.fuel_range(currents, flows, burn)
+            dist = blocks.fuel_range(speeds, flows, burn)
+            goal, achieved = (length, dist) if length is not None else (duration, t)
+            nlp.equal(f"{tag}.goal", achieved - goal, scale=1e3 if length is not None else 100.0,
+                      doc="segment distance / duration reached")
+            return seg_mass - burn, burn, t
+        pt = A.point_block(nlp, f"{tag}", d, seg_mass, speed, mode, branch, options, P, pg)
+        _register(nlp, tag, pt, A)
+        if pt.get("battery_power") is None:
+            raise ValueError(f"{A.NAME}: segment {tag} has neither fuel nor battery power")
+        i_c = _cell_current(nlp, tag, pt["battery_power"], d, P, pg)
+        t = length / speed if length is not None else duration
+        charge = charge + i_c * t
+        return seg_mass, 0.0, t
+
+    for j, seg in enumerate(mission.segments):
+        tag = f"mission.{j}.{seg.kind}"
+        if seg.kind == "payload_change":
+            mass = mass + seg.mass_change
+            mass_num += seg.mass_change
+            payload_now = payload_now + seg.mass_change
+            payload_num += seg.mass_change
+            nlp.check(f"{tag}.payload on board >= 0", payload_now, lb=0.0)
+            continue
+        if seg.kind == "reserve":
+            reserve_fraction = seg.energy_fraction
+            if seg.time > 0:
+                mass, burn, t = energy_segment(tag, mass, mass_num, 0.0, 0.0, "hover", None, seg.time)
+                fuel_used = fuel_used + burn
+            continue
+        if seg.kind == "hover":
+            dur = seg.duration
+            if dur is None:
+                dur = nlp.variable(f"{tag}.duration", 600.0, lb=0.0, ub=1e6, kind="time", doc="hover duration")
+                free_hover.append(dur)
+            mass, burn, t = energy_segment(tag, mass, mass_num, 0.0, 0.0, "hover", None, dur)
+        else:
+            v = seg.speed
+            if v is None:
+                v = nlp.variable(f"{tag}.speed", 30.0, scale=30.0, lb=1.0, ub=120.0, kind="speed", doc="speed")
+            if seg.distance == "max":
+                dist = nlp.variable(f"{tag}.distance", 2e4, lb=0.0, ub=1e7, kind="distance", doc="distance")
+                distances["max"].append(dist)
+            elif seg.distance == "radius":
+                if radius is None:
+                    radius = nlp.variable("mission.radius", 1e4, lb=0.0, ub=1e7, kind="distance",
+                                          doc="out-and-back radius")
+                dist = radius
+                distances["radius"].append(dist)
+            else:
+                dist = float(seg.distance)
+            mass, burn, t = energy_segment(tag, mass, mass_num, v, seg.speed or 30.0, "cruise", dist, None)
+            nlp.output(f"{tag}.distance", dist + 0 * mass, "distance")
+        fuel_used = fuel_used + burn
+        times.append(t)
+        nlp.output(f"{tag}.time", t, "time")
+    # energy available at the end (reserve kept)
+    if has_fuel and not isinstance(fuel_used, float):
+        nlp.bound("mission.fuel", (1 - reserve_fraction) * fuel_loaded - fuel_used, lb=0.0,
+                  scale=max(fuel_num, 1.0), doc="fuel used <= fuel loaded less the reserve")
+    if has_battery and not isinstance(charge, float):
+        nlp.bound("mission.battery_charge", (1 - reserve_fraction) * P.cell_capacity - charge, lb=0.0,
+                  scale=P.cell_capacity if isinstance(P.cell_capacity, float) else 7920.0,
+                  doc="charge used per cell <= capacity less the reserve (Eq 43 summed over segments)")
+        nlp.output("mission.battery_charge_used", charge / P.cell_capacity, "dimensionless",
+                   "fraction of the battery charge used")
+    nlp.output("fuel_used", fuel_used + 0 * mass, "mass")
+    nlp.output("mission_time", sum(times) + 0 * mass, "time")
+    nlp.output("landing_mass", mass, "mass")
+    if distances["max"]:
+        nlp.output("range", sum(distances["max"]), "distance", "sum of the maximised cruise distances")
+    if radius is not None:
+        nlp.output("radius", radius, "distance", "out-and-back radius")
+    if free_hover:
+        nlp.output("hover_time", sum(free_hover), "time", "sum of the maximised hover durations")
+    objs = {**A.OBJECTIVES, **MISSION_OBJECTIVES}
+    opts = _with_objective(options, objective, sense or objs.get(objective, ("max",))[0])
+    blocks.objective_and_constraints(nlp, opts, objs, _kind(A))
+    return nlp.build(verbose=verbose)
+
+
+def _kind(A: Any):
+    def kind_of(name: str) -> str:
+        last = name.split(".")[-1]
+        if last in ("radius", "distance", "range"):
+            return "distance"
+        if last in ("hover_time", "mission_time", "time", "duration"):
+            return "time"
+        if last.endswith("mass") or last in ("fuel_used", "fuel_burned"):
+            return "mass"
+        return A.kind_of(name)
+
+    return kind_of
+
+
+def _with_objective(options: Any, objective: str, sense: str) -> Any:
+    from dataclasses import replace
+
+    return replace(options, objective=(objective, sense))
+
+
+def _cell_current(nlp: NLP, tag: str, power: Any, d: Mapping[str, Any], P: Any, pg: Mapping[str, float]) -> Any:
+    """Per-cell current of the battery at one point (Eq 41 per cell), with the C-rate limit (Eq 48)."""
+    guess_pc = max(pg.get("battery_power", 0.0), 1.0) * 0.06333 / max(pg.get("battery_mass", 100.0), 1e-3)
+    from hybridopt.components import battery
+
+    i0 = float(battery.cell_current(min(guess_pc, 500.0)))
+    # a tiny mass floor keeps 0/0 finite where a hybrid carries no battery (its battery power is then 0)
+    b = blocks.battery_block(nlp, f"{tag}.battery", power, d["battery_mass"] + 1e-9, P, max(i0, 1e-3))
+    return b["cell_current"]
+
+
+def _register(nlp: NLP, tag: str, pt: Mapping[str, Any], A: Any) -> None:
+    for k, v in pt.items():
+        if v is not None and not isinstance(v, float | int):
+            nlp.output(f"{tag}.{k}", v, A.kind_of(k))
+
+
+def parse_mission(items: Sequence[Any], err: Any, qty: Any) -> Mission:
+    """A mission from its problem-file form (a list of one-key mappings); ``err(key, msg)`` raises."""
+    segs = []
+    if not isinstance(items, list) or not items:
+        raise err("mission", "must be a non-empty list of segments (hover, cruise, payload_change, reserve)")
+    for i, item in enumerate(items):
+        key = f"mission[{i}]"
+        if not isinstance(item, Mapping) or len(item) != 1 or next(iter(item)) not in SEGMENT_KINDS:
+            raise err(key, f"each segment is a one-key mapping, one of {list(SEGMENT_KINDS)}")
+        kind, spec = next(iter(item.items()))
+        if kind == "hover":
+            if spec == "max":
+                segs.append(Segment("hover"))
+            elif isinstance(spec, Mapping):
+                unknown = set(spec) - {"duration", "name"}
+                if unknown:
+                    raise err(f"{key}.hover", f"unknown key(s) {sorted(unknown)}; allowed: duration, name")
+                dur = spec.get("duration", "max")
+                segs.append(Segment("hover", None if dur == "max" else qty(f"{key}.hover.duration", dur, "time"),
+                                    name=str(spec.get("name", ""))))
+            else:
+                segs.append(Segment("hover", qty(f"{key}.hover", spec, "time")))
+        elif kind == "cruise":
+            spec = spec if isinstance(spec, Mapping) else {"distance": spec}
+            unknown = set(spec) - {"distance", "speed", "name"}
+            if unknown:
+                raise err(f"{key}.cruise", f"unknown key(s) {sorted(unknown)}; allowed: distance, speed, name")
+            dist = spec.get("distance", "max")
+            if dist not in ("max", "radius"):
+                dist = qty(f"{key}.cruise.distance", dist, "length")
+            speed = spec.get("speed", "free")
+            speed = None if speed == "free" else qty(f"{key}.cruise.speed", speed, "speed")
+            segs.append(Segment("cruise", distance=dist, speed=speed, name=str(spec.get("name", ""))))
+        elif kind == "payload_change":
+            try:
+                from hybridopt import units
+
+                dm = units.parse_quantity(spec, "mass")
+            except Exception as e:  # noqa: BLE001 - any parse failure is bad input here
+                raise err(f"{key}.payload_change", f"{e} (e.g. '-400 lb' to drop, '100 lb' to pick up)") from None
+            segs.append(Segment("payload_change", mass_change=dm))
+        else:
+            spec = spec if isinstance(spec, Mapping) else {"energy_fraction": spec}
+            unknown = set(spec) - {"energy_fraction", "time"}
+            if unknown:
+                raise err(f"{key}.reserve", f"unknown key(s) {sorted(unknown)}; allowed: energy_fraction, time")
+            f = spec.get("energy_fraction", 0.0)
+            if isinstance(f, bool) or not isinstance(f, int | float) or not 0 <= f < 1:
+                raise err(f"{key}.reserve.energy_fraction", f"must be a number in [0, 1), got {f!r}")
+            t = qty(f"{key}.reserve.time", spec["time"], "time") if "time" in spec else 0.0
+            segs.append(Segment("reserve", energy_fraction=float(f), time=t))
+    return Mission(tuple(segs))
