@@ -208,10 +208,10 @@ def test_v1_as_printed_variant_changes_the_answer():
     assert a.success and b.success and not math.isclose(a.objective, b.objective, rel_tol=0.05)
 
 
-@pytest.mark.parametrize("variant", [{"induced_equation": "as_printed"}, {"drag_mass_in_lb": True},
-                                     {"cap_cruise_torque": False}])
+@pytest.mark.parametrize("variant", [{"induced_equation": "as_printed"}, {"induced_equation": "total_inflow"},
+                                     {"drag_mass_in_lb": True}, {"cap_cruise_torque": False}])
 def test_variants_agree_with_reference_at_fixed_design(variant):
-    """V1/V6/V7 are one switch each, honoured alike by the NLP and by the reference trim."""
+    """V1/V8/V6/V7 are one switch each, honoured alike by the NLP and by the reference trim."""
     sol = solve(GEARED, bounds=fixed(600, 0.25, 30.0), **variant)
     d = be.close_design(600 * LB, 400 * LB, 0.25, GEARED, P)
     kw = {"induced_equation": variant.get("induced_equation", "derived"),

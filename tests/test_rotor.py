@@ -346,3 +346,13 @@ def test_numpy_arrays_elementwise():
     a = r.hover_disk_area(masses, N)
     assert a.shape == (3,)
     assert a[1] == pytest.approx(A_H, rel=1e-15)  # same arithmetic
+
+
+def test_v8_total_inflow_reading_of_eq10():
+    """V8: T = 2 rho A (v sin a + v_i) sqrt(v^2 cos^2 a + (v sin a + v_i)^2); hover is unchanged (1e-12)."""
+    T, A, v, a = 3000.0, 5.0, 30.0, 0.1
+    vi = r.induced_velocity(T, A, v, a, equation="total_inflow")
+    u = v * math.sin(a) + vi
+    assert 2 * P.rho * A * u * math.sqrt((v * math.cos(a)) ** 2 + u**2) == pytest.approx(T, rel=1e-12)
+    assert r.induced_velocity(T, A, 0.0, 0.0, equation="total_inflow") == pytest.approx(
+        r.hover_induced_velocity(T, A), rel=1e-12)

@@ -48,7 +48,8 @@ QUANTITIES = {
     "cruise.tip_speed": "speed",
 }
 #: problem-file variants (MODEL_NOTES V1, V7, V6): allowed values, default first
-VARIANTS = {"induced_velocity_equation": ("derived", "as_printed"), "cap_cruise_motor_torque": (True, False),
+VARIANTS = {"induced_velocity_equation": ("derived", "as_printed", "total_inflow"),
+            "cap_cruise_motor_torque": (True, False),
             "drag_area_mass_unit": ("kg", "lb")}
 #: rows of the printed summary
 SUMMARY = {
@@ -88,7 +89,7 @@ class Options:
 
     objective: str | tuple[str, str] = "range"
     constraints: tuple[tuple[str, str, float], ...] = ()  # (output name, ">=" | "<=" | "==", SI value)
-    induced_equation: str = "derived"  # V1: "as_printed"
+    induced_equation: str = "derived"  # V1: "as_printed"; V8: "total_inflow"
     drag_mass_in_lb: bool = False  # V6
     cap_cruise_torque: bool = True  # V7: False
     custom_objective: Callable[[Mapping[str, Any]], Any] | None = field(default=None, compare=False)

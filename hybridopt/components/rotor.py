@@ -36,9 +36,12 @@ def momentum_thrust(v_i: Scalar, area: Scalar, speed: Scalar, alpha: Scalar, *, 
     return 2 * rho * area * v_i * sqrt(speed**2 + 2 * speed * v_i * sin(alpha) + v_i**2)
 
 
+INDUCED_EQUATIONS = ("derived", "as_printed", "total_inflow")
+
+
 def _check_equation(equation: str) -> None:
-    if equation not in ("derived", "as_printed"):
-        raise ValueError(f"equation must be 'derived' or 'as_printed' (MODEL_NOTES V1), got {equation!r}")
+    if equation not in INDUCED_EQUATIONS:
+        raise ValueError(f"equation must be one of {INDUCED_EQUATIONS} (MODEL_NOTES V1/V8), got {equation!r}")
 
 
 def induced_velocity_residual(v_i: Scalar, thrust: Scalar, area: Scalar, speed: Scalar, alpha: Scalar, *,
@@ -46,9 +49,15 @@ def induced_velocity_residual(v_i: Scalar, thrust: Scalar, area: Scalar, speed: 
     """Residual of the induced-velocity quartic [m^4/s^4] (Eq 5; zero at the momentum solution).
 
     v_i^4 + 2 v v_i^3 sin(alpha) + v^2 v_i^2 - T^2/(4 rho^2 A^2), with the E1 fix (``v^2 v_i^2``; the report
-    prints ``v v_i^2``). ``equation="as_printed"`` is MODEL_NOTES variant V1. thrust T per rotor [N].
+    prints ``v v_i^2``). ``equation="as_printed"`` is MODEL_NOTES variant V1. ``equation="total_inflow"`` is
+    variant V8 (Eq 10 read with the total inflow lambda as its leading factor, the reading behind the printed
+    Eq 14/56 coefficients): u^2 (v^2 cos^2 alpha + u^2) - T^2/(4 rho^2 A^2) with u = v sin(alpha) + v_i.
+    thrust T per rotor [N].
     """
     _check_equation(equation)
+    if equation == "total_inflow":
+        u = speed * sin(alpha) + v_i
+        return u**2 * ((speed * cos(alpha)) ** 2 + u**2) - thrust**2 / (4 * rho**2 * area**2)
     vv = speed**2 if equation == "derived" else speed
     return v_i**4 + 2 * speed * v_i**3 * sin(alpha) + vv * v_i**2 - thrust**2 / (4 * rho**2 * area**2)
 
@@ -60,8 +69,12 @@ def induced_velocity(thrust: float, area: float, speed: float, alpha: float, *, 
     Same arguments as :func:`induced_velocity_residual`. In hover (speed 0) this is sqrt(T/(2 rho A)).
     """
     _check_equation(equation)
-    vv = speed**2 if equation == "derived" else speed
     c = thrust**2 / (4 * rho**2 * area**2)
+    if equation == "total_inflow":  # biquadratic in u = v sin(alpha) + v_i: closed form
+        cx2 = (speed * math.cos(alpha)) ** 2
+        u = math.sqrt((-cx2 + math.sqrt(cx2**2 + 4 * c)) / 2)
+        return u - speed * math.sin(alpha)
+    vv = speed**2 if equation == "derived" else speed
     roots = np.roots([1.0, 2 * speed * math.sin(alpha), vv, 0.0, -c])
     real = roots[(abs(roots.imag) < 1e-9 * max(1.0, abs(roots).max())) & (roots.real > 0)].real
     return float(real.min())
