@@ -52,6 +52,7 @@ class ProblemResult:
     best: Solution | None
     speed_sweep: dict[str, list[float]] = field(default_factory=dict)
     off_design: list[tuple[str, Solution]] = field(default_factory=list)
+    off_design_sweeps: dict[str, list[dict[str, Any]]] = field(default_factory=dict)
 
     @property
     def status(self) -> str:
@@ -71,7 +72,8 @@ def _starts(problem: Problem, branch: Any) -> list[dict[str, float]]:
                 if "fixed" in spec or name in branch.inactive:
                     continue
                 lo, hi = spec["min"], spec["max"]
-                s[name] = float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
+                # log-uniform, or uniform where the range starts at 0 (a fraction, a duration)
+                s[name] = float(math.exp(rng.uniform(math.log(lo), math.log(hi))) if lo > 0 else rng.uniform(lo, hi))
             starts.append(s)
     return starts
 
@@ -137,11 +139,43 @@ def solve(problem: Problem, *, speed_sweep: bool = True) -> ProblemResult:
     if best is not None and speed_sweep and problem.mission is None:
         res.speed_sweep = performance_vs_speed(problem, best)
     if best is not None:
-        res.off_design = [(case["name"], solve_off_design(problem, best, case)) for case in problem.off_design]
+        for case in problem.off_design:
+            if case.get("sweep"):
+                res.off_design_sweeps[case["name"]] = off_design_sweep(problem, best, case)
+            else:
+                res.off_design.append((case["name"], solve_off_design(problem, best, case)))
     return res
 
 
-def solve_off_design(problem: Problem, design: Solution, case: Mapping[str, Any]) -> Solution:
+#: outputs recorded at each point of an off-design sweep (those the mission has)
+OFF_DESIGN_OUTPUTS = ("range", "radius", "hover_time", "takeoff_mass", "fuel_used", "mission_time",
+                      "mission.battery_charge_used")
+
+
+def off_design_sweep(problem: Problem, design: Solution, case: Mapping[str, Any]) -> list[dict[str, Any]]:
+    """An off-design mission over payloads and/or fuel fractions (full factorial), the design frozen; each
+    point warm-started from the previous one on one built solver."""
+    import itertools
+
+    names = list(case["sweep"])
+    rows, prev = [], None
+    for combo in itertools.product(*(case["sweep"][n] for n in names)):
+        point = dict(zip(names, combo, strict=True))
+        c = {**case, **point}
+        sol = solve_off_design(problem, design, c, x0=prev)
+        if sol.success:
+            prev = sol
+        row = {**point, "status": sol.status, "objective": sol.objective,
+               "violated": "; ".join(n for n, _ in sol.violated[:3])}
+        row.update({k: (sol.values[k] if sol.success else math.nan) for k in OFF_DESIGN_OUTPUTS if k in sol.values})
+        speeds = {k: sol.values[k] for k in sol.values if k.endswith(".speed") and k.startswith("mission.")}
+        row.update({k: (v if sol.success else math.nan) for k, v in speeds.items()})
+        rows.append(row)
+    return rows
+
+
+def solve_off_design(problem: Problem, design: Solution, case: Mapping[str, Any], x0: Solution | None = None
+                     ) -> Solution:
     """Fly another mission with the design frozen: its sizing variables fixed at ``design``'s values, the
     design payload as designed; only operating variables (speeds, trims, engine points) are free."""
     branch = next(b for b in problem.branches() if b.name == design.branch)
@@ -151,8 +185,8 @@ def solve_off_design(problem: Problem, design: Solution, case: Mapping[str, Any]
     pv["mission.fuel_fraction"] = case.get("fuel_fraction", 1.0)
     frozen = {k: (design[k], design[k]) for k in problem.arch.SIZING_VARIABLES
               if k in solver.nlp.variables and k in design.values}
-    x0 = {k: design.values[k] for k in solver.nlp.variables if k in design.values}
-    sol = solver.solve(pv, bounds=frozen, x0=x0)
+    start = x0 if x0 is not None else {k: design.values[k] for k in solver.nlp.variables if k in design.values}
+    sol = solver.solve(pv, bounds=frozen, x0=start)
     sol.branch = branch.name
     return sol
 

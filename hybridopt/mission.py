@@ -39,7 +39,7 @@ class Segment:
     duration: float | None = None
     distance: float | str | None = None
     speed: float | None = None
-    mass_change: float = 0.0
+    mass_change: float | None = 0.0  # payload_change: kg (+ pick up, - drop); None drops all on board
     energy_fraction: float = 0.0
     time: float = 0.0
     name: str = ""
@@ -155,11 +155,14 @@ def build(architecture: str, branch: Any, options: Any, mission: Mission, params
     for j, seg in enumerate(mission.segments):
         tag = f"mission.{j}.{seg.kind}"
         if seg.kind == "payload_change":
-            mass = mass + seg.mass_change
-            mass_num += seg.mass_change
-            payload_now = payload_now + seg.mass_change
-            payload_num += seg.mass_change
-            nlp.check(f"{tag}.payload on board >= 0", payload_now, lb=0.0)
+            dm, dm_num = (-payload_now, -payload_num) if seg.mass_change is None else (seg.mass_change,
+                                                                                       seg.mass_change)
+            mass = mass + dm
+            mass_num += dm_num
+            payload_now = payload_now + dm
+            payload_num += dm_num
+            if seg.mass_change is not None:
+                nlp.check(f"{tag}.payload on board >= 0", payload_now, lb=0.0)
             continue
         if seg.kind == "reserve":
             reserve_fraction = seg.energy_fraction
@@ -288,13 +291,16 @@ def parse_mission(items: Sequence[Any], err: Any, qty: Any) -> Mission:
             speed = spec.get("speed", "free")
             speed = None if speed == "free" else qty(f"{key}.cruise.speed", speed, "speed")
             segs.append(Segment("cruise", distance=dist, speed=speed, name=str(spec.get("name", ""))))
+        elif kind == "payload_change" and spec == "drop_all":
+            segs.append(Segment("payload_change", mass_change=None))
         elif kind == "payload_change":
             try:
                 from hybridopt import units
 
                 dm = units.parse_quantity(spec, "mass")
             except Exception as e:  # noqa: BLE001 - any parse failure is bad input here
-                raise err(f"{key}.payload_change", f"{e} (e.g. '-400 lb' to drop, '100 lb' to pick up)") from None
+                raise err(f"{key}.payload_change", f"{e} (e.g. '-400 lb' to drop, '100 lb' to pick up, "
+                          "'drop_all')") from None
             segs.append(Segment("payload_change", mass_change=dm))
         else:
             spec = spec if isinstance(spec, Mapping) else {"energy_fraction": spec}

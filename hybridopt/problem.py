@@ -230,12 +230,16 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         spec = dsec.get(name, "free")
         dim, lo, hi = dv.dimension, dv.lb, dv.ub
 
-        def dq(k: str, v: Any, dim: str = dim) -> float:
+        def dq(k: str, v: Any, dim: str = dim, zero_ok: bool = lo <= 0) -> float:
+            # zero is a valid value of a variable whose default range starts at 0 (a fraction, a duration)
             if dim == "dimensionless" and isinstance(v, int | float) and not isinstance(v, bool):
-                if not math.isfinite(v) or v <= 0:
-                    raise err(k, f"must be a positive number, got {v!r}")
+                if not math.isfinite(v) or v < 0 or (v == 0 and not zero_ok):
+                    raise err(k, f"must be a {'non-negative' if zero_ok else 'positive'} number, got {v!r}")
                 return float(v)
-            return qty(k, v, dim)
+            x = qty(k, v, dim, positive=not zero_ok)
+            if x < 0:
+                raise err(k, f"must not be negative, got {v!r}")
+            return x
 
         if spec == "free" or spec is None:
             design[name] = {"min": lo, "max": hi, "initial": dv.initial}
@@ -383,10 +387,28 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         key = f"off_design[{i}]"
         if not isinstance(od, Mapping) or "mission" not in od:
             raise err(key, "each off-design case is a mapping with at least a 'mission' list")
-        unknown = set(od) - {"name", "mission", "payload", "fuel_fraction", "objective"}
+        unknown = set(od) - {"name", "mission", "payload", "fuel_fraction", "objective", "sweep"}
         if unknown:
             raise err(key, f"unknown key(s) {sorted(unknown)}; allowed: name, mission, payload, fuel_fraction, "
-                      "objective")
+                      "objective, sweep")
+        osweep: dict[str, list[float]] = {}
+        for sk, sv in (od.get("sweep") or {}).items():
+            if sk not in ("payload", "fuel_fraction"):
+                raise err(f"{key}.sweep.{sk}", "an off-design sweep varies payload and/or fuel_fraction")
+            if isinstance(sv, Mapping) and set(sv) == {"from", "to", "points"}:
+                n = sv["points"]
+                if isinstance(n, bool) or not isinstance(n, int) or n < 2:
+                    raise err(f"{key}.sweep.{sk}.points", "must be an integer >= 2")
+                lo_hi = [qty(f"{key}.sweep.{sk}.{e}", sv[e], "mass", positive=False) if sk == "payload"
+                         else float(sv[e]) for e in ("from", "to")]
+                osweep[sk] = [lo_hi[0] + (lo_hi[1] - lo_hi[0]) * j / (n - 1) for j in range(n)]
+            elif isinstance(sv, list) and sv:
+                osweep[sk] = [qty(f"{key}.sweep.{sk}[{j}]", x, "mass", positive=False) if sk == "payload"
+                              else float(x) for j, x in enumerate(sv)]
+            else:
+                raise err(f"{key}.sweep.{sk}", "must be a list of values or {from, to, points}")
+            if sk == "fuel_fraction" and any(not 0 < x <= 1 for x in osweep[sk]):
+                raise err(f"{key}.sweep.{sk}", "fuel fractions must lie in (0, 1]")
         m = mission_mod.parse_mission(od["mission"], lambda k, msg, i=i: err(f"off_design[{i}].{k}", msg), qty)
         o = od.get("objective", m.objectives[3] if len(m.objectives) > 3 else "mission_time")
         if o not in m.objectives:
@@ -397,7 +419,7 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         off.append({"name": str(od.get("name", f"off-design {i + 1}")), "mission": m, "objective": o,
                     "sense": mission_mod.MISSION_OBJECTIVES.get(o, ("max",))[0],
                     "payload": qty(f"{key}.payload", od["payload"], "mass", positive=False) if "payload" in od
-                    else None, "fuel_fraction": float(ff)})
+                    else None, "fuel_fraction": float(ff), "sweep": osweep})
     return Problem(name=name, architecture=arch, params=params, payload=payload, design=design,
                    branch_spec=branch_spec, objective=objective, sense=sense, constraints=tuple(cons),
                    constraint_text=tuple(ctext), variants=dict(var), multistart=ms, verbose=verbose, output=out,
@@ -447,14 +469,15 @@ def _sweep(sec: Any, params: Parameters, arch: ModuleType, err: Any, qty: Any) -
             values = [a + (b - a) * i / (n - 1) for i in range(n)]
         else:
             raise err(key, "must be a non-empty list of values or {from, to, points}")
-        if any(v <= 0 for v in values) and name != "payload":
-            raise err(key, "swept values must be positive")
+        zero_ok = name in arch.DESIGN_VARIABLES and arch.DESIGN_VARIABLES[name].lb <= 0
+        if name != "payload" and any(v < 0 or (v == 0 and not zero_ok) for v in values):
+            raise err(key, f"swept values must be {'non-negative' if zero_ok else 'positive'}")
         out[str(name)] = values
     return out
 
 
 _EXAMPLE = {"mass": "'400 lb'", "speed": "'60 kt'", "time": "'10 min'", "length": "'25 mi'",
-            "dimensionless": "0.2", "power": "'50 kW'", "current": "'400 A'"}
+            "dimensionless": "0.2", "power": "'50 kW'", "current": "'400 A'", "angular_speed": "'5000 rpm'"}
 _SIGNED_PARAMETERS = {"rotor_mass_p2", "rotor_mass_p3"}
 _FRACTION_PARAMETERS = {"esc_efficiency", "gear_efficiency", "unit_ratio_efficiency", "throttle_hover"}
 

@@ -107,6 +107,20 @@ def summary(result: Any, system: str = "us") -> str:
     lines += [r for n in rows["performance"] if (r := _row(best, n, system))]
     if p.mission is not None:
         lines += mission_lines(best, p.mission, system)
+    for name, rows_ in getattr(result, "off_design_sweeps", {}).items():
+        ok = [r for r in rows_ if r["status"] in ("optimal", "acceptable")]
+        case = next(c for c in p.off_design if c["name"] == name)
+        lines.append(f"off-design sweep '{name}' (design frozen): {len(ok)}/{len(rows_)} feasible, "
+                     f"{case['objective']} over {' x '.join(case['sweep'])}")
+        for r in rows_:
+            at = ", ".join(f"{k} = {_fmt(to_display(r[k], 'mass', system)[0]) if k == 'payload' else _fmt(r[k])}"
+                           + (f" {to_display(1.0, 'mass', system)[1]}" if k == "payload" else "")
+                           for k in case["sweep"])
+            kind = "distance" if case["objective"] in ("range", "radius") else "time" \
+                if case["objective"] in ("hover_time", "mission_time") else "mass"
+            v, u = to_display(r["objective"], kind, system)
+            lines.append(f"  {at}: {r['status']}" + (f", {case['objective']} = {_fmt(v)} {u}" if r["status"] in
+                                                     ("optimal", "acceptable") else f" ({r['violated']})"))
     for name, sol in getattr(result, "off_design", []):
         v, u = to_display(sol.objective, sol.objective_kind, system)
         lines.append(f"off-design '{name}' (design frozen): {sol.status}, {sol.objective_name} = {_fmt(v)} {u}")
@@ -133,8 +147,11 @@ def mission_lines(sol: Solution, mission: Any, system: str = "us") -> list[str]:
     for j, seg in enumerate(mission.segments):
         tag = f"mission.{j}.{seg.kind}"
         if seg.kind == "payload_change":
-            v, u = to_display(seg.mass_change, "mass", system)
-            out.append(f"  {j}: payload change {_fmt(v)} {u}")
+            if seg.mass_change is None:
+                out.append(f"  {j}: payload drop (all on board)")
+            else:
+                v, u = to_display(seg.mass_change, "mass", system)
+                out.append(f"  {j}: payload change {_fmt(v)} {u}")
             continue
         parts = []
         for key, label in ((f"{tag}.speed", "speed"), (f"{tag}.distance", "distance"), (f"{tag}.time", "time"),
@@ -156,6 +173,12 @@ def mission_lines(sol: Solution, mission: Any, system: str = "us") -> list[str]:
     return out
 
 
+def _jsonable(v: Any) -> Any:
+    if isinstance(v, float):
+        return v if math.isfinite(v) else None
+    return v
+
+
 def result_dict(result: Any) -> dict[str, Any]:
     """Machine-readable result (SI values with units) of a solved problem."""
     p = result.problem
@@ -170,6 +193,8 @@ def result_dict(result: Any) -> dict[str, Any]:
         "branches": [s.to_dict() for s in result.solutions],
         "speed_sweep": result.speed_sweep,
         "off_design": [{"name": n, **s.to_dict()} for n, s in getattr(result, "off_design", [])],
+        "off_design_sweeps": {n: [{k: (_jsonable(v)) for k, v in r.items()} for r in rows]
+                              for n, rows in getattr(result, "off_design_sweeps", {}).items()},
     }
 
 

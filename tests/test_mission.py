@@ -138,3 +138,17 @@ def test_bad_mission_input(tmp_path, text, key):
     with pytest.raises(ProblemError) as e:
         load_problem(f)
     assert e.value.key == key
+
+
+def test_off_design_payload_sweep_drop_all():
+    """Fig 75 type: the frozen design's drop-off radius over partial payloads; at the design payload it is the
+    design mission's own optimum (1e-8), and carrying less goes further."""
+    p = load_problem(ROOT / "problems" / "fig73_75_be_dropoff.yaml")
+    res = solve(p)
+    rows = res.off_design_sweeps["partial payload drop-off (Fig 75)"]
+    assert all(r["status"] == "optimal" for r in rows)
+    radii = [r["radius"] for r in rows]
+    assert radii == sorted(radii, reverse=True)
+    assert rows[-1]["payload"] == pytest.approx(400 * LB) and radii[-1] == pytest.approx(res.best["radius"], rel=1e-8)
+    # separate outbound and return speeds (Fig 73b): the empty return flies at its own optimum
+    assert res.best["mission.0.cruise.speed"] != pytest.approx(res.best["mission.2.cruise.speed"], rel=1e-3)
