@@ -234,6 +234,78 @@ def battery_electric_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
     return rows
 
 
+# IC engine (R14, R15) ----------------------------------------------------------------------------------------
+def ic_engine_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
+    from hybridopt import plots
+
+    rows: list[dict[str, str]] = []
+    interior, h_beats_x, h_gain = [], [], []
+    for name, fig in (("fig34_35_ic_range_vs_ratio_wf5", "fig34"), ("fig34_35_ic_range_vs_ratio_wf50", "fig35")):
+        res = _sweep(problems, name)
+        series = []
+        for wp in res.problem.sweep["payload"]:
+            best = {}
+            for br in ("H-type", "X-type"):
+                xs, ys = _series(res, br, "overall_ratio", "range", payload=wp)
+                ys_a = np.array(ys, float)
+                k = int(np.nanargmax(ys_a))
+                interior.append(0 < k < len(xs) - 1 and np.isfinite(ys_a[k - 1]) and np.isfinite(ys_a[k + 1]))
+                best[br] = ys_a[k]
+                series.append((f"{br[0]}, W_p = {units.convert(wp, 'lb'):.0f} lb", xs, list(ys_a / MI)))
+            h = np.array(_series(res, "H-type", "overall_ratio", "range", payload=wp)[1], float)
+            x = np.array(_series(res, "X-type", "overall_ratio", "range", payload=wp)[1], float)
+            both = np.isfinite(h) & np.isfinite(x)
+            # ties (to round-off) occur only where the engine-sizing limit fixes both designs alike
+            h_beats_x.append(bool(np.all(h[both] >= x[both] * (1 - 1e-9))) and best["H-type"] > best["X-type"])
+            h_gain.append(best["H-type"] / best["X-type"] - 1)
+        wf = units.convert(res.problem.design["fuel_mass"]["fixed"], "lb")
+        plots.line_figure(series, "overall gear ratio n", "maximum range [mi]",
+                          f"{fig.capitalize()}: IC engine, W_f0 = {wf:.0f} lb", figdir / f"{fig}_ic_ratio.png")
+    rows.append({"id": "R14", "source": "Figs 34/35", "report": "an optimum overall ratio n exists; H beats X",
+                 "model": f"interior optimum n on {sum(interior)}/{len(interior)} curves; H >= X at every n and "
+                 f"> at the optimum on {sum(h_beats_x)}/{len(h_beats_x)} "
+                 f"(by {100 * min(h_gain):.1f}-{100 * max(h_gain):.1f} %)",
+                 "variant": "-", "verdict": "reproduced" if all(interior) and all(h_beats_x) else "not reproduced"})
+
+    fuel = _sweep(problems, "fig39_ic_range_vs_fuel")
+    r2s, series = [], []
+    for wp in fuel.problem.sweep["payload"]:
+        xs, ys = _series(fuel, "X-type", "fuel_mass", "range", payload=wp)
+        x, y = np.array(xs), np.array(ys, float)
+        ok = np.isfinite(y)
+        fit = np.polyfit(x[ok], y[ok], 1)
+        r2s.append(1 - np.sum((y[ok] - np.polyval(fit, x[ok])) ** 2) / np.sum((y[ok] - y[ok].mean()) ** 2))
+        series.append((f"W_p = {units.convert(wp, 'lb'):.0f} lb", [units.convert(v, "lb") for v in xs], list(y / MI)))
+    plots.line_figure(series, "fuel capacity [lb]", "maximum range [mi]", "Fig 39: IC engine (X-type), n and speed "
+                      "optimised", figdir / "fig39_ic_fuel.png")
+    rows.append({"id": "R15 (IC)", "source": "Fig 39", "report": "IC range scales ~linearly (monotonically) with fuel",
+                 "model": f"linear fit R^2 = {min(r2s):.4f}-{max(r2s):.4f} over W_f0 = 5-50 lb (W_p = 100-400 lb)",
+                 "variant": "-", "verdict": "reproduced" if min(r2s) > 0.99 else "qualitatively"})
+
+    sp = _sweep(problems, "fig40_41_ic_vs_speed")
+    v = np.array(sp.column("cruise_speed"))
+    rng = np.array(sp.column("range"), float)
+    ff = np.array(sp.column("cruise.fuel_flow"), float)
+    col = np.array(sp.column("cruise.collective"), float)
+    v_mr, v_mf = v[np.nanargmax(rng)], v[np.nanargmin(ff)]
+    plots.panel_figure([units.convert(x, "kt") for x in v],
+                       [("range [mi]", list(rng / MI)), ("engine power [hp]", [units.convert(x, "hp") for x in
+                                                                               sp.column("cruise.engine_power")]),
+                        ("collective [deg]", list(np.degrees(col))),
+                        ("fuel flow [lb/h]", [units.convert(x * 3600, "lb") for x in ff])],
+                       "forward speed [kt]", "Figs 40/41: IC engine n = 0.45 H, W_f0 = 50 lb, W_p = 400 lb",
+                       figdir / "fig40_41_ic_speed.png")
+    falls = np.nanmax(np.degrees(col)) <= 10.0 + 0.2 and np.degrees(col[np.nanargmax(rng)]) < 10.0
+    rows.append({"id": "S3-a", "source": "Figs 40/41",
+                 "report": "speed of minimum fuel flow below the speed of maximum range; collective falls from 10 deg "
+                 "in hover", "model": f"min fuel flow at "
+                 f"{units.convert(v_mf, 'kt'):.0f} kt, max range at {units.convert(v_mr, 'kt'):.0f} kt; collective "
+                 f"{np.degrees(col[0]):.1f} deg at {units.convert(v[0], 'kt'):.0f} kt -> "
+                 f"{np.degrees(col[np.nanargmax(rng)]):.1f} deg at v_mr", "variant": "-",
+                 "verdict": "reproduced" if v_mf < v_mr and falls else "not reproduced"})
+    return rows
+
+
 PENDING = [("R4", "Figs 48-50", "m_egg = 56.6 / 72.6 / 57.4 kg (engine/gearbox/generator matching)", "issue 5"),
            ("R7", "Fig 53", "hybrid ~28 mi (n_gbI = 2, n_gbII = 0.3) vs ~18 mi direct drive", "issue 5"),
            ("R8", "Fig 59", "hybrid speed for max range about 60 kt", "issue 5"),
@@ -242,8 +314,7 @@ PENDING = [("R4", "Figs 48-50", "m_egg = 56.6 / 72.6 / 57.4 kg (engine/gearbox/g
            ("R11", "Figs 52/53", "best n_gbII ~0.2-0.3; n_gbI gains diminish above 2", "issue 5"),
            ("R12", "Figs 61/62", "octorotor direct drive gains about what gearboxes give the quad", "issue 5"),
            ("R13", "Figs 66-68", "battery-assisted hover: small gains; range falls with t_h", "issue 5"),
-           ("R14", "Figs 34/35", "ICE: an optimum overall ratio exists; H beats X", "issue 4"),
-           ("R15", "Figs 39/54/71", "ICE and hybrid range ~linear in fuel; battery-electric peaks", "issues 4/5"),
+           ("R15 (hybrid)", "Figs 54/71", "hybrid range ~linear in fuel", "issue 5"),
            ("R16", "Sec 5", "ICE longest range at full payload; hybrid best at partial payload", "issue 6")]
 
 
@@ -252,7 +323,7 @@ def validate(problems: str | Path = "problems", output: str | Path = "results") 
     problems, output = Path(problems), Path(output)
     figdir = output / "figures"
     figdir.mkdir(parents=True, exist_ok=True)
-    rows = transmission_rows(figdir) + battery_electric_rows(problems, figdir)
+    rows = transmission_rows(figdir) + battery_electric_rows(problems, figdir) + ic_engine_rows(problems, figdir)
     lines = ["# Validation against ARL-CR-0850", "",
              "Generated by `hybridopt validate` (do not edit by hand). Default model = MODEL_NOTES E1-E11 fixed and "
              "D1-D13; *variant* = V1 (Eq 5 as printed), the reading MODEL_NOTES finds closest to the report. "

@@ -14,7 +14,8 @@ def test_validate_writes_table_and_figures(tmp_path, capsys):
     text = (tmp_path / "validation.md").read_text()
     rows = {line.split("|")[1].strip(): line for line in text.splitlines() if line.startswith("| R")
             or line.startswith("| S")}
-    for rid in ("R1", "R2", "R3", "S2-a", "S2-b", "S2-c", "S2-d"):  # MODEL_NOTES: these reproduce
+    assert all(rid in rows for rid in ("R1", "R5", "R6", "R14"))
+    for rid in ("R1", "R2", "R3", "S2-a", "S2-b", "S2-c", "S2-d", "R14", "R15 (IC)", "S3-a"):  # MODEL_NOTES
         assert rows[rid].rstrip(" |").split("|")[-1].strip().startswith("reproduced"), rows[rid]
     for rid in ("R5", "R6"):  # MODEL_NOTES: qualitative only with the default model
         assert "qualitatively" in rows[rid]
