@@ -23,6 +23,11 @@ from hybridopt.problem import Problem
 _CACHE: dict[tuple[Any, ...], Solver] = {}
 
 
+def clear_cache() -> None:
+    """Forget every built solver (a study that must not depend on earlier builds' starting values)."""
+    _CACHE.clear()
+
+
 def get_solver(branch: Any, options: Any, guess: Mapping[str, float] | None = None,
                params: Parameters | None = None, architecture: str = "battery_electric") -> Solver:
     """The (cached) solver of an architecture, branch and build options; built on first use only.

@@ -1,4 +1,4 @@
-"""Command line: ``hybridopt solve | sweep | pareto | sensitivity | plot | schema | validate | transmission``.
+"""Command line: ``hybridopt solve | sweep | pareto | sensitivity | plot | schema | validate | transmission | match``.
 
 Exit status: 0 solved; 1 infeasible or failed (the result file says why); 2 bad input (one message, no
 traceback, nothing written); 130 interrupted (the points solved so far are written).
@@ -26,6 +26,7 @@ EPILOG = """examples:
   hybridopt schema > problem.schema.json
   hybridopt validate                       # regenerates results/validation.md and results/figures/
   hybridopt transmission --ratio 0.2 --power "100 hp" --speed "5000 RPM" --layout H
+  hybridopt match --power "100 hp" --ratio 1.5 --output results/figures/fig50_matching.png
 """
 
 
@@ -87,6 +88,14 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--power", default="100 hp", help="design input power, e.g. '100 hp'")
     t.add_argument("--speed", default="5000 RPM", help="design input speed, e.g. '5000 RPM'")
     t.add_argument("--layout", choices=("H", "X"), default="H")
+    mt = sub.add_parser("match", help="series hybrid: minimum-mass engine/gearbox/generator for a generator power "
+                        "and its min-fuel running line (Fig 47, Figs 48-50)")
+    mt.add_argument("--power", default="100 hp", help="generator output power P_g,out, e.g. '100 hp'")
+    mt.add_argument("--ratio", type=float, required=True, help="stage-I ratio n_gb,I = generator/engine speed")
+    mt.add_argument("--throttle", type=float, default=1.0, help="design throttle beta (V4: 1.0 reproduces Figs "
+                    "48-50; the vehicle design uses beta_h = 0.95)")
+    mt.add_argument("--stage-efficiency", type=float, default=1.0, help="stage-I efficiency (V4: 1.0, no loss)")
+    mt.add_argument("--output", help="plot file (.png/.pdf/.svg) or folder for the torque-speed map")
     return ap
 
 
@@ -108,6 +117,8 @@ def _main(argv: Sequence[str] | None) -> int:
         return 0
     if args.command == "transmission":
         return _transmission(args)
+    if args.command == "match":
+        return _match(args)
     if args.command == "validate":
         from hybridopt.validation import validate
 
@@ -315,6 +326,48 @@ def _transmission(args: argparse.Namespace) -> int:
     for i, (n, m, k) in enumerate(zip(r.stage_ratios, r.stage_masses, r.multiplicities, strict=True)):
         print(f"  stage {'I' * (i + 1) if i < 3 else i + 1:<4} ratio {n:.4f}  mass {m:.3f} kg (x{k})")
     print(f"  total mass {r.total_mass:.3f} kg")
+    return 0
+
+
+def _match(args: argparse.Namespace) -> int:
+    from hybridopt.architectures import matching
+
+    try:
+        power = units.parse_quantity(args.power, "power")
+    except units.UnitError as e:
+        print(f"error: --power: {e}", file=sys.stderr)
+        return 2
+    if power <= 0 or not 0 < args.throttle <= 1 or not 0 < args.stage_efficiency <= 1 or not 0 < args.ratio <= 2:
+        print("error: need power > 0, 0 < throttle <= 1, 0 < stage efficiency <= 1, 0 < ratio <= 2 (Eq 81)",
+              file=sys.stderr)
+        return 2
+    m = matching.match(power, args.ratio, args.throttle, args.stage_efficiency)
+    print(f"engine/gearbox/generator matching (Fig 47): P_g,out = {args.power}, n_gb,I = {args.ratio:g}, "
+          f"throttle {args.throttle:g}, stage-I efficiency {m.efficiency:g}: {m.status}")
+    if not m.feasible:
+        return 1
+    rpm = units.RPM
+    print(f"  m_egg {m.egg_mass:.2f} kg = engine {m.engine_mass:.2f} + gearbox I {m.gearbox_I_mass:.2f} "
+          f"+ generator {m.generator_mass:.2f} kg")
+    print(f"  engine {m.engine_displacement * 1e3:.3f} L, {m.engine_max_power / units.HP:.1f} hp max, at "
+          f"{m.engine_speed / rpm:.0f} rpm / {m.engine_torque:.1f} N m; generator {m.generator_speed / rpm:.0f} rpm, "
+          f"TQ_g,max {m.generator_torque:.1f} N m")
+    line = matching.running_line(m)
+    print("  min-fuel running line (Eqs 115-118):")
+    print("    P_g,out [hp]  engine [rpm]  range [rpm]      throttle  eta_e   fuel [kg/h]")
+    for p in line:
+        if p.feasible:
+            print(f"    {p.power_out / units.HP:>10.1f}  {p.engine_speed / rpm:>12.0f}  {p.speed_min / rpm:>5.0f}-"
+                  f"{p.speed_max / rpm:<5.0f}  {p.throttle:>12.3f}  {p.engine_efficiency:.4f}  "
+                  f"{p.fuel_flow * 3600:.3f}")
+        else:
+            print(f"    {p.power_out / units.HP:>10.1f}  infeasible")
+    print(f"  mean running-line engine efficiency {matching.mean_running_efficiency(line):.4f}")
+    if args.output:
+        out = Path(args.output)
+        if out.suffix.lower() not in (".png", ".pdf", ".svg"):
+            out = out / f"matching_n{args.ratio:g}.png"
+        print(f"wrote: {matching.plot_matching(m, line, out)}")
     return 0
 
 

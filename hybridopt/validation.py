@@ -320,6 +320,9 @@ PENDING = [("R4", "Figs 48-50", "m_egg = 56.6 / 72.6 / 57.4 kg (engine/gearbox/g
 
 def validate(problems: str | Path = "problems", output: str | Path = "results") -> Path:
     """Run every in-scope check, redraw the figures into ``output/figures`` and write ``output/validation.md``."""
+    from hybridopt.api import clear_cache
+
+    clear_cache()  # the table must not depend on solvers built (with other starting values) before
     problems, output = Path(problems), Path(output)
     figdir = output / "figures"
     figdir.mkdir(parents=True, exist_ok=True)
