@@ -15,9 +15,10 @@ def test_validate_writes_table_and_figures(tmp_path, capsys):
     rows = {line.split("|")[1].strip(): line for line in text.splitlines() if line.startswith("| R")
             or line.startswith("| S")}
     assert all(rid in rows for rid in ("R1", "R5", "R6", "R14"))
-    for rid in ("R1", "R2", "R3", "S2-a", "S2-b", "S2-c", "S2-d", "R14", "R15 (IC)", "S3-a"):  # MODEL_NOTES
+    for rid in ("R1", "R2", "R3", "R4", "R10", "R11", "R12", "S2-a", "S2-b", "S2-c", "S2-d", "R14", "R15 (IC)",
+                "R15 (hybrid)", "S3-a"):  # MODEL_NOTES: these reproduce
         assert rows[rid].rstrip(" |").split("|")[-1].strip().startswith("reproduced"), rows[rid]
-    for rid in ("R5", "R6"):  # MODEL_NOTES: qualitative only with the default model
+    for rid in ("R5", "R6", "R8", "R9", "R13"):  # MODEL_NOTES: qualitative only with the default model
         assert "qualitatively" in rows[rid]
     figs = {p.name for p in (tmp_path / "figures").glob("*.png")}
     assert {"fig11_direct_drive.png", "fig15_gearing.png", "fig18_ratio.png", "fig31_transmission.png"} <= figs
