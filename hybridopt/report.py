@@ -304,9 +304,13 @@ def sweep_summary(result: Any, system: str = "us") -> str:
     return "\n".join(lines)
 
 
+_MISSION_KINDS = {"radius": "distance", "range": "distance", "hover_time": "time", "mission_time": "time",
+                  "fuel_used": "mass", "takeoff_mass": "mass", "landing_mass": "mass", "payload": "mass"}
+
+
 def _objective_kind(name: str, arch: Any = None) -> str:
-    if name == "payload":
-        return "mass"
+    if name in _MISSION_KINDS:
+        return _MISSION_KINDS[name]
     if arch is None:
         from hybridopt.architectures import battery_electric as arch
     return arch.kind_of(name)

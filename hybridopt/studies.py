@@ -18,7 +18,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any, TextIO
 
-from hybridopt.api import _bounds, parameter_values, problem_solver, solve_branch
+from hybridopt.api import _bounds, problem_parameters, problem_solver, solve_branch
 from hybridopt.architectures.blocks import epsilon_parameter
 from hybridopt.nlp import Solution
 from hybridopt.problem import Problem
@@ -103,7 +103,9 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
     rows = out if out is not None else []
     prev: Solution | None = None
     for point in points:
-        params = parameter_values(problem.params, point.get("payload", problem.payload))
+        params = problem_parameters(problem, point.get("payload", problem.payload))
+        if problem.mission is not None and problem.mission_payload is None and "payload" in point:
+            params["mission.payload"] = point["payload"]  # the design mission carries the design payload
         bounds = dict(base_bounds)
         for k, v in point.items():
             if k == "payload":

@@ -18,17 +18,34 @@ import numpy as np
 
 from hybridopt import units
 from hybridopt.components import transmission
-from hybridopt.problem import load_problem
+from hybridopt.problem import Problem, load_problem
 from hybridopt.studies import StudyResult as SweepResult
 from hybridopt.studies import run_sweep
 
 LB, MI = units.LB, units.MILE
 
 
+#: the variant set MODEL_NOTES finds closest to the report: V1 (Eq 5 as printed), V5 (a_m = 0.658 with B_R in
+#: milliohm), V6 (Eq 3 with the mass in lb), V7 (no cap of cruise motor torque)
+CLOSEST = {"variants": {"induced_velocity_equation": "as_printed", "drag_area_mass_unit": "lb",
+                        "cap_cruise_motor_torque": False},
+           "overrides": {"motor_copper_coeff": 0.658}}
+CLOSEST_LABEL = "V1+V5+V6+V7"
+
+
+def closest(p: Problem) -> Problem:
+    """The problem under the closest variant set (the switches its architecture has)."""
+    variants = {k: v for k, v in CLOSEST["variants"].items() if k in p.arch.VARIANTS}
+    overrides = {k: v for k, v in CLOSEST["overrides"].items()
+                 if k != "motor_copper_coeff" or p.architecture != "ic_engine"}
+    return dataclasses.replace(p, variants={**p.variants, **variants}, params=p.params.replace(**overrides),
+                               overrides={**p.overrides, **overrides})
+
+
 def _sweep(folder: Path, name: str, variant: str = "derived") -> SweepResult:
     p = load_problem(folder / f"{name}.yaml")
     if variant != "derived":
-        p = dataclasses.replace(p, variants={**p.variants, "induced_velocity_equation": variant})
+        p = closest(p)
     return run_sweep(p)
 
 
@@ -204,7 +221,7 @@ def battery_electric_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
                  "verdict": "reproduced" if all(interior_n) else "not reproduced"})
     t3 = {}
     for name in ("table3_endurance", "table3_range"):
-        for variant in ("derived", "as_printed"):
+        for variant in ("derived", "closest"):
             res = _sweep(problems, name, variant)
             t3[(name, variant)] = [r["gear_ratio"] if _ok(r) else math.nan for r in res.rows]
 
@@ -214,23 +231,25 @@ def battery_electric_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
     rising = all(np.diff(t3[("table3_range", "derived")]) > 0)
     rows.append({"id": "R5", "source": "Table 3", "report": "best n_gb 0.19/0.23/0.24 (W_b = 250/500/750 lb), the same "
                  "for endurance and range", "model": f"endurance {fmt(t3[('table3_endurance', 'derived')])}; range "
-                 f"{fmt(t3[('table3_range', 'derived')])}", "variant": f"V1: endurance "
-                 f"{fmt(t3[('table3_endurance', 'as_printed')])}; range {fmt(t3[('table3_range', 'as_printed')])}",
+                 f"{fmt(t3[('table3_range', 'derived')])}", "variant": f"{CLOSEST_LABEL}: endurance "
+                 f"{fmt(t3[('table3_endurance', 'closest')])}; range {fmt(t3[('table3_range', 'closest')])}",
                  "verdict": "qualitatively: level within ~0.05, endurance and range optima close, but the trend "
                  + ("rises as reported" if rising else "falls with W_b (reported: rises); no reading reproduces it")})
 
     # R6: range saturation with battery size (geared n = 0.2, W_p = 400 lb)
     r6 = {}
-    for variant in ("derived", "as_printed"):
+    for variant in ("derived", "closest"):
         res = _sweep(problems, "fig14_15_gearing_range", variant)
         ys = _series(res, geared, "battery_mass", "range", payload=400 * LB)[1]
         r6[variant] = float(np.nanmax(ys)) / MI
     rows.append({"id": "R6", "source": "Sec 5", "report": "battery-electric maximum range saturates at about 25-30 mi",
                  "model": f"peak {r6['derived']:.1f} mi (n_gb = 0.2, W_p = 400 lb, best battery)",
-                 "variant": f"V1: peak {r6['as_printed']:.1f} mi",
+                 "variant": f"{CLOSEST_LABEL}: peak {r6['closest']:.1f} mi",
                  "verdict": "qualitatively: range saturates (peaks) with battery size, but the level is "
-                 f"{'reproduced' if 25 <= r6['derived'] <= 30 else 'not reproduced'} with E1 fixed; V1 gives "
-                 f"{r6['as_printed']:.0f} mi"})
+                 f"{'reproduced' if 25 <= r6['derived'] <= 30 else 'not reproduced'} with E1 fixed; "
+                 + (f"near the report ({r6['closest']:.0f} mi) under {CLOSEST_LABEL}, i.e. the report's code most "
+                    "likely used the as-printed Eq 5" if 22 <= r6["closest"] <= 32 else
+                    f"{CLOSEST_LABEL} gives {r6['closest']:.0f} mi")})
     return rows
 
 
@@ -308,7 +327,6 @@ def ic_engine_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
 
 # series hybrid (R4, R7-R13, R15) ----------------------------------------------------------------------------
 def series_hybrid_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
-    from dataclasses import replace
 
     from hybridopt import plots
     from hybridopt.api import solve
@@ -335,20 +353,25 @@ def series_hybrid_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
     res = solve(load_problem(problems / "hybrid_400lb.yaml"), speed_sweep=False)
     by = {s.branch: s for s in res.solutions}
     geared, direct = by["N_r=4, I geared, II geared"], by["N_r=4, I direct, II direct"]
-    v1 = solve(replace(load_problem(problems / "hybrid_400lb.yaml"),
-                       variants={"induced_velocity_equation": "as_printed"}), speed_sweep=False)
+    v1 = solve(closest(load_problem(problems / "hybrid_400lb.yaml")), speed_sweep=False)
     v1b = {s.branch: s for s in v1.solutions}
     rows.append({"id": "R7", "source": "Fig 53",
                  "report": "W_p = 400 lb, W_f0 = 15 lb: ~28 mi (n_gbI = 2, n_gbII = 0.3) vs ~18 mi direct drive",
                  "model": f"{geared['range'] / MI:.1f} mi vs {direct['range'] / MI:.1f} mi "
                  f"(+{100 * (geared['range'] / direct['range'] - 1):.0f} %)",
-                 "variant": f"V1: {v1b[geared.branch]['range'] / MI:.1f} vs {v1b[direct.branch]['range'] / MI:.1f} mi",
-                 "verdict": "not reproduced: ranges ~2.5x the report's, a much smaller gear benefit (MODEL_NOTES R7)"})
+                 "variant": f"{CLOSEST_LABEL}: {v1b[geared.branch]['range'] / MI:.1f} vs "
+                 f"{v1b[direct.branch]['range'] / MI:.1f} mi",
+                 "verdict": "not reproduced with the default model (ranges ~2.5x the report's, a smaller gear "
+                 "benefit); " + ("qualitatively under the variant set (level and gear benefit closer)"
+                                 if v1b[geared.branch]["range"] / v1b[direct.branch]["range"] >
+                                 geared["range"] / direct["range"] else "the variant set does not help")})
     v_mr = units.convert(geared["cruise_speed"], "kt")
     rows.append({"id": "R8", "source": "Fig 59", "report": "hybrid speed for max range about 60 kt",
                  "model": f"{v_mr:.0f} kt (2.0/0.3), {units.convert(direct['cruise_speed'], 'kt'):.0f} kt (direct)",
-                 "variant": f"V1: {units.convert(v1b[geared.branch]['cruise_speed'], 'kt'):.0f} kt",
-                 "verdict": "qualitatively: somewhat faster than reported" if abs(v_mr - 60) > 6 else "reproduced"})
+                 "variant": f"{CLOSEST_LABEL}: {units.convert(v1b[geared.branch]['cruise_speed'], 'kt'):.0f} kt",
+                 "verdict": ("qualitatively: somewhat faster than reported" if abs(v_mr - 60) > 6 else "reproduced")
+                 + ("; reproduced under the variant set" if abs(units.convert(v1b[geared.branch]["cruise_speed"], "kt")
+                                                              - 60) <= 6 else "")})
     frac = geared["fuel_mass"] / geared["empty_mass"]
     rows.append({"id": "R10", "source": "Sec 4.2", "report": "fuel ~5 % of empty weight (W_p = 400, W_f0 = 15 lb)",
                  "model": f"{100 * frac:.1f} % (2.0/0.3), {100 * direct['fuel_mass'] / direct['empty_mass']:.1f} % "
@@ -484,7 +507,8 @@ def validate(problems: str | Path = "problems", output: str | Path = "results") 
             + series_hybrid_rows(problems, figdir))
     lines = ["# Validation against ARL-CR-0850", "",
              "Generated by `hybridopt validate` (do not edit by hand). Default model = MODEL_NOTES E1-E11 fixed and "
-             "D1-D13; *variant* = V1 (Eq 5 as printed), the reading MODEL_NOTES finds closest to the report. "
+             f"D1-D15; *variant* = {CLOSEST_LABEL} (Eq 5 as printed, a_m = 0.658, Eq 3 in lb, no cruise torque cap), "
+             "the set MODEL_NOTES finds closest to the report. "
              "Figures redrawn by this tool are in `figures/`.", "",
              "| id | source | report | this tool (default model) | variant | verdict |",
              "|---|---|---|---|---|---|"]
