@@ -256,7 +256,8 @@ def _finite(v: float) -> float | None:
     return v if math.isfinite(v) else None
 
 
-_QUIET = {"ipopt.print_level": 0, "ipopt.sb": "yes", "print_time": False}
+# IPOPT handles NaN trial points itself (it shortens the step); their CasADi warnings are noise unless verbose
+_QUIET = {"ipopt.print_level": 0, "ipopt.sb": "yes", "print_time": False, "show_eval_warnings": False}
 
 
 class Solver:
