@@ -182,17 +182,60 @@ def off_design_sweep(problem: Problem, design: Solution, case: Mapping[str, Any]
 def solve_off_design(problem: Problem, design: Solution, case: Mapping[str, Any], x0: Solution | None = None
                      ) -> Solution:
     """Fly another mission with the design frozen: its sizing variables fixed at ``design``'s values, the
-    design payload as designed; only operating variables (speeds, trims, engine points) are free."""
+    design payload as designed; only operating variables (speeds, trims, engine points) are free.
+
+    A solve that fails from ``x0`` (default: the design's own values) is retried by continuation from the
+    design's payload and full tank (:func:`_continuation`)."""
     branch = next(b for b in problem.branches() if b.name == design.branch)
     solver = mission_solver(problem, branch, case["mission"], case["objective"], case["sense"])
     pv = parameter_values(problem.params, problem.payload)
     pv["mission.payload"] = case["payload"] if case.get("payload") is not None else problem.payload
     pv["mission.fuel_fraction"] = case.get("fuel_fraction", 1.0)
-    frozen = {k: (design[k], design[k]) for k in problem.arch.SIZING_VARIABLES
+    # an architecture may also freeze the unknowns its design fixes (SIZED_UNKNOWNS: the design block's square
+    # subsystem, its closure and sizing equalities, at the same parameter values): IPOPT then cannot wander
+    # off the frozen design's own solution of them
+    frozen = {k: (design[k], design[k]) for k in (*problem.arch.SIZING_VARIABLES,
+                                                  *getattr(problem.arch, "SIZED_UNKNOWNS", ()))
               if k in solver.nlp.variables and k in design.values}
-    start = x0 if x0 is not None else {k: design.values[k] for k in solver.nlp.variables if k in design.values}
-    sol = solver.solve(pv, bounds=frozen, x0=start)
+    from_design = {k: design.values[k] for k in solver.nlp.variables if k in design.values}
+    sol = solver.solve(pv, bounds=frozen, x0=x0 if x0 is not None else from_design)
+    if not sol.success:
+        sol = _continuation(solver, pv, frozen, from_design, problem.payload, sol)
     sol.branch = branch.name
+    return sol
+
+
+def _continuation(solver: Solver, pv: Mapping[str, float], frozen: Mapping[str, tuple[float, float]],
+                  start: Mapping[str, float], design_payload: float, failed: Solution, steps: int = 4) -> Solution:
+    """Retry a failed off-design solve by continuation: the payload and the fuel fraction walk from the design's
+    (design payload, full tank: the design's own solution is a good start there) to the case's, in ``steps``
+    equal steps, each warm-started from the last and halved (down to 1/8 of a step) where a step fails. A start
+    far from the design (an empty vehicle, a part-filled tank) can lead IPOPT astray where the path does not
+    (the series hybrid's mission NLP). Returns the case's solution (``extra["start"]`` records the
+    continuation), or ``failed`` where the walk fails."""
+    target = (pv["mission.payload"], pv["mission.fuel_fraction"])
+    if target == (design_payload, 1.0):
+        return failed
+
+    def at(s: float) -> dict[str, float]:
+        return {**pv, "mission.payload": design_payload + s * (target[0] - design_payload),
+                "mission.fuel_fraction": 1.0 + s * (target[1] - 1.0)}
+
+    sol = solver.solve(at(0.0), bounds=frozen, x0=start)
+    s, h, n = 0.0, 1.0 / steps, 1
+    while sol.success and s < 1.0:
+        t = min(1.0, s + h)
+        trial = solver.solve(at(t), bounds=frozen, x0=sol)
+        n += 1
+        if trial.success:
+            sol, s = trial, t
+        elif h > 1.0 / (8 * steps):
+            h /= 2
+        else:
+            return failed
+    if not sol.success:
+        return failed
+    sol.extra["start"] = f"continuation in payload and fuel fraction from the design's ({n} solves)"
     return sol
 
 

@@ -213,10 +213,16 @@ def build(architecture: str, branch: Any, options: Any, mission: Mission, params
         nlp.output("range", sum(distances["max"]), "distance", "sum of the maximised cruise distances")
     if radius is not None:
         nlp.output("radius", radius, "distance", "out-and-back radius")
-    if free_hover:
-        nlp.output("hover_time", sum(free_hover), "time", "sum of the maximised hover durations")
     objs = {**A.OBJECTIVES, **MISSION_OBJECTIVES}
-    opts = _with_objective(options, objective, sense or objs.get(objective, ("max",))[0])
+    sense = sense or objs.get(objective, ("max",))[0]
+    if free_hover:
+        # the series hybrid has a design variable of this name (t_h, its battery sizing time): there the
+        # maximised hover is "mission.hover_time", and so is the objective "hover_time"
+        name = "mission.hover_time" if "hover_time" in nlp.variables else "hover_time"
+        nlp.output(name, sum(free_hover), "time", "sum of the maximised hover durations")
+        objs[name] = MISSION_OBJECTIVES["hover_time"]
+        objective = name if objective == "hover_time" else objective
+    opts = _with_objective(options, objective, sense)
     blocks.objective_and_constraints(nlp, opts, objs, _kind(A))
     return nlp.build(verbose=verbose)
 
@@ -247,8 +253,10 @@ def _cell_current(nlp: NLP, tag: str, power: Any, d: Mapping[str, Any], P: Any, 
     from hybridopt.components import battery
 
     i0 = float(battery.cell_current(min(guess_pc, 500.0)))
-    # a tiny mass floor keeps 0/0 finite where a hybrid carries no battery (its battery power is then 0)
-    b = blocks.battery_block(nlp, f"{tag}.battery", power, d["battery_mass"] + 1e-9, P, max(i0, 1e-3))
+    # a tiny mass floor keeps 0/0 finite where a hybrid carries no battery (its battery power is then 0, and
+    # so is its cell current: the bound is i_c >= 0, the C-rate linear in i_c, finite there)
+    b = blocks.battery_block(nlp, f"{tag}.battery", power, d["battery_mass"] + 1e-9, P, max(i0, 1e-3),
+                             min_current=0.0)
     return b["cell_current"]
 
 

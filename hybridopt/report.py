@@ -166,7 +166,8 @@ def mission_lines(sol: Solution, mission: Any, system: str = "us") -> list[str]:
             parts.insert(0, f"speed {_fmt(v)} {u} (fixed)")
         out.append(f"  {j}: {seg.label:<10} " + ", ".join(parts))
     if "mission.battery_charge_used" in sol.values:
-        out.append(f"  battery charge used: {100 * sol['mission.battery_charge_used']:.1f} %")
+        # + 0.0 turns the -0.0 of a hybrid's empty battery share (a tiny negative from IPOPT) into 0.0
+        out.append(f"  battery charge used: {round(100 * sol['mission.battery_charge_used'], 1) + 0.0:.1f} %")
     if "fuel_used" in sol.values and sol["fuel_used"] > 0:
         v, u = sol.display("fuel_used", system)
         out.append(f"  fuel used: {_fmt(v)} {u}")

@@ -42,11 +42,17 @@ def closest(p: Problem) -> Problem:
                                overrides={**p.overrides, **overrides})
 
 
+_MEMO: dict[tuple[str, str, str], SweepResult] = {}
+
+
 def _sweep(folder: Path, name: str, variant: str = "derived") -> SweepResult:
-    p = load_problem(folder / f"{name}.yaml")
-    if variant != "derived":
-        p = closest(p)
-    return run_sweep(p)
+    key = (str(folder), name, variant)
+    if key not in _MEMO:  # a study used by several rows runs once per validation
+        p = load_problem(folder / f"{name}.yaml")
+        if variant != "derived":
+            p = closest(p)
+        _MEMO[key] = run_sweep(p)
+    return _MEMO[key]
 
 
 def _ok(r: dict[str, Any]) -> bool:
@@ -492,7 +498,82 @@ def series_hybrid_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
     return rows
 
 
-PENDING = [("R16", "Sec 5", "ICE longest range at full payload; hybrid best at partial payload", "issue 6")]
+PENDING: list[tuple[str, str, str, str]] = []
+
+ARCHS = (("battery_electric", "battery-electric"), ("ic_engine", "IC engine"), ("series_hybrid", "hybrid"))
+
+
+# Section 5 (R16, Figs 70-75) -------------------------------------------------------------------------------
+def section5_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
+    from hybridopt import plots
+    from hybridopt.api import solve
+    from hybridopt.parameters import DeSmidt2020 as P
+
+    designs, curves, drop = {}, {}, {}
+    for arch, label in ARCHS:
+        res = solve(load_problem(problems / f"section5_{arch}.yaml"))
+        designs[label] = res.best
+        curves[label] = res.off_design_sweeps.get("Fig 70 range vs payload", [])
+        drop[label] = res.off_design_sweeps.get("Fig 75 drop-off vs payload", [])
+    pl = {k: [units.convert(r["payload"], "lb") for r in v] for k, v in curves.items()}
+    plots.line_figure([(k, pl[k], [r["range"] / MI for r in v]) for k, v in curves.items()], "actual payload [lb]",
+                      "maximum range [mi]", "Fig 70a: Table 7 designs (W_p = 400 lb) at partial payload",
+                      figdir / "fig70a_partial_payload_range.png")
+    plots.line_figure([(k, pl[k], [units.convert(r.get("mission.0.cruise.speed", math.nan), "kt") for r in v])
+                       for k, v in curves.items()], "actual payload [lb]", "speed for maximum range [kt]",
+                      "Fig 70b: speed for maximum range", figdir / "fig70b_partial_payload_speed.png")
+    plots.line_figure([(k, [units.convert(r["payload"], "lb") for r in v], [r["radius"] / MI for r in v])
+                       for k, v in drop.items()], "actual payload [lb]", "drop-off radius [mi]",
+                      "Fig 75: drop-off radius at partial payload (designs of Table 7)",
+                      figdir / "fig75_dropoff_partial_payload.png")
+    # Fig 71: range against onboard energy (battery: cells x U_c x Q_c; fuel: mass x LHV)
+    e71 = []
+    be = _sweep(problems, "fig14_15_gearing_range")
+    xs, ys = _series(be, "N_r=4, geared", "battery_mass", "range", payload=400 * LB)
+    e71.append(("battery-electric (n_gb = 0.2)", [m / P.cell_mass * P.cell_voltage * P.cell_capacity / 3.6e6
+                                                  for m in xs], list(np.array(ys) / MI)))
+    for name, br, label in (("fig39_ic_range_vs_fuel", "X-type", "IC engine (X)"),
+                            ("fig54_hybrid_range_vs_fuel", "N_r=4, I geared, II geared", "hybrid (2.0/0.3)")):
+        r = _sweep(problems, name)
+        xs, ys = _series(r, br, "fuel_mass", "range", payload=400 * LB)
+        e71.append((label, [m * P.fuel_lhv / 3.6e6 for m in xs], list(np.array(ys) / MI)))
+    plots.line_figure(e71, "onboard energy [kWh]", "maximum range [mi]", "Fig 71: range vs onboard energy (W_p = "
+                      "400 lb)", figdir / "fig71_energy.png")
+    # Figs 73/74: drop-off designs
+    f73 = _sweep(problems, "fig73_be_dropoff_vs_battery")
+    series = []
+    for wp in f73.problem.sweep["payload"]:
+        xs, ys = _series(f73, "N_r=4, geared", "battery_mass", "objective", payload=wp)
+        series.append((f"W_p = {units.convert(wp, 'lb'):.0f} lb", [units.convert(x, "lb") for x in xs],
+                       list(np.array(ys) / MI)))
+    plots.line_figure(series, "battery weight [lb]", "drop-off radius [mi]", "Fig 73a: battery-electric drop-off "
+                      "radius (n_gb = 0.2)", figdir / "fig73_be_dropoff.png")
+    f74 = {}
+    for arch, label in ARCHS:
+        r = _sweep(problems, f"fig74_dropoff_vs_payload_{arch}")
+        f74[label] = ([units.convert(x, "lb") for x in r.column("payload")], [x / MI for x in r.column("objective")])
+    plots.line_figure([(k, x, y) for k, (x, y) in f74.items()], "design payload [lb]", "drop-off radius [mi]",
+                      "Fig 74: drop-off radius vs design payload (Table 7 designs)", figdir / "fig74_dropoff.png")
+
+    rng = {k: d["range"] / MI for k, d in designs.items()}
+    spd = {k: units.convert(d.values.get("mission.0.cruise.speed", math.nan), "kt") for k, d in designs.items()}
+    full_ok = (max(rng, key=rng.get) == "IC engine" and min(rng, key=rng.get) == "battery-electric"
+               and spd["IC engine"] >= max(spd.values()) - 1e-9 and spd["hybrid"] <= min(spd.values()) + 1e-9)
+    part = {k: v[len(v) // 2]["range"] / MI for k, v in curves.items()}  # 200 lb of the 400 lb design payload
+    part_best = max(part, key=part.get)
+    drop_best = max(drop, key=lambda k: drop[k][len(drop[k]) // 2]["radius"])
+    rows = [{"id": "R16", "source": "Sec 5, Figs 70-75",
+             "report": "full payload: IC longest range and fastest, hybrid similar range at the slowest speed, "
+             "battery-electric lowest; hybrid best at partial payload and in the drop-off mission",
+             "model": "full payload range " + ", ".join(f"{k} {v:.1f} mi at {spd[k]:.0f} kt" for k, v in rng.items())
+             + "; at 200 lb actual payload " + ", ".join(f"{k} {v:.1f}" for k, v in part.items())
+             + f" mi (best: {part_best}); drop-off best at 200 lb: {drop_best}",
+             "variant": "-",
+             "verdict": ("first part reproduced" if full_ok else "first part not reproduced")
+             + ("; partial payload reproduced" if part_best == "hybrid" else
+                f"; partial payload not reproduced ({part_best} best: the IC engine's constant-speed rotor loses "
+                "less at part load in this model than the report found)")}]
+    return rows
 
 
 def validate(problems: str | Path = "problems", output: str | Path = "results") -> Path:
@@ -500,11 +581,12 @@ def validate(problems: str | Path = "problems", output: str | Path = "results") 
     from hybridopt.api import clear_cache
 
     clear_cache()  # the table must not depend on solvers built (with other starting values) before
+    _MEMO.clear()
     problems, output = Path(problems), Path(output)
     figdir = output / "figures"
     figdir.mkdir(parents=True, exist_ok=True)
     rows = (transmission_rows(figdir) + battery_electric_rows(problems, figdir) + ic_engine_rows(problems, figdir)
-            + series_hybrid_rows(problems, figdir))
+            + series_hybrid_rows(problems, figdir) + section5_rows(problems, figdir))
     lines = ["# Validation against ARL-CR-0850", "",
              "Generated by `hybridopt validate` (do not edit by hand). Default model = MODEL_NOTES E1-E11 fixed and "
              f"D1-D15; *variant* = {CLOSEST_LABEL} (Eq 5 as printed, a_m = 0.658, Eq 3 in lb, no cruise torque cap), "

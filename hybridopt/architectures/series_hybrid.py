@@ -9,12 +9,25 @@ throttle beta_h on its rising branch (Fig 28, D1); generator mass from TQ_g,max 
 on the engine torque (Eq 99, E7), fuel tank (Eq 85), structure (Eq 104); the gross mass closes on itself
 (Eq 88) as an equality instead of the report's fixed-point loop.
 
-Mission (D7, D8, D11): an optional hover segment of t_h at the design point burns fuel at the engine's hover
-point (the battery supplying its share), then cruise on the remaining fuel with the battery off (Eq 108):
-K fuel nodes from full-after-hover to empty, each with its own trim unknowns, the electric chain to
-P_esc,in = P_g,out (Eq 103), a free generator speed (the virtual CVT: the optimiser finds the minimum-fuel
-running line of Eqs 115-118 itself), the Eq 109 generator torque, the engine operating point (Eq 67/75,
-throttle <= 1, redline) and the D5 limits; range = integral of v/mdot over the fuel burned (Eq 74).
+Range problem (D7, D8, D11; :func:`build`): an optional hover segment of t_h at the design point burns fuel at
+the engine's hover point (the battery supplying its share), then cruise on the remaining fuel with the battery
+off (Eq 108): K fuel nodes from full-after-hover to empty, each a :func:`point_block` (its own trim unknowns,
+the electric chain to P_esc,in = P_g,out (Eq 103), a free generator speed (the virtual CVT: the optimiser
+finds the minimum-fuel running line of Eqs 115-118 itself), the Eq 109 generator torque, the engine operating
+point (Eq 67/75, throttle <= 1, redline) and the D5 limits); range = integral of v/mdot over the fuel burned
+(Eq 74).
+
+Missions (:mod:`hybridopt.mission`; ``ENERGY`` = fuel and battery): the vehicle is :func:`design_block` (the
+sizing above without the cruise, the D11 hover segment or its fuel bound), every segment point a
+:func:`point_block` at its own mass and speed. Battery use (D8, a project decision): in a hover point (mode
+'hover') the battery supplies gamma_bpf P_esc,in of that point - the design point's split - and the
+generator the rest; in cruise the battery is off. Fuel is burned at every point. The design variable
+``hover_time`` is then only the battery's design time t_h (D10: the battery lasts max(t_h, 6 min) at the
+design hover power); the mission's hover segments are its own, and the battery's charge bounds them
+(``mission.battery_charge``). Consequence: with gamma_bpf > 0 a mission whose hovers outlast the battery is
+infeasible, while gamma_bpf = 0 (no battery, no limit) is the discontinuous end of that family; free
+``hover_time`` (it costs only battery mass) or fix gamma_bpf = 0 for such missions. A mission's
+``hover: max`` is the output ``mission.hover_time`` here (``hover_time`` is the design variable).
 
 Branches (never smoothed over): each gear stage geared (ratio a variable, Eq 99/100 mass, efficiency 0.97) or
 direct (ratio exactly 1: no gearbox, efficiency ``unit_ratio_efficiency``, D4/V3), and the rotor count N_r.
@@ -42,6 +55,7 @@ from hybridopt.nlp import NLP, Solver
 from hybridopt.parameters import DeSmidt2020, Parameters
 
 NAME = "series_hybrid"
+ENERGY = ("fuel", "battery")  # what a mission draws on (the battery only in hover, D8)
 
 #: objectives understood by name, with their sense and a typical magnitude (for scaling)
 OBJECTIVES = {"range": ("max", 5e4), "hover_endurance": ("max", 3600.0), "gross_mass": ("min", 500.0),
@@ -65,6 +79,10 @@ DESIGN_VARIABLES = {
 #: the variables that define the sized vehicle (frozen for off-design use)
 SIZING_VARIABLES = ("fuel_mass", "gear_ratio_I", "gear_ratio_II", "battery_power_fraction", "hover_time",
                     "generator_speed")
+#: the design block's other unknowns, fixed by the sizing variables through its equalities (closure, Eq 109,
+#: Fig 28): frozen with them off-design, so that a mission far from the design point (an empty vehicle) cannot
+#: bend the sizing equations on its way (:func:`hybridopt.api.solve_off_design`)
+SIZED_UNKNOWNS = ("gross_mass", "hover.generator_torque", "engine_displacement")
 #: problem-file branch keys: allowed values and defaults
 BRANCH_KEYS = {"n_rotors": ((4, 6, 8), (4,)), "stage_I": (("geared", "direct"), ("geared", "direct")),
                "stage_II": (("geared", "direct"), ("geared", "direct"))}
@@ -299,15 +317,22 @@ def node_mass(gross_mass: Any, fuel_mass: Any, hover_fuel: Any, k: int, n_nodes:
 
 
 def cruise_point(design: Mapping[str, Any], forces: Mapping[str, Any], v_i: Any, tip_speed: Any, speed: Any,
-                 ratio_II: Any, branch: Branch, P: Any) -> dict[str, Any]:
-    """Electric chain at a trimmed cruise point (Eqs 12-13, 21-31, 49-50, 98, 102); battery off, so the
-    generator delivers the ESC input power (Eqs 103, 108)."""
+                 ratio_II: Any, branch: Branch, P: Any, battery_fraction: Any = None) -> dict[str, Any]:
+    """Electric chain at a trimmed operating point (Eqs 12-13, 21-31, 49-50, 98, 102) and its power split.
+
+    ``battery_fraction`` None: battery off, the generator delivers the ESC input power (cruise, Eqs 103, 108);
+    else the battery delivers that share of P_esc,in and the generator the rest (a mission hover, Eqs 101,
+    106-107). Returns ``battery_power`` and ``generator_power_required`` [W].
+    """
     rp = blocks.rotor_performance(forces, v_i, tip_speed, design["disk_area"], design["rotor_radius"], speed,
                                   branch.n_rotors, P)
     drive = blocks.electric_drive(rp["rotor_torque"], rp["rotor_speed"], ratio_II, design["gear_efficiency_II"],
                                   branch.n_rotors, P)
     elec = blocks.motor_electrics(drive["motor_torque"], drive["motor_speed"], design["motor_torque_constant"], P)
-    return {**rp, **drive, **elec, "generator_power_required": drive["esc_input_power"],
+    p_in = drive["esc_input_power"]
+    p_b = 0.0 if battery_fraction is None else battery_fraction * p_in
+    return {**rp, **drive, **elec, "battery_power": p_b,
+            "generator_power_required": p_in if battery_fraction is None else p_in - p_b,
             "drag": forces["drag"], "tilt": forces["tilt"], "thrust": forces["thrust"]}
 
 
@@ -418,19 +443,20 @@ def design_match(design: Mapping[str, Any]) -> matching.Match:
 
 def cruise_numeric(design: Mapping[str, Any], mass: float, speed: float, branch: Branch,
                    P: Parameters = DeSmidt2020, *, induced_equation: str = "derived", cap_torque: bool = True,
-                   drag_in_lb: bool = False) -> dict[str, Any]:
+                   drag_in_lb: bool = False, battery_fraction: float | None = None) -> dict[str, Any]:
     """One cruise node of a closed design solved numerically: trim roots (Eqs 5, 14), electric chain, and the
     minimum-fuel running-line point by a dense engine-speed scan (Eqs 115-118, :func:`matching.running_point`).
 
     ``design`` must carry ``gear_ratio_I`` and ``gear_ratio_II``. ``feasible`` False (with ``reason``) where no
     engine speed meets throttle <= 1, the redline and the generator torque cap, or a motor limit fails (D5).
+    ``battery_fraction``: the battery's share of P_esc,in (None: battery off), as in :func:`cruise_point`.
     """
     forces, v_i, v_t = blocks.fixed_pitch_trim_numeric(mass, speed, design["disk_area"], branch.n_rotors, P,
                                                        induced_equation=induced_equation, drag_in_lb=drag_in_lb)
     if not math.isfinite(v_t):
         return {"feasible": False, "reason": "rotor cannot trim", "fuel_flow": math.nan}
     c = {k: float(v) for k, v in cruise_point(design, forces, v_i, v_t, speed, design["gear_ratio_II"], branch,
-                                              P).items()}
+                                              P, battery_fraction).items()}
     p_g = c["generator_power_required"]
     rp = matching.running_point(design_match(design), p_g, P, cap_generator_torque=cap_torque)
     reasons = []
@@ -579,12 +605,10 @@ def _design_values(design: Mapping[str, Any], payload: float, branch: Branch) ->
             "generator_speed": get("generator_speed", None), "cruise_speed": get("cruise_speed", 30.0)}
 
 
-def initial_guess(design: Mapping[str, Any], payload: float, branch: Branch, P: Parameters = DeSmidt2020,
-                  options: Options | None = None) -> dict[str, float]:
-    """Starting values of every NLP unknown (SI, by NLP name) from the numeric fixed point, the numeric node
-    trims and the running-line scan of each node, plus ``scale.*`` magnitudes for the build."""
-    o = options or Options()
-    dv = _design_values(design, payload, branch)
+def _closed_numeric(dv: Mapping[str, Any], payload: float, branch: Branch, P: Parameters) -> dict[str, Any]:
+    """The numeric closed design at the design values ``dv`` (:func:`_design_values`; Fig 43 fixed point at
+    the given generator speed) or, where none closes, one sizing pass at a rough mass relaxing what fails (a
+    start, not a design)."""
     args = (dv["fuel_mass"], payload, dv["gear_ratio_I"], dv["gear_ratio_II"], dv["battery_power_fraction"],
             dv["hover_time"], branch, P)
     d = close_design(*args, generator_speed=dv["generator_speed"])
@@ -600,8 +624,58 @@ def initial_guess(design: Mapping[str, Any], payload: float, branch: Branch, P: 
                     break
             if d["feasible"]:
                 break
-    d = {**d, "gear_ratio_I": d.get("gear_ratio_I", dv["gear_ratio_I"]), "gear_ratio_II": dv["gear_ratio_II"],
-         "fuel_mass": dv["fuel_mass"]}
+    return {**d, "gear_ratio_I": d.get("gear_ratio_I", dv["gear_ratio_I"]), "gear_ratio_II": dv["gear_ratio_II"],
+            "fuel_mass": dv["fuel_mass"]}
+
+
+def _point_start(design: Mapping[str, Any], ratio_I: float, mass: float, speed: float, branch: Branch,
+                 P: Parameters, o: Options, battery_fraction: float | None = None) -> dict[str, float]:
+    """Starting values of one operating point of a numeric design, as :func:`point_block` reads them: the
+    numeric trim and running-line point (:func:`cruise_numeric`); where the point cannot be flown, the hover
+    generator speed, the Eq 110 torque and the Eq 75 throttle (clipped) instead; plus the scales."""
+    c = cruise_numeric(design, mass, speed, branch, P, induced_equation=o.induced_equation,
+                       cap_torque=o.cap_cruise_torque, drag_in_lb=o.drag_mass_in_lb, battery_fraction=battery_fraction)
+    if math.isfinite(c.get("tip_speed", math.nan)):
+        v_i, v_t, p_g = c["induced_velocity"], c["tip_speed"], c["generator_power_required"]
+    else:
+        v_i, v_t = 5.0, P.tip_speed_hover
+        p_g = 0.6 * design["hover.generator_power"]
+    if math.isfinite(c.get("fuel_flow", math.nan)):
+        om_g, tq_g, beta = c["generator_speed"], c["generator_torque"], c["throttle"]
+    else:  # no feasible running-line point: start at the hover speed, Eq 110 torque, Eq 75 throttle (clipped)
+        om_g = max(design["generator_speed"], 1.05 * float(electric_machine.generator_min_speed(
+            p_g, copper_coeff=P.generator_copper_coeff)))
+        tq_g = float(electric_machine.generator_torque(p_g, om_g, copper_coeff=P.generator_copper_coeff))
+        st = matching.stage_one(tq_g, om_g, ratio_I, design["gear_efficiency_I"])
+        beta = float(engine.throttle_for_torque(st["engine_torque"], st["engine_speed"], design["engine_displacement"],
+                                                **blocks.engine_kwargs(P)))
+        beta = min(max(beta, 0.05), 1.9) if math.isfinite(beta) else 0.9
+    flow = c.get("fuel_flow", math.nan)
+    p_b = c.get("battery_power", 0.0)
+    return {"v_i": v_i, "v_t": v_t, "thrust": mass * P.g / branch.n_rotors, "generator_speed": om_g,
+            "generator_torque": tq_g, "throttle": beta, "power_scale": max(p_g, 1e3),
+            "engine_torque_scale": design["hover.engine_torque"], "motor_torque_scale": design["motor_torque_max"],
+            "generator_torque_scale": design["generator_torque_max"],
+            "fuel_flow": flow if math.isfinite(flow) and flow > 0 else design["hover.fuel_flow"],
+            "battery_power": p_b if math.isfinite(p_b) else 0.0}
+
+
+def _node_guess(gs: Mapping[str, float], tag: str) -> dict[str, float]:
+    """The :func:`point_block` starting values of cruise node ``tag`` from :func:`initial_guess`."""
+    return {"v_i": gs[f"{tag}.induced_velocity"], "v_t": gs[f"{tag}.tip_speed"], "thrust": gs[f"scale.{tag}.thrust"],
+            "generator_speed": gs[f"{tag}.generator_speed"], "generator_torque": gs[f"{tag}.generator_torque"],
+            "throttle": gs[f"{tag}.throttle"], "power_scale": gs[f"scale.{tag}.power"],
+            "engine_torque_scale": gs["scale.engine_torque"], "motor_torque_scale": gs["scale.motor_torque"],
+            "generator_torque_scale": gs["hover.generator_torque"]}
+
+
+def initial_guess(design: Mapping[str, Any], payload: float, branch: Branch, P: Parameters = DeSmidt2020,
+                  options: Options | None = None) -> dict[str, float]:
+    """Starting values of every NLP unknown (SI, by NLP name) from the numeric fixed point, the numeric node
+    trims and the running-line scan of each node, plus ``scale.*`` magnitudes for the build."""
+    o = options or Options()
+    dv = _design_values(design, payload, branch)
+    d = _closed_numeric(dv, payload, branch, P)
     g: dict[str, float] = {
         "gross_mass": d["gross_mass"], "fuel_mass": dv["fuel_mass"], "gear_ratio_I": dv["gear_ratio_I"],
         "gear_ratio_II": dv["gear_ratio_II"], "battery_power_fraction": dv["battery_power_fraction"],
@@ -625,51 +699,63 @@ def initial_guess(design: Mapping[str, Any], payload: float, branch: Branch, P: 
         v = max(ok, key=lambda t: t[1])[0] if ok else v
     for k in range(K):
         tag = f"cruise.{k}"
-        mk = node_mass(d["gross_mass"], dv["fuel_mass"], m_fh, k, K)
-        c = cruise_numeric(design_num, mk, v, branch, P, **variants)
-        if math.isfinite(c.get("tip_speed", math.nan)):
-            g[f"{tag}.induced_velocity"], g[f"{tag}.tip_speed"] = c["induced_velocity"], c["tip_speed"]
-            p_g = c["generator_power_required"]
-        else:
-            g[f"{tag}.induced_velocity"], g[f"{tag}.tip_speed"] = 5.0, P.tip_speed_hover
-            p_g = 0.6 * d["hover.generator_power"]
-        if math.isfinite(c.get("fuel_flow", math.nan)):
-            om_g, tq_g, beta = c["generator_speed"], c["generator_torque"], c["throttle"]
-        else:  # no feasible running-line point: start at the hover speed, Eq 110 torque, Eq 75 throttle (clipped)
-            om_g = max(d["generator_speed"], 1.05 * float(electric_machine.generator_min_speed(
-                p_g, copper_coeff=P.generator_copper_coeff)))
-            tq_g = float(electric_machine.generator_torque(p_g, om_g, copper_coeff=P.generator_copper_coeff))
-            st = matching.stage_one(tq_g, om_g, dv["gear_ratio_I"], d["gear_efficiency_I"])
-            beta = float(engine.throttle_for_torque(st["engine_torque"], st["engine_speed"], d["engine_displacement"],
-                                                    **blocks.engine_kwargs(P)))
-            beta = min(max(beta, 0.05), 1.9) if math.isfinite(beta) else 0.9
-        g[f"{tag}.generator_speed"], g[f"{tag}.generator_torque"], g[f"{tag}.throttle"] = om_g, tq_g, beta
-        g[f"{tag}.cruise_speed"] = v
-        g[f"scale.{tag}.power"] = max(p_g, 1e3)
-        g[f"scale.{tag}.thrust"] = mk * P.g / branch.n_rotors
+        pg = _point_start(design_num, dv["gear_ratio_I"], node_mass(d["gross_mass"], dv["fuel_mass"], m_fh, k, K), v,
+                          branch, P, o)
+        g[f"{tag}.induced_velocity"], g[f"{tag}.tip_speed"] = pg["v_i"], pg["v_t"]
+        g[f"{tag}.generator_speed"], g[f"{tag}.generator_torque"] = pg["generator_speed"], pg["generator_torque"]
+        g[f"{tag}.throttle"], g[f"{tag}.cruise_speed"] = pg["throttle"], v
+        g[f"scale.{tag}.power"], g[f"scale.{tag}.thrust"] = pg["power_scale"], pg["thrust"]
     g["cruise_speed"] = v
     return g
 
 
-def build(branch: Branch = Branch(), options: Options = Options(), params: Parameters = DeSmidt2020, *,
-          guess: Mapping[str, float] | None = None, verbose: bool = False) -> Solver:
-    """Build the series-hybrid NLP of one branch (compiled once; solve many times with new parameters/bounds).
+def default_guess(branch: Branch) -> dict[str, float]:
+    """Starting design values when a problem gives none (SI; the generator speed is chosen by
+    :func:`matching.start_generator_speed`)."""
+    return {"fuel_mass": 15 * units.LB, "gear_ratio_I": 2.0 if branch.geared_I else 1.0,
+            "gear_ratio_II": 0.3 if branch.geared_II else 1.0, "battery_power_fraction": 0.0, "hover_time": 0.0,
+            "cruise_speed": 30.0, "payload_mass": 400 * units.LB}
 
-    Unknowns: ``gross_mass``, the design variables (``fuel_mass``, ``gear_ratio_I``/``gear_ratio_II`` of
-    geared stages, ``battery_power_fraction``, ``hover_time``, ``generator_speed``, ``cruise_speed`` or
-    ``cruise.{k}.cruise_speed``), the hover sizing unknowns ``hover.generator_torque``,
-    ``engine_displacement``, and per cruise node k ``cruise.{k}.induced_velocity``, ``.tip_speed``,
-    ``.generator_speed``, ``.generator_torque``, ``.throttle``. Constraint groups: ``closure`` (Eq 88),
-    ``hover.generator_power`` (Eq 109), ``hover.generator_min_speed`` (Eq 110 lower root / Eq 112),
-    ``hover.engine_sizing``, ``hover.engine_rising_branch`` (Fig 28, D1), ``hover.motor_current_limit``,
-    ``mission.hover_fuel`` (the hover segment leaves fuel, D11), and per node ``cruise.{k}.momentum``,
-    ``.trim``, ``.trim_branch`` (Eqs 5/14, D13), ``.generator_power`` (Eqs 103/109), ``.generator_min_speed``
-    (Eq 112), ``.engine_torque`` (Eq 67/75), ``.throttle_limit``, ``.engine_redline``, ``.motor_torque_limit``,
-    ``.generator_torque_limit`` (D5; both dropped under V7), ``.motor_current_limit``.
+
+def design_guess(branch: Branch, g0: Mapping[str, Any], params: Parameters, options: Options) -> dict[str, Any]:
+    """The numeric closed design at starting values (Fig 43 fixed point; a rough design where none closes), with
+    the design variables and ``fuel_capacity``: the starting values of mission points (:func:`point_guess`)."""
+    g = {**default_guess(branch), **{k: v for k, v in g0.items() if v is not None}}
+    dv = _design_values(g, g["payload_mass"], branch)
+    d = _closed_numeric(dv, g["payload_mass"], branch, params)
+    return {**d, "battery_power_fraction": dv["battery_power_fraction"], "hover_time": dv["hover_time"],
+            "fuel_capacity": dv["fuel_mass"]}
+
+
+def point_guess(design: Mapping[str, Any], mass: float, speed: float, branch: Branch, params: Parameters,
+                options: Options) -> dict[str, float]:
+    """Starting values of a mission operating point of a numeric design (:func:`design_guess`): trim, running
+    line, fuel flow, battery power and a segment-time guess. A point at speed 0 is taken as a hover (battery
+    share gamma, as :func:`point_block` in mode 'hover'), any other as cruise (battery off)."""
+    hover = speed <= 0.0
+    pg = _point_start(design, design["gear_ratio_I"], mass, speed, branch, params, options,
+                      design["battery_power_fraction"] if hover else None)
+    tank_time = design["fuel_capacity"] / pg["fuel_flow"]
+    return {**pg, "time_guess": min(600.0, 0.25 * tank_time) if hover else 0.5 * tank_time,
+            "battery_mass": design["battery_mass"]}
+
+
+def design_block(nlp: NLP, branch: Branch, options: Options, params: Parameters,
+                 g0: Mapping[str, Any]) -> tuple[Any, dict[str, Any], dict[str, float]]:
+    """The sized vehicle (Fig 43 body, D5, D10) without any flight beyond its hover design point.
+
+    Declares the parameters, the design unknowns (``gross_mass``, ``fuel_mass``, the geared stages'
+    ``gear_ratio_I``/``gear_ratio_II``, ``battery_power_fraction``, ``hover_time``, ``generator_speed``), the
+    hover sizing unknowns ``hover.generator_torque`` and ``engine_displacement`` with their equalities
+    (``hover.generator_power``, ``hover.engine_sizing``, ``hover.min_egg_speed`` under that rule), the lower
+    Eq 110 root, the closure (Eq 88) and the hover motor-current limit. Returns (parameter symbols, design
+    quantities, numeric guess of :func:`initial_guess`). The design quantities carry every output of
+    :func:`design_point` plus ``fuel_capacity`` (= ``fuel_mass``), the design variables and
+    ``engine_displacement``: what :func:`point_block` and :mod:`hybridopt.mission` read. Shared by
+    :func:`build` (the report's range / endurance problems) and :mod:`hybridopt.mission` (any mission).
     """
-    g0 = {"payload_mass": 400 * units.LB, **{k: v for k, v in (guess or {}).items()}}
+    g0 = {**default_guess(branch), **{k: v for k, v in g0.items() if v is not None}}
     gs = initial_guess(g0, g0["payload_mass"], branch, params, options)
-    nlp = NLP(f"{NAME} [{branch.name}]")
     P = blocks.declare_parameters(nlp, params)
     m_p = nlp.parameter("payload_mass", g0["payload_mass"], kind="mass", doc="design payload")
 
@@ -720,20 +806,92 @@ def build(branch: Branch = Branch(), options: Options = Options(), params: Param
     nlp.output("payload_mass", m_p, "mass")
     blocks.motor_limits_block(nlp, "hover", d["hover.motor_torque"], d["hover.motor_current"], d["motor_torque_max"],
                               P, gs["scale.motor_torque"], cap_torque=False)
-    m_fh = d["hover.fuel_burned"]
-    nlp.bound("mission.hover_fuel", m_f0 - m_fh, lb=0.0, scale=max(gs["fuel_mass"], 1.0),
+    d = {**d, "gross_mass": m, "fuel_mass": m_f0, "fuel_capacity": m_f0, "payload_mass": m_p, "gear_ratio_I": n1,
+         "gear_ratio_II": n2, "battery_power_fraction": gamma, "hover_time": t_h, "generator_speed": om_g,
+         "engine_displacement": v_disp}
+    return P, d, gs
+
+
+def point_block(nlp: NLP, tag: str, d: Mapping[str, Any], mass: Any, speed: Any, mode: str, branch: Branch,
+                options: Options, P: Any, guess: Mapping[str, float]) -> dict[str, Any]:
+    """One operating point of the sized vehicle at ``mass`` and ``speed``: the cruise nodes of :func:`build`
+    and every mission segment point (D5, D8).
+
+    Fixed-pitch trim (unknowns ``{tag}.induced_velocity``, ``{tag}.tip_speed``; Eqs 5/14, D13), the electric
+    chain (:func:`cruise_point`), the generator at a free speed (unknowns ``{tag}.generator_speed``,
+    ``{tag}.generator_torque``: the virtual CVT) delivering its share (``{tag}.generator_power``, Eq 109), the
+    lower Eq 110 root, the engine point behind stage I (unknown ``{tag}.throttle``; throttle <= 1, redline)
+    and the D5 caps (motor torque and current; generator torque <= TQ_g,max; the torque caps dropped under
+    V7). ``mode`` 'cruise': battery off (Eq 108), the generator delivers P_esc,in and ``battery_power`` is
+    None; 'hover': the battery delivers gamma P_esc,in at this point (the design point's split, Eqs 106-107)
+    and ``battery_power`` is that power [W], the generator the rest (its torque cap carries the motor's 1e-6
+    relative slack: a hover at the design mass can sit on the sizing point). ``fuel_flow`` [kg/s] always.
+    ``guess``: from :func:`point_guess` (or :func:`initial_guess` for the cruise nodes).
+    """
+    if mode not in ("hover", "cruise"):
+        raise ValueError(f"mode must be 'hover' or 'cruise', got {mode!r}")
+    trim = blocks.fixed_pitch_trim_block(nlp, tag, mass, speed, d["disk_area"], branch.n_rotors, P,
+                                         {"v_i": guess["v_i"], "v_t": guess["v_t"], "thrust": guess["thrust"]},
+                                         induced_equation=options.induced_equation, drag_in_lb=options.drag_mass_in_lb)
+    share = d["battery_power_fraction"] if mode == "hover" else None
+    c = cruise_point(d, trim, trim["induced_velocity"], trim["tip_speed"], speed, d["gear_ratio_II"], branch, P, share)
+    om = nlp.variable(f"{tag}.generator_speed", guess["generator_speed"], lb=1.0, ub=1e4, kind="angular_speed",
+                      doc="generator speed (free: virtual CVT, Eqs 115-118)")
+    tq = nlp.variable(f"{tag}.generator_torque", guess["generator_torque"], lb=1e-6, ub=1e5, kind="torque",
+                      doc="generator torque")
+    ge = generator_engine_point(d, tq, om, d["gear_ratio_I"], P)
+    nlp.equal(f"{tag}.generator_power", ge["generator_power"] - c["generator_power_required"],
+              scale=guess["power_scale"], doc="generator output = ESC input less the battery's share "
+              "(Eqs 101, 103, 108, 109)")
+    nlp.bound(f"{tag}.generator_min_speed", om / (2 * P.generator_copper_coeff) - tq, lb=0.0,
+              scale=guess["generator_torque"], doc="lower root of Eq 110 (Eq 112)")
+    ep = blocks.engine_point_block(nlp, tag, ge["engine_torque"], ge["engine_speed"], d["engine_displacement"], P,
+                                   guess["throttle"], guess["engine_torque_scale"])
+    blocks.motor_limits_block(nlp, tag, c["motor_torque"], c["motor_current"], d["motor_torque_max"], P,
+                              guess["motor_torque_scale"], cap_torque=options.cap_cruise_torque)
+    if options.cap_cruise_torque:
+        cap = d["generator_torque_max"] if mode == "cruise" else (1 + 1e-6) * d["generator_torque_max"]
+        nlp.bound(f"{tag}.generator_torque_limit", cap - tq, lb=0.0, scale=guess["generator_torque_scale"],
+                  doc="generator torque <= its hover-sized maximum (D5)")
+    out = {**c, **ge, **ep, "mass": mass, "battery_power": c["battery_power"] if mode == "hover" else None,
+           "virtual_ratio": c["rotor_speed"] / ge["engine_speed"]}
+    out.pop("generator_power_required")
+    return out
+
+
+def build(branch: Branch = Branch(), options: Options = Options(), params: Parameters = DeSmidt2020, *,
+          guess: Mapping[str, float] | None = None, verbose: bool = False) -> Solver:
+    """Build the series-hybrid NLP of one branch (compiled once; solve many times with new parameters/bounds).
+
+    The vehicle of :func:`design_block`, the design mission's hover segment (``mission.hover_fuel``: it leaves
+    fuel, D11) and, if the objective or a constraint needs it, the cruise (:func:`_cruise_block`). Unknowns:
+    ``gross_mass``, the design variables (``fuel_mass``, ``gear_ratio_I``/``gear_ratio_II`` of
+    geared stages, ``battery_power_fraction``, ``hover_time``, ``generator_speed``, ``cruise_speed`` or
+    ``cruise.{k}.cruise_speed``), the hover sizing unknowns ``hover.generator_torque``,
+    ``engine_displacement``, and per cruise node k ``cruise.{k}.induced_velocity``, ``.tip_speed``,
+    ``.generator_speed``, ``.generator_torque``, ``.throttle``. Constraint groups: ``closure`` (Eq 88),
+    ``hover.generator_power`` (Eq 109), ``hover.generator_min_speed`` (Eq 110 lower root / Eq 112),
+    ``hover.engine_sizing``, ``hover.engine_rising_branch`` (Fig 28, D1), ``hover.motor_current_limit``,
+    ``mission.hover_fuel`` (the hover segment leaves fuel, D11), and per node ``cruise.{k}.momentum``,
+    ``.trim``, ``.trim_branch`` (Eqs 5/14, D13), ``.generator_power`` (Eqs 103/109), ``.generator_min_speed``
+    (Eq 112), ``.engine_torque`` (Eq 67/75), ``.throttle_limit``, ``.engine_redline``, ``.motor_torque_limit``,
+    ``.generator_torque_limit`` (D5; both dropped under V7), ``.motor_current_limit`` (:func:`point_block`).
+    """
+    g0 = {**default_guess(branch), **(guess or {})}
+    nlp = NLP(f"{NAME} [{branch.name}]")
+    P, d, gs = design_block(nlp, branch, options, params, g0)
+    nlp.bound("mission.hover_fuel", d["fuel_mass"] - d["hover.fuel_burned"], lb=0.0, scale=max(gs["fuel_mass"], 1.0),
               doc="the hover segment leaves fuel for cruise (D11)")
-
     if options.needs_cruise:
-        _cruise_block(nlp, d, v_disp, m, m_f0, m_fh, n1, n2, branch, options, P, gs)
-
+        _cruise_block(nlp, d, branch, options, P, gs)
     blocks.objective_and_constraints(nlp, options, OBJECTIVES, kind_of)
     return HybridSolver(nlp, branch, options, verbose=verbose)
 
 
-def _cruise_block(nlp: NLP, d: Mapping[str, Any], v_disp: Any, m: Any, m_f0: Any, m_fh: Any, n1: Any, n2: Any,
-                  branch: Branch, options: Options, P: Any, gs: Mapping[str, float]) -> None:
-    """The K cruise nodes (D7/D8): trims, electric chain, free generator speed (virtual CVT), engine points."""
+def _cruise_block(nlp: NLP, d: Mapping[str, Any], branch: Branch, options: Options, P: Any,
+                  gs: Mapping[str, float]) -> None:
+    """The K cruise nodes (D7/D8) from full-after-hover to empty tanks, each a :func:`point_block` in mode
+    'cruise'; the range (Eq 74) over the fuel left after the hover segment."""
     K = options.fuel_nodes
     single = options.speed_schedule == "single"
     if options.speed_schedule not in ("single", "per_node"):
@@ -741,43 +899,21 @@ def _cruise_block(nlp: NLP, d: Mapping[str, Any], v_disp: Any, m: Any, m_f0: Any
     if single:
         v = nlp.variable("cruise_speed", gs["cruise_speed"], scale=30.0, lb=1.0, ub=120.0, kind="speed",
                          doc="cruise speed")
+    m, m_f0, m_fh = d["gross_mass"], d["fuel_mass"], d["hover.fuel_burned"]
     speeds, flows = [], []
     for k in range(K):
         tag = f"cruise.{k}"
         vk = v if single else nlp.variable(f"{tag}.cruise_speed", gs[f"{tag}.cruise_speed"], scale=30.0, lb=1.0,
                                            ub=120.0, kind="speed", doc=f"cruise speed at node {k}")
         mk = node_mass(m, m_f0, m_fh, k, K)
-        trim = blocks.fixed_pitch_trim_block(
-            nlp, tag, mk, vk, d["disk_area"], branch.n_rotors, P,
-            {"v_i": gs[f"{tag}.induced_velocity"], "v_t": gs[f"{tag}.tip_speed"], "thrust": gs[f"scale.{tag}.thrust"]},
-            induced_equation=options.induced_equation, drag_in_lb=options.drag_mass_in_lb)
-        c = cruise_point(d, trim, trim["induced_velocity"], trim["tip_speed"], vk, n2, branch, P)
-        om = nlp.variable(f"{tag}.generator_speed", gs[f"{tag}.generator_speed"], lb=1.0, ub=1e4,
-                          kind="angular_speed", doc="generator speed (free: virtual CVT, Eqs 115-118)")
-        tq = nlp.variable(f"{tag}.generator_torque", gs[f"{tag}.generator_torque"], lb=1e-6, ub=1e5, kind="torque",
-                          doc="generator torque")
-        ge = generator_engine_point(d, tq, om, n1, P)
-        p_scale = gs[f"scale.{tag}.power"]
-        nlp.equal(f"{tag}.generator_power", ge["generator_power"] - c["generator_power_required"], scale=p_scale,
-                  doc="generator output = ESC input, battery off (Eqs 103, 108, 109)")
-        nlp.bound(f"{tag}.generator_min_speed", om / (2 * P.generator_copper_coeff) - tq, lb=0.0,
-                  scale=gs[f"{tag}.generator_torque"], doc="lower root of Eq 110 (Eq 112)")
-        ep = blocks.engine_point_block(nlp, tag, ge["engine_torque"], ge["engine_speed"], v_disp, P,
-                                       gs[f"{tag}.throttle"], gs["scale.engine_torque"])
-        blocks.motor_limits_block(nlp, tag, c["motor_torque"], c["motor_current"], d["motor_torque_max"], P,
-                                  gs["scale.motor_torque"], cap_torque=options.cap_cruise_torque)
-        if options.cap_cruise_torque:
-            nlp.bound(f"{tag}.generator_torque_limit", d["generator_torque_max"] - tq, lb=0.0,
-                      scale=gs["hover.generator_torque"], doc="generator torque <= its hover-sized maximum (D5)")
-        vals = {**c, **ge, **ep, "mass": mk, "battery_power": 0.0 * mk, "cruise_speed": vk,
-                "virtual_ratio": c["rotor_speed"] / ge["engine_speed"]}
-        vals.pop("generator_power_required")
+        node = point_block(nlp, tag, d, mk, vk, "cruise", branch, options, P, _node_guess(gs, tag))
+        vals = {**node, "battery_power": 0.0 * mk, "cruise_speed": vk}
         for key, val in vals.items():
             for name in ([f"{tag}.{key}"] + ([f"cruise.{key}"] if k == 0 else [])):
                 if name not in nlp.variables and not (name == "cruise.cruise_speed"):
                     nlp.output(name, val, kind_of(key))
         speeds.append(vk)
-        flows.append(ep["fuel_flow"])
+        flows.append(node["fuel_flow"])
     burned = m_f0 - m_fh
     if not single:
         nlp.output("cruise_speed", speeds[0], "speed", "cruise speed at node 0")
