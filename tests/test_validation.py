@@ -14,14 +14,16 @@ def test_validate_writes_table_and_figures(tmp_path, capsys):
     text = (tmp_path / "validation.md").read_text()
     rows = {line.split("|")[1].strip(): line for line in text.splitlines() if line.startswith("| R")
             or line.startswith("| S")}
-    assert all(rid in rows for rid in ("R1", "R5", "R6", "R14"))
+    assert all(rid in rows for rid in ("R1", "R5", "R6", "R14", "R16")) and "pending" not in text
     for rid in ("R1", "R2", "R3", "R4", "R10", "R11", "R12", "S2-a", "S2-b", "S2-c", "S2-d", "R14", "R15 (IC)",
                 "R15 (hybrid)", "S3-a"):  # MODEL_NOTES: these reproduce
         assert rows[rid].rstrip(" |").split("|")[-1].strip().startswith("reproduced"), rows[rid]
+    assert "first part reproduced; partial payload reproduced" in rows["R16"]  # Section 5
     for rid in ("R5", "R6", "R8", "R9", "R13"):  # MODEL_NOTES: qualitative only with the default model
         assert "qualitatively" in rows[rid]
     figs = {p.name for p in (tmp_path / "figures").glob("*.png")}
-    assert {"fig11_direct_drive.png", "fig15_gearing.png", "fig18_ratio.png", "fig31_transmission.png"} <= figs
+    assert {"fig11_direct_drive.png", "fig15_gearing.png", "fig18_ratio.png", "fig31_transmission.png",
+            "fig50_matching_n1.5.png", "fig70a_partial_payload_range.png", "fig74_dropoff.png"} <= figs
 
 
 def test_shipped_validation_is_current():
