@@ -280,7 +280,10 @@ class Solver:
         if ipopt_options:
             opts.update({k if "." in k else f"ipopt.{k}": v for k, v in ipopt_options.items()})
         fname = "nlp_" + "_".join(re.findall(r"[A-Za-z0-9]+", nlp.name))
-        self._solver = ca.nlpsol(fname, "ipopt", {"x": x, "p": p, "f": f, "g": g}, opts)
+        self._problem = {"x": x, "p": p, "f": f, "g": g}
+        self._fname, self._opts = fname, opts
+        self._solver = ca.nlpsol(fname, "ipopt", self._problem, opts)
+        self._warm_solver: Any = None
         names = list(nlp.outputs)
         self._out_names = names
         self._out = ca.Function("out", [x, p], [ca.vertcat(*[ca.SX(nlp.outputs[n][0]) for n in names])])
@@ -348,6 +351,17 @@ class Solver:
             out[name] = float(viol.max() * grp.scale) if viol.size else 0.0
         return out
 
+    @property
+    def warm_solver(self) -> Any:
+        """The same NLP with IPOPT's warm-start settings (primal-dual start, small barrier parameter), built
+        on first use: a neighbouring solve then takes a few iterations instead of re-centring from mu = 0.1."""
+        if self._warm_solver is None:
+            opts = {**self._opts, "ipopt.warm_start_init_point": "yes", "ipopt.mu_init": 1e-6,
+                    "ipopt.warm_start_bound_push": 1e-9, "ipopt.warm_start_mult_bound_push": 1e-9,
+                    "ipopt.warm_start_slack_bound_push": 1e-9, "ipopt.mu_strategy": "monotone"}
+            self._warm_solver = ca.nlpsol(self._fname + "_warm", "ipopt", self._problem, opts)
+        return self._warm_solver
+
     # solve ------------------------------------------------------------------------------------------
     def solve(self, params: Mapping[str, float] | None = None, *,
               bounds: Mapping[str, tuple[float, float]] | None = None,
@@ -369,12 +383,14 @@ class Solver:
             xs = self._scaled(x0 or {})
         xs = np.clip(xs, lbx, ubx)
         args: dict[str, Any] = {"x0": xs, "p": p, "lbx": lbx, "ubx": ubx, "lbg": self._lbg, "ubg": self._ubg}
+        solver = self._solver
         if warm is not None:
             args["lam_g0"], args["lam_x0"] = warm.lam_g, warm.lam_x
+            solver = self.warm_solver
         t0 = time.perf_counter()
-        res = self._solver(**args)
+        res = solver(**args)
         wall = time.perf_counter() - t0
-        stats = self._solver.stats()
+        stats = solver.stats()
         xopt = np.array(res["x"]).ravel()
         lam_g = np.array(res["lam_g"]).ravel()
         lam_x = np.array(res["lam_x"]).ravel()

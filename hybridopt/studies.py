@@ -114,7 +114,9 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
                 params[k] = v
             elif k in solver.nlp.variables:
                 bounds[k] = (v, v)
-        sol = solver.solve(params, bounds=bounds, x0=prev if prev is not None else start)
+        sol = solver.solve(params, bounds=bounds, x0=prev if prev is not None else start, warm=prev)
+        if not sol.success and prev is not None:  # primal-only restart from the neighbour
+            sol = solver.solve(params, bounds=bounds, x0=prev)
         if not sol.success and prev is not None:  # a bad warm start must not hide a feasible point
             cold = solver.solve(params, bounds=bounds, x0=start)
             sol = cold if cold.success else sol

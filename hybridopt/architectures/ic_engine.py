@@ -272,13 +272,18 @@ def kind_of(name: str) -> str:
 
 # numeric sizing (fixed point) -- the cheap closed-form start and the reference's inner loop ---------------
 def close_design(fuel_mass: float, payload_mass: float, ratio: float, branch: Branch,
-                 P: Parameters = DeSmidt2020, *, tol: float = 1e-13, max_iter: int = 500) -> dict[str, Any]:
+                 P: Parameters = DeSmidt2020, *, tol: float = 1e-13, max_iter: int = 500,
+                 reuse_split: bool = False) -> dict[str, Any]:
     """Fixed-point iteration of Fig 24 on the gross mass, with the Fig 28 engine bisection and the Eqs 79-81
     minimum-mass stage split inside every iteration; ``converged`` False (and ``reason``) if it fails.
 
     The split is solved with one IPOPT start per iteration: it is a geometric program, convex in the log
-    ratios (:mod:`hybridopt.components.transmission`), so further starts find the same minimum.
+    ratios (:mod:`hybridopt.components.transmission`), so further starts find the same minimum. Every stage
+    mass is proportional to P_e/Omega_e (Eqs 77/78), so the minimising ratios do not depend on the power and
+    speed: ``reuse_split=True`` solves the split once (the same result, for the NLP's starting values); the
+    default re-solves it every iteration as the report's procedure does.
     """
+    split_cache: list[Any] = []
     m = 6.0 * (fuel_mass + payload_mass) + 50.0  # from above: the engine gets easier to size as m grows
     kw = blocks.engine_kwargs(P)
     d: dict[str, Any] = {}
@@ -293,9 +298,14 @@ def close_design(fuel_mass: float, payload_mass: float, ratio: float, branch: Br
                                       mass_density=P.engine_mass_density, **kw)
         if not es.feasible:
             return None, f"engine: {es.reason}"
-        sp = transmission.minimum_mass_split(ratio, float(h["engine_power"]), float(h["engine_speed"]),
-                                             branch.layout, ratio_min=P.stage_ratio_min,
-                                             ratio_max=P.stage_ratio_max, k_gear=P.gear_mass_constant, n_starts=1)
+        if reuse_split and split_cache:
+            sp = split_cache[0]
+        else:
+            sp = transmission.minimum_mass_split(ratio, float(h["engine_power"]), float(h["engine_speed"]),
+                                                 branch.layout, ratio_min=P.stage_ratio_min,
+                                                 ratio_max=P.stage_ratio_max, k_gear=P.gear_mass_constant,
+                                                 n_starts=1)
+            split_cache.append(sp)
         if not sp.success:
             return None, f"transmission: {sp.status}"
         out = design_point(m, fuel_mass, payload_mass, ratio, sp.stage_ratios, es.displacement, branch, P)
@@ -455,7 +465,7 @@ def default_guess(branch: Branch) -> dict[str, float]:
 def design_guess(branch: Branch, g0: Mapping[str, float], params: Parameters, options: Options) -> dict[str, Any]:
     """The numeric closed design at starting values (Fig 24 fixed point; a rough design where none closes)."""
     g = {**default_guess(branch), **{k: v for k, v in g0.items() if v is not None}}
-    d = close_design(g["fuel_mass"], g["payload_mass"], g["overall_ratio"], branch, params)
+    d = close_design(g["fuel_mass"], g["payload_mass"], g["overall_ratio"], branch, params, reuse_split=True)
     if not d["converged"]:
         d = _fallback_design(g["fuel_mass"], g["payload_mass"], g["overall_ratio"], branch, params)
     return {**d, "battery_mass": 0.0, "fuel_capacity": g["fuel_mass"]}
