@@ -174,16 +174,7 @@ def run_points(problem: Problem, tasks: list[tuple[int, list[dict[str, float]]]]
 
         with Client(scheduler) as client:
             futures = client.map(_chunk_task, jobs, pure=False)
-            results = []
-            try:
-                for f in futures:
-                    results.append(f.result())
-                    if progress:
-                        progress.update(len(results[-1]))
-            except KeyboardInterrupt:
-                client.cancel(futures)
-                return [r for res in results for r in res], True
-        return [r for res in results for r in res], False
+            return _collect(futures, progress, lambda: client.cancel(futures))
     import multiprocessing as mp
     from concurrent.futures import ProcessPoolExecutor
 
@@ -191,17 +182,27 @@ def run_points(problem: Problem, tasks: list[tuple[int, list[dict[str, float]]]]
     ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
     with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as ex:
         futures = [ex.submit(_chunk_task, j) for j in jobs]
-        results: list[list[dict[str, Any]]] = []
-        try:
-            for f in futures:
-                results.append(f.result())
-                if progress:
-                    progress.update(len(results[-1]))
-        except KeyboardInterrupt:
+
+        def cancel() -> None:
             for f in futures:
                 f.cancel()
             ex.shutdown(wait=False, cancel_futures=True)
-            return [r for res in results for r in res], True
+
+        return _collect(futures, progress, cancel)
+
+
+def _collect(futures: Sequence[Any], progress: Progress | None, cancel: Callable[[], None]
+             ) -> tuple[list[dict[str, Any]], bool]:
+    """Rows of the chunks in order; on Ctrl-C, cancel the rest and return what is done (interrupted)."""
+    results: list[list[dict[str, Any]]] = []
+    try:
+        for f in futures:
+            results.append(f.result())
+            if progress:
+                progress.update(len(results[-1]))
+    except KeyboardInterrupt:
+        cancel()
+        return [r for res in results for r in res], True
     return [r for res in results for r in res], False
 
 

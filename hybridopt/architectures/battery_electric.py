@@ -14,8 +14,8 @@ rotor count N_r.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 from hybridopt.architectures import DesignVariable, blocks
@@ -84,26 +84,10 @@ class Branch:
 
 
 @dataclass(frozen=True)
-class Options:
+class Options(blocks.BaseOptions):
     """What to build: objective, extra constraints and model variants (MODEL_NOTES V1, V6, V7)."""
 
-    objective: str | tuple[str, str] = "range"
-    constraints: tuple[tuple[str, str, float], ...] = ()  # (output name, ">=" | "<=" | "==", SI value)
-    induced_equation: str = "derived"  # V1: "as_printed"; V8: "total_inflow"
-    drag_mass_in_lb: bool = False  # V6
     cap_cruise_torque: bool = True  # V7: False
-    custom_objective: Callable[[Mapping[str, Any]], Any] | None = field(default=None, compare=False)
-    custom_scale: float = 1.0  # typical magnitude of the custom objective (SI), for scaling
-    epsilon: tuple[tuple[str, str], ...] = ()  # (quantity, ">=" | "<="): bounds set per solve (Pareto fronts)
-    custom_constraints: tuple[tuple[str, Callable[[Mapping[str, Any]], Any], float, float], ...] = field(
-        default=(), compare=False)
-
-    @property
-    def needs_cruise(self) -> bool:
-        names = [self.objective if isinstance(self.objective, str) else self.objective[0]]
-        names += [c[0] for c in self.constraints]
-        return (self.custom_objective is not None or bool(self.custom_constraints)
-                or any(n == "range" or n.startswith("cruise") for n in names))
 
 
 # pure physics composition (floats or symbols) -------------------------------------------------------------
@@ -390,8 +374,8 @@ def make_options(objective: str = "range", sense: str | None = None,
                  constraints: Sequence[tuple[str, str, float]] = (), variants: Mapping[str, Any] | None = None
                  ) -> Options:
     """Build options from problem-file terms (variant keys of :data:`VARIANTS`)."""
-    v = {k: vals[0] for k, vals in VARIANTS.items()} | dict(variants or {})
-    return Options(objective=(objective, sense or OBJECTIVES.get(objective, ("max",))[0]),
+    v = blocks.variant_values(VARIANTS, variants)
+    return Options(objective=blocks.objective_spec(objective, sense, OBJECTIVES),
                    constraints=tuple(constraints), induced_equation=v["induced_velocity_equation"],
                    cap_cruise_torque=bool(v["cap_cruise_motor_torque"]),
                    drag_mass_in_lb=v["drag_area_mass_unit"] == "lb")

@@ -9,7 +9,8 @@ equalities in an :class:`~hybridopt.nlp.NLP`. Mission segments of later issues i
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
 from types import SimpleNamespace
 from typing import Any
 
@@ -278,6 +279,43 @@ def fuel_range(speeds: list[Any], fuel_flows: list[Any], fuel_burned: Any) -> An
         w = [1.0] + [4.0 if i % 2 else 2.0 for i in range(1, k - 1)] + [1.0]
         return h / 3 * sum(wi * fi for wi, fi in zip(w, f, strict=True))
     return h * (sum(f) - 0.5 * (f[0] + f[-1]))
+
+
+# options ----------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class BaseOptions:
+    """What every architecture's build takes: the objective, extra constraints, the custom (Python API)
+    objective and constraints, epsilon constraints (Pareto fronts) and the variants all share (V1/V8, V6).
+    Each architecture subclasses it with its own variants; instances are hashable (the solver-cache key)."""
+
+    objective: str | tuple[str, str] = "range"
+    constraints: tuple[tuple[str, str, float], ...] = ()  # (output name, ">=" | "<=" | "==", SI value)
+    induced_equation: str = "derived"  # V1: "as_printed"; V8: "total_inflow"
+    drag_mass_in_lb: bool = False  # V6
+    custom_objective: Callable[[Mapping[str, Any]], Any] | None = field(default=None, compare=False)
+    custom_scale: float = 1.0  # typical magnitude of the custom objective (SI), for scaling
+    epsilon: tuple[tuple[str, str], ...] = ()  # (quantity, ">=" | "<="): bounds set per solve (Pareto fronts)
+    custom_constraints: tuple[tuple[str, Callable[[Mapping[str, Any]], Any], float, float], ...] = field(
+        default=(), compare=False)
+
+    @property
+    def needs_cruise(self) -> bool:
+        """Whether the objective or a constraint involves forward flight (else the cruise block is left out)."""
+        names = [self.objective if isinstance(self.objective, str) else self.objective[0]]
+        names += [c[0] for c in self.constraints]
+        return (self.custom_objective is not None or bool(self.custom_constraints)
+                or any(n == "range" or n.startswith("cruise") for n in names))
+
+
+def variant_values(variants_table: Mapping[str, Sequence[Any]], given: Mapping[str, Any] | None) -> dict[str, Any]:
+    """Problem-file variants completed with each switch's default (the first allowed value)."""
+    return {k: vals[0] for k, vals in variants_table.items()} | dict(given or {})
+
+
+def objective_spec(objective: str, sense: str | None, objectives: Mapping[str, tuple[str, float]]
+                   ) -> tuple[str, str]:
+    """(name, sense) of an objective, the sense defaulting to the named objective's own."""
+    return objective, sense or objectives.get(objective, ("max",))[0]
 
 
 # objective and constraints ----------------------------------------------------------------------------------

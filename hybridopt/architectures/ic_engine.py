@@ -34,8 +34,8 @@ Misprints found
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import casadi as ca
@@ -131,24 +131,15 @@ class Branch:
 
 
 @dataclass(frozen=True)
-class Options:
+class Options(blocks.BaseOptions):
     """What to build: objective, extra constraints, model variants (V1, V6) and the cruise discretisation (D7).
 
     ``cruise_nodes`` K >= 2 fuel nodes (odd: Simpson); ``speed_schedule`` "single" (one ``cruise_speed``) or
     "per_node" (variables ``cruise.<k>.speed``).
     """
 
-    objective: str | tuple[str, str] = "range"
-    constraints: tuple[tuple[str, str, float], ...] = ()  # (output name, ">=" | "<=" | "==", SI value)
-    induced_equation: str = "derived"  # V1: "as_printed"; V8: "total_inflow"
-    drag_mass_in_lb: bool = False  # V6
     cruise_nodes: int = 5
     speed_schedule: str = "single"
-    custom_objective: Callable[[Mapping[str, Any]], Any] | None = field(default=None, compare=False)
-    custom_scale: float = 1.0  # typical magnitude of the custom objective (SI), for scaling
-    epsilon: tuple[tuple[str, str], ...] = ()  # (quantity, ">=" | "<="): bounds set per solve (Pareto fronts)
-    custom_constraints: tuple[tuple[str, Callable[[Mapping[str, Any]], Any], float, float], ...] = field(
-        default=(), compare=False)
 
     def __post_init__(self) -> None:
         if int(self.cruise_nodes) != self.cruise_nodes or self.cruise_nodes < 2:
@@ -156,13 +147,6 @@ class Options:
         if self.speed_schedule not in VARIANTS["cruise_speed_schedule"]:
             raise ValueError(f"speed_schedule must be one of {VARIANTS['cruise_speed_schedule']}, "
                              f"got {self.speed_schedule!r}")
-
-    @property
-    def needs_cruise(self) -> bool:
-        names = [self.objective if isinstance(self.objective, str) else self.objective[0]]
-        names += [c[0] for c in self.constraints]
-        return (self.custom_objective is not None or bool(self.custom_constraints)
-                or any(n == "range" or n.startswith("cruise") for n in names))
 
 
 # pure physics composition (floats or symbols) -------------------------------------------------------------
@@ -643,8 +627,8 @@ def make_options(objective: str = "range", sense: str | None = None,
                  constraints: Sequence[tuple[str, str, float]] = (), variants: Mapping[str, Any] | None = None
                  ) -> Options:
     """Build options from problem-file terms (variant keys of :data:`VARIANTS`)."""
-    v = {k: vals[0] for k, vals in VARIANTS.items()} | dict(variants or {})
-    return Options(objective=(objective, sense or OBJECTIVES.get(objective, ("max",))[0]),
+    v = blocks.variant_values(VARIANTS, variants)
+    return Options(objective=blocks.objective_spec(objective, sense, OBJECTIVES),
                    constraints=tuple(constraints), induced_equation=v["induced_velocity_equation"],
                    drag_mass_in_lb=v["drag_area_mass_unit"] == "lb", cruise_nodes=int(v["cruise_nodes"]),
                    speed_schedule=v["cruise_speed_schedule"])

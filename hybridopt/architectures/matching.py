@@ -34,6 +34,7 @@ import numpy as np
 from hybridopt.architectures import blocks
 from hybridopt.components import electric_machine, engine, gears
 from hybridopt.nlp import NLP, Solver
+from hybridopt.numerics import golden_min
 from hybridopt.parameters import DeSmidt2020, Parameters
 
 #: WOT-equivalent mean piston speed v_pst/beta [m/s] of the engine at the minimum-m_egg point, found by
@@ -206,24 +207,6 @@ def match_scan(power_out: float, ratio: float, throttle: float = 1.0, efficiency
             best = float(speeds[k])
     d = size_subsystem(power_out, best, ratio, throttle, efficiency, P, geared=geared)
     return _match_from(d, "optimal", "scan")
-
-
-def golden_min(f: Any, lo: float, hi: float, tol: float = 1e-11) -> float:
-    """Minimiser of a unimodal ``f`` on [lo, hi] by golden section to relative width ``tol``."""
-    r = (math.sqrt(5) - 1) / 2
-    a, b = lo, hi
-    c, d = b - r * (b - a), a + r * (b - a)
-    fc, fd = f(c), f(d)
-    while b - a > tol * max(abs(b), 1e-300):
-        if fc <= fd:
-            b, d, fd = d, c, fc
-            c = b - r * (b - a)
-            fc = f(c)
-        else:
-            a, c, fc = c, d, fd
-            d = a + r * (b - a)
-            fd = f(d)
-    return c if fc <= fd else d
 
 
 def min_mass_condition(generator_torque: Any, generator_speed: Any, displacement: Any, ratio: Any, efficiency: Any,

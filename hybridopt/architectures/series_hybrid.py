@@ -41,8 +41,8 @@ Project decisions: the smooth max of D10 (``BATTERY_TIME_SOFTNESS``) and the hov
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -179,30 +179,14 @@ class Branch:
 
 
 @dataclass(frozen=True)
-class Options:
+class Options(blocks.BaseOptions):
     """What to build: objective, extra constraints, model variants (MODEL_NOTES V1, V6, V7) and the cruise
     discretisation (D7: ``fuel_nodes`` K, single speed or one speed per node)."""
 
-    objective: str | tuple[str, str] = "range"
-    constraints: tuple[tuple[str, str, float], ...] = ()  # (output name, ">=" | "<=" | "==", SI value)
-    induced_equation: str = "derived"  # V1: "as_printed"
-    drag_mass_in_lb: bool = False  # V6
     cap_cruise_torque: bool = True  # V7 when False: no cruise motor/generator torque cap
     speed_schedule: str = "single"  # or "per_node"
     fuel_nodes: int = 5
     generator_speed_rule: str = "free"  # "min_egg": the report's Fig 47 choice, as an NLP equality
-    custom_objective: Callable[[Mapping[str, Any]], Any] | None = field(default=None, compare=False)
-    custom_scale: float = 1.0
-    epsilon: tuple[tuple[str, str], ...] = ()  # (quantity, ">=" | "<="): bounds set per solve (Pareto fronts)
-    custom_constraints: tuple[tuple[str, Callable[[Mapping[str, Any]], Any], float, float], ...] = field(
-        default=(), compare=False)
-
-    @property
-    def needs_cruise(self) -> bool:
-        names = [self.objective if isinstance(self.objective, str) else self.objective[0]]
-        names += [c[0] for c in self.constraints]
-        return (self.custom_objective is not None or bool(self.custom_constraints)
-                or any(n == "range" or n == "cruise_speed" or n.startswith("cruise") for n in names))
 
 
 # pure physics composition (floats or symbols) -------------------------------------------------------------
@@ -933,8 +917,8 @@ def make_options(objective: str = "range", sense: str | None = None,
                  constraints: Sequence[tuple[str, str, float]] = (), variants: Mapping[str, Any] | None = None
                  ) -> Options:
     """Build options from problem-file terms (variant keys of :data:`VARIANTS`)."""
-    v = {k: vals[0] for k, vals in VARIANTS.items()} | dict(variants or {})
-    return Options(objective=(objective, sense or OBJECTIVES.get(objective, ("max",))[0]),
+    v = blocks.variant_values(VARIANTS, variants)
+    return Options(objective=blocks.objective_spec(objective, sense, OBJECTIVES),
                    constraints=tuple(constraints), induced_equation=v["induced_velocity_equation"],
                    cap_cruise_torque=bool(v["cap_cruise_motor_torque"]),
                    drag_mass_in_lb=v["drag_area_mass_unit"] == "lb", speed_schedule=v["cruise_speed_schedule"],

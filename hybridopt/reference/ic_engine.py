@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 
 from hybridopt.architectures.ic_engine import Branch, close_design, cruise_node_numeric, cruise_numeric, node_masses
+from hybridopt.numerics import golden_max
 from hybridopt.parameters import DeSmidt2020, Parameters
-from hybridopt.reference.battery_electric import _golden_max
 
 DEFAULT_SPEEDS = np.linspace(2.0, 80.0, 40)
 
@@ -91,7 +91,7 @@ def _scan_max(f: Any, speeds: Sequence[float], refine: bool) -> tuple[float, flo
     if refine:
         lo = float(speeds[max(k - 1, 0)])
         hi = float(speeds[min(k + 1, len(speeds) - 1)])
-        best_v, best = _golden_max(f, lo, hi, best_v, best)
+        best_v, best = golden_max(f, lo, hi, best_v, best)
     return best_v, best
 
 

@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from hybridopt.architectures.series_hybrid import Branch, close_design, mission_numeric
+from hybridopt.numerics import golden_max
 from hybridopt.parameters import DeSmidt2020, Parameters
 
 DEFAULT_SPEEDS = np.linspace(10.0, 60.0, 26)
@@ -63,30 +64,9 @@ def max_range(fuel_mass: float, payload_mass: float, ratio_I: float, ratio_II: f
     best_v, best = float(speeds[k]), float(vals[k])
     if refine:
         lo, hi = float(speeds[max(k - 1, 0)]), float(speeds[min(k + 1, len(speeds) - 1)])
-        best_v, best = _golden_max(rng, lo, hi, best_v, best)
+        best_v, best = golden_max(rng, lo, hi, best_v, best)
     return {"range": best, "speed": best_v, "feasible": True, "reason": "", "design": d,
             "mission": mission_numeric(d, best_v, branch, P, n_nodes=n_nodes, **variants)}
-
-
-def _golden_max(f: Any, lo: float, hi: float, x_best: float, f_best: float, tol: float = 1e-7
-                ) -> tuple[float, float]:
-    r = (math.sqrt(5) - 1) / 2
-    a, b = lo, hi
-    c, d = b - r * (b - a), a + r * (b - a)
-    fc, fd = f(c), f(d)
-    while b - a > tol * max(1.0, abs(b)):
-        if fc > fd:
-            b, d, fd = d, c, fc
-            c = b - r * (b - a)
-            fc = f(c)
-        else:
-            a, c, fc = c, d, fd
-            d = a + r * (b - a)
-            fd = f(d)
-    for x, fx in ((c, fc), (d, fd)):
-        if fx > f_best:
-            x_best, f_best = x, fx
-    return x_best, f_best
 
 
 @dataclass
