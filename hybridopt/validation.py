@@ -573,6 +573,26 @@ def section5_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
              + ("; partial payload reproduced" if part_best == "hybrid" else
                 f"; partial payload not reproduced ({part_best} best: the IC engine's constant-speed rotor loses "
                 "less at part load in this model than the report found)")}]
+    # the same study with every design free (each architecture at its own optimum)
+    free, free_curves = {}, {}
+    for arch, label in ARCHS:
+        res = solve(load_problem(problems / f"section5_{arch}_free.yaml"))
+        free[label] = res.best
+        free_curves[label] = res.off_design_sweeps.get("Fig 70 range vs payload", [])
+    plots.line_figure([(f"{k} (Table 7)", pl[k], [r["range"] / MI for r in v]) for k, v in curves.items()]
+                      + [(f"{k} (free: {free[k].branch})", [units.convert(r["payload"], "lb") for r in v],
+                          [r["range"] / MI for r in v]) for k, v in free_curves.items()],
+                      "actual payload [lb]", "maximum range [mi]", "Fig 70a with every design free",
+                      figdir / "fig70a_free_designs.png")
+    f_rng = {k: d["range"] / MI for k, d in free.items()}
+    f_part = {k: v[len(v) // 2]["range"] / MI for k, v in free_curves.items()}
+    rows.append({"id": "S5-free", "source": "Sec 5 (extension)",
+                 "report": "(not in the report) Section 5 with every design at its own optimum",
+                 "model": "full payload " + ", ".join(f"{k} {f_rng[k]:.1f} mi ({free[k].branch}; Table 7 "
+                                                      f"{rng[k]:.1f})" for k in f_rng)
+                 + "; at 200 lb " + ", ".join(f"{k} {f_part[k]:.1f} mi" for k in f_part)
+                 + f"; longest at full payload: {max(f_rng, key=f_rng.get)}",
+                 "variant": "-", "verdict": "shown (free designs gain most where the rotor count is free)"})
     return rows
 
 

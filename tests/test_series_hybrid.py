@@ -423,3 +423,19 @@ def test_problem_files_fix_zero_and_select_branches():
     assert {b.name for b in q.branches()} == {DIRECT.name, OCTO.name}  # ratios fixed at exactly 1 -> direct
     g = load_problem(ROOT / "problems" / "fig66_69_hybrid_gamma.yaml")
     assert g.sweep["battery_power_fraction"][0] == 0.0 and g.sweep["hover_time"] == [360.0, 540.0, 720.0]
+
+
+def test_v8_total_inflow_variant_selectable():
+    """MODEL_NOTES V8 is a switch of the hybrid too (the shared trim blocks honour it): it solves and moves
+    the range (V1/V8 are alternative readings of the momentum relation)."""
+    from hybridopt.api import solve
+    from hybridopt.problem import problem_from_dict
+
+    base = {"architecture": "series_hybrid", "payload": "400 lb",
+            "design": {"fuel_mass": "15 lb", "gear_ratio_I": 2.0, "gear_ratio_II": 0.3, "battery_power_fraction": 0,
+                       "cruise_speed": "free"},
+            "branches": {"n_rotors": 4, "stage_I": "geared", "stage_II": "geared"}}
+    a = solve(problem_from_dict(base), speed_sweep=False).best
+    b = solve(problem_from_dict({**base, "variants": {"induced_velocity_equation": "total_inflow"}}),
+              speed_sweep=False).best
+    assert a.success and b.success and abs(b["range"] / a["range"] - 1) > 0.05

@@ -14,7 +14,7 @@ def test_validate_writes_table_and_figures(tmp_path, capsys):
     text = (tmp_path / "validation.md").read_text()
     rows = {line.split("|")[1].strip(): line for line in text.splitlines() if line.startswith("| R")
             or line.startswith("| S")}
-    assert all(rid in rows for rid in ("R1", "R5", "R6", "R14", "R16")) and "pending" not in text
+    assert all(rid in rows for rid in ("R1", "R5", "R6", "R14", "R16", "S5-free")) and "pending" not in text
     for rid in ("R1", "R2", "R3", "R4", "R10", "R11", "R12", "S2-a", "S2-b", "S2-c", "S2-d", "R14", "R15 (IC)",
                 "R15 (hybrid)", "S3-a"):  # MODEL_NOTES: these reproduce
         assert rows[rid].rstrip(" |").split("|")[-1].strip().startswith("reproduced"), rows[rid]

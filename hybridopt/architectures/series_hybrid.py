@@ -100,7 +100,8 @@ QUANTITIES = {
     "cruise.tip_speed": "speed", "cruise.virtual_ratio": "dimensionless", "cruise.flight_time": "time",
 }
 #: problem-file variants (MODEL_NOTES V1, V7, V6; D7 speed schedule and node count): allowed, default first
-VARIANTS = {"induced_velocity_equation": ("derived", "as_printed"), "cap_cruise_motor_torque": (True, False),
+VARIANTS = {"induced_velocity_equation": ("derived", "as_printed", "total_inflow"),
+            "cap_cruise_motor_torque": (True, False),
             "drag_area_mass_unit": ("kg", "lb"), "cruise_speed_schedule": ("single", "per_node"),
             "fuel_nodes": (5, 3, 7, 9), "generator_speed_rule": ("free", "min_egg")}
 #: rows of the printed summary
