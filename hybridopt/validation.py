@@ -292,6 +292,21 @@ def ic_engine_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
                  f"(by {100 * min(h_gain):.1f}-{100 * max(h_gain):.1f} %)",
                  "variant": "-", "verdict": "reproduced" if all(interior) and all(h_beats_x) else "not reproduced"})
 
+    opt = _sweep(problems, "fig36_39_ic_optimised")
+    for key, ylabel, conv, fig in (("overall_ratio", "optimum overall ratio n", lambda x: x, "fig36a_ic_ratio"),
+                                   ("cruise_speed", "speed for max range [kt]", lambda x: units.convert(x, "kt"),
+                                    "fig36c_ic_speed"),
+                                   ("gross_mass", "gross weight [lb]", lambda x: units.convert(x, "lb"),
+                                    "fig37a_ic_gross"),
+                                   ("hover_endurance", "hover endurance [min]", lambda x: x / 60, "fig38a_ic_hover"),
+                                   ("range", "maximum range [mi]", lambda x: x / MI, "fig38b_ic_range")):
+        series = []
+        for wf in opt.problem.sweep["fuel_mass"]:
+            xs, ys = _series(opt, "X-type", "payload", key, fuel_mass=wf)
+            series.append((f"W_f0 = {units.convert(wf, 'lb'):.0f} lb", [units.convert(x, "lb") for x in xs],
+                           [conv(y) for y in ys]))
+        plots.line_figure(series, "design payload [lb]", ylabel, f"{fig.split('_')[0].capitalize()}: IC engine "
+                          "(X-type), n and speed optimised", figdir / f"{fig}.png")
     fuel = _sweep(problems, "fig39_ic_range_vs_fuel")
     r2s, series = [], []
     for wp in fuel.problem.sweep["payload"]:
@@ -359,6 +374,9 @@ def series_hybrid_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
     res = solve(load_problem(problems / "hybrid_400lb.yaml"), speed_sweep=False)
     by = {s.branch: s for s in res.solutions}
     geared, direct = by["N_r=4, I geared, II geared"], by["N_r=4, I direct, II direct"]
+    arch = load_problem(problems / "hybrid_400lb.yaml").arch
+    for sol, fig in ((direct, "fig57_hybrid_weights_direct"), (geared, "fig58_hybrid_weights_geared")):
+        plots.mass_breakdown(sol.values, figdir / f"{fig}.png", arch.MASS_ITEMS, 4, sol.branch)
     v1 = solve(closest(load_problem(problems / "hybrid_400lb.yaml")), speed_sweep=False)
     v1b = {s.branch: s for s in v1.solutions}
     rows.append({"id": "R7", "source": "Fig 53",
