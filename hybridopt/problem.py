@@ -488,14 +488,16 @@ def json_schema() -> dict[str, Any]:
     The common keys are described once; what depends on the architecture (design variables, branches,
     objectives, constraint quantities, variants) is given per architecture with ``if``/``then``.
     """
+    from hybridopt.mission import MISSION_OBJECTIVES
+
     quantity = {"type": ["string", "number"], "description": "number with a unit, e.g. '400 lb'"}
-    design_var = {"oneOf": [
+    design_var = {"anyOf": [
         {"const": "free"}, quantity,
         {"type": "object", "additionalProperties": False,
          "properties": {"min": quantity, "max": quantity, "initial": quantity}}]}
 
     def one_or_list(allowed: tuple[Any, ...]) -> dict[str, Any]:
-        return {"oneOf": [{"enum": list(allowed)},
+        return {"anyOf": [{"enum": list(allowed)},
                           {"type": "array", "items": {"enum": list(allowed)}, "minItems": 1}]}
 
     per_arch = []
@@ -507,8 +509,8 @@ def json_schema() -> dict[str, Any]:
                                       for n, dv in A.DESIGN_VARIABLES.items()}},
             "branches": {"type": "object", "additionalProperties": False,
                          "properties": {k: one_or_list(allowed) for k, (allowed, _) in A.BRANCH_KEYS.items()}},
-            "objective": {"oneOf": [
-                {"enum": list(A.OBJECTIVES)},
+            "objective": {"anyOf": [
+                {"enum": list(dict.fromkeys([*A.OBJECTIVES, *MISSION_OBJECTIVES]))},
                 {"type": "object", "maxProperties": 1, "minProperties": 1, "additionalProperties": False,
                  "properties": {"maximize": {"enum": sorted(A.QUANTITIES)},
                                 "minimize": {"enum": sorted(A.QUANTITIES)}}}]},
@@ -538,14 +540,37 @@ def json_schema() -> dict[str, Any]:
             "solver": {"type": "object", "additionalProperties": False, "properties": {
                 "multistart": {"type": "integer", "minimum": 1}, "verbose": {"type": "boolean"}}},
             "output": {"type": "string", "description": TOP_KEYS["output"]},
-            "sweep": {"type": "object", "description": TOP_KEYS["sweep"], "additionalProperties": {"oneOf": [
+            "sweep": {"type": "object", "description": TOP_KEYS["sweep"], "additionalProperties": {"anyOf": [
                 {"type": "array", "items": quantity, "minItems": 1},
                 {"type": "object", "required": ["from", "to", "points"], "additionalProperties": False,
                  "properties": {"from": quantity, "to": quantity, "points": {"type": "integer", "minimum": 2}}}]}},
+            "mission": {"$ref": "#/$defs/mission"},
+            "mission_payload": {**quantity, "description": TOP_KEYS["mission_payload"]},
+            "off_design": {"type": "array", "description": TOP_KEYS["off_design"], "items": {
+                "type": "object", "required": ["mission"], "additionalProperties": False, "properties": {
+                    "name": {"type": "string"}, "mission": {"$ref": "#/$defs/mission"}, "payload": quantity,
+                    "fuel_fraction": {"type": "number", "exclusiveMinimum": 0, "maximum": 1},
+                    "objective": {"enum": list(MISSION_OBJECTIVES)},
+                    "sweep": {"type": "object", "additionalProperties": False, "properties": {
+                        "payload": {"anyOf": [{"type": "array", "items": quantity}, {"type": "object"}]},
+                        "fuel_fraction": {"anyOf": [{"type": "array", "items": {"type": "number"}},
+                                                    {"type": "object"}]}}}}}},
             "pareto": {"type": "object", "description": TOP_KEYS["pareto"], "required": ["versus"],
                        "additionalProperties": False, "properties": {
                            "versus": {"type": "string"}, "sense": {"enum": ["max", "min"]},
                            "points": {"type": "integer", "minimum": 3}}},
         },
         "allOf": per_arch,
+        "$defs": {"mission": {"type": "array", "minItems": 1, "description": TOP_KEYS["mission"], "items": {
+            "type": "object", "minProperties": 1, "maxProperties": 1, "additionalProperties": False, "properties": {
+                "hover": {"anyOf": [quantity, {"const": "max"}, {"type": "object", "additionalProperties": False,
+                                                                 "properties": {"duration": quantity,
+                                                                                "name": {"type": "string"}}}]},
+                "cruise": {"anyOf": [quantity, {"enum": ["max", "radius"]}, {
+                    "type": "object", "additionalProperties": False, "properties": {
+                        "distance": quantity, "speed": quantity, "name": {"type": "string"}}}]},
+                "payload_change": {"anyOf": [quantity, {"const": "drop_all"}]},
+                "reserve": {"anyOf": [{"type": "number"}, {"type": "object", "additionalProperties": False,
+                                                           "properties": {"energy_fraction": {"type": "number"},
+                                                                          "time": quantity}}]}}}}},
     }

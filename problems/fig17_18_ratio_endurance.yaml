@@ -3,7 +3,6 @@
 name: Fig 17 hover endurance vs gear ratio
 architecture: battery_electric
 payload: 400 lb
-design:
 branches: {n_rotors: 4, drive: geared}
 objective: hover_endurance
 sweep:

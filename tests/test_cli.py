@@ -162,3 +162,21 @@ def test_help_shows_examples(capsys):
     with pytest.raises(SystemExit):
         main(["--help"])
     assert "hybridopt solve problems/quickstart.yaml" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("path", PROBLEMS, ids=[p.stem for p in PROBLEMS])
+def test_shipped_problem_files_validate_against_the_schema(path):
+    """`hybridopt schema` is what editors check files with: every shipped file passes it."""
+    jsonschema = pytest.importorskip("jsonschema")
+    schema = json_schema()
+    jsonschema.Draft202012Validator.check_schema(schema)
+    errors = list(jsonschema.Draft202012Validator(schema).iter_errors(yaml.safe_load(path.read_text())))
+    assert not errors, errors[0].message
+
+
+def test_schema_rejects_what_the_loader_rejects():
+    jsonschema = pytest.importorskip("jsonschema")
+    v = jsonschema.Draft202012Validator(json_schema())
+    assert list(v.iter_errors({"architecture": "battery_electric", "payload": "400 lb", "design": {"warp": 1}}))
+    assert list(v.iter_errors({"architecture": "ic_engine", "payload": "1 lb", "branches": {"layout": "Z"}}))
+    assert list(v.iter_errors({"architecture": "steam", "payload": "1 lb"}))
