@@ -33,3 +33,22 @@ def golden_min(f: Callable[[float], float], lo: float, hi: float, tol: float = 1
     """Minimiser of a unimodal ``f`` on [lo, hi] by golden section to relative width ``tol``."""
     x, _ = golden_max(lambda v: -f(v), lo, hi, tol=tol)
     return x
+
+
+def fixed_point(step: Callable[[float], tuple[float, object]], x0: float, *, tol: float = 1e-13,
+                max_iter: int = 500, limit: float = 1e6) -> tuple[float, object, int, str]:
+    """Iterate ``x <- step(x)`` (the report's sizing loops: Figs 3, 24, 43) until the relative change is below
+    ``tol``. ``step`` returns (x_new, state); x_new NaN (or None) means the point cannot be evaluated.
+
+    Returns (x, state of the last evaluation, iterations, status) with status "converged", "failed" (not
+    evaluable, not finite or above ``limit``: the loop diverges) or "max_iter".
+    """
+    x, state = x0, None
+    for it in range(1, max_iter + 1):
+        x_new, state = step(x)
+        if x_new is None or not math.isfinite(x_new) or x_new > limit:
+            return x, state, it, "failed"
+        if abs(x_new - x) <= tol * x_new:
+            return x_new, state, it, "converged"
+        x = x_new
+    return x, state, max_iter, "max_iter"

@@ -21,6 +21,7 @@ from typing import Any
 from hybridopt.architectures import DesignVariable, blocks
 from hybridopt.components import battery, electric_machine, esc, gears, structure
 from hybridopt.nlp import NLP, Solver
+from hybridopt.numerics import fixed_point
 from hybridopt.parameters import DeSmidt2020, Parameters
 
 NAME = "battery_electric"
@@ -173,19 +174,13 @@ def close_design(battery_mass: float, payload_mass: float, ratio: float, branch:
                  P: Parameters = DeSmidt2020, *, tol: float = 1e-13, max_iter: int = 2000
                  ) -> dict[str, Any]:
     """Fixed-point iteration of Fig 3 on the gross mass; ``converged`` False if it diverges."""
-    m = 2.0 * (battery_mass + payload_mass) + 10.0
-    d: dict[str, Any] = {}
-    for it in range(1, max_iter + 1):
+    def step(m: float) -> tuple[float, dict[str, Any]]:
         d = design_point(m, battery_mass, payload_mass, ratio, branch, P)
-        m_new = float(d["mass_sum"])
-        if not math.isfinite(m_new) or m_new > 1e6:
-            return {**d, "gross_mass": math.nan, "converged": False, "iterations": it}
-        if abs(m_new - m) <= tol * m_new:
-            m = m_new
-            break
-        m = m_new
-    else:
-        return {**d, "gross_mass": m, "converged": False, "iterations": max_iter}
+        return float(d["mass_sum"]), d
+
+    m, d, it, status = fixed_point(step, 2.0 * (battery_mass + payload_mass) + 10.0, tol=tol, max_iter=max_iter)
+    if status != "converged":
+        return {**d, "gross_mass": math.nan if status == "failed" else m, "converged": False, "iterations": it}
     d = design_point(m, battery_mass, payload_mass, ratio, branch, P)
     return {**d, "gross_mass": m, "converged": True, "iterations": it}
 

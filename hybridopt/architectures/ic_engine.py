@@ -45,6 +45,7 @@ from hybridopt import units
 from hybridopt.architectures import DesignVariable, blocks
 from hybridopt.components import engine, fuel, structure, transmission
 from hybridopt.nlp import NLP, Solver
+from hybridopt.numerics import fixed_point
 from hybridopt.parameters import DeSmidt2020, Parameters
 
 NAME = "ic_engine"
@@ -295,19 +296,17 @@ def close_design(fuel_mass: float, payload_mass: float, ratio: float, branch: Br
         out = design_point(m, fuel_mass, payload_mass, ratio, sp.stage_ratios, es.displacement, branch, P)
         return {**out, "engine_displacement": es.displacement, "stage_ratios": sp.stage_ratios}, ""
 
-    for it in range(1, max_iter + 1):
+    def step(m: float) -> tuple[float, Any]:
         res, why = evaluate(m)
-        if res is None:
-            return fail(why, it)
-        d = res
-        m_new = float(d["mass_sum"])
-        if not math.isfinite(m_new) or m_new > 1e6:
-            return fail("mass closure diverges", it)
-        if abs(m_new - m) <= tol * m_new:
-            m = m_new
-            break
-        m = m_new
-    else:
+        return (math.nan, why) if res is None else (float(res["mass_sum"]), res)
+
+    m, state, it, status = fixed_point(step, m, tol=tol, max_iter=max_iter)
+    if status == "failed":
+        if isinstance(state, str):
+            return fail(state, it)
+        d = state
+        return fail("mass closure diverges", it)
+    if status == "max_iter":
         return fail("mass closure did not converge", max_iter)
     res, why = evaluate(m)
     if res is None:

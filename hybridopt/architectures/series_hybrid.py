@@ -52,6 +52,7 @@ from hybridopt._math import sqrt
 from hybridopt.architectures import DesignVariable, blocks, matching
 from hybridopt.components import battery, electric_machine, engine, esc, fuel, gears, structure
 from hybridopt.nlp import NLP, Solver
+from hybridopt.numerics import fixed_point
 from hybridopt.parameters import DeSmidt2020, Parameters
 
 NAME = "series_hybrid"
@@ -399,19 +400,14 @@ def close_design(fuel_mass: float, payload_mass: float, ratio_I: float, ratio_II
                              tol=1e-6, max_iter=max_iter)
         if first["converged"]:
             m = first["gross_mass"]
-    d: dict[str, Any] = {}
-    for it in range(1, max_iter + 1):
+    def step(m: float) -> tuple[float, dict[str, Any]]:
         d = _sized(m, fuel_mass, payload_mass, ratio_I, ratio_II, gamma, hover_time, branch, P, generator_speed,
                    search)
-        m_new = d["mass_sum"]
-        if not d["feasible"] or not math.isfinite(m_new) or m_new > 1e5:
-            return {**d, "gross_mass": math.nan, "converged": False, "iterations": it}
-        if abs(m_new - m) <= tol * m_new:
-            m = m_new
-            break
-        m = m_new
-    else:
-        return {**d, "gross_mass": m, "converged": False, "iterations": max_iter}
+        return (d["mass_sum"] if d["feasible"] else math.nan), d
+
+    m, d, it, status = fixed_point(step, m, tol=tol, max_iter=max_iter, limit=1e5)
+    if status != "converged":
+        return {**d, "gross_mass": math.nan if status == "failed" else m, "converged": False, "iterations": it}
     d = _sized(m, fuel_mass, payload_mass, ratio_I, ratio_II, gamma, hover_time, branch, P,
                d["generator_speed"] if search == "min_egg" or generator_speed is not None else None, search)
     return {**d, "gross_mass": m, "converged": True, "iterations": it}
