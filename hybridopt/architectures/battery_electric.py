@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from hybridopt.architectures import DesignVariable, blocks
-from hybridopt.components import battery, electric_machine, esc, gears, structure
+from hybridopt.components import battery, structure
 from hybridopt.nlp import NLP, Solver
 from hybridopt.numerics import fixed_point
 from hybridopt.parameters import DeSmidt2020, Parameters
@@ -104,11 +104,8 @@ def design_point(gross_mass: Any, battery_mass: Any, payload_mass: Any, ratio: A
     eta = P.gear_efficiency if branch.geared else P.unit_ratio_efficiency
     drive = blocks.electric_drive(hov["rotor_torque"], hov["rotor_speed"], ratio, eta, N, P)
     tq_max = drive["motor_torque"]
-    m_m = electric_machine.mass(tq_max, coeff=P.machine_mass_coeff, exponent=P.machine_mass_exp)
-    k_m = electric_machine.torque_constant(m_m, b_k=P.machine_kv_coeff)
-    elec = blocks.motor_electrics(tq_max, drive["motor_speed"], k_m, P)
-    m_gb = gears.stage_mass(tq_max, ratio, k_gear=blocks.gear_constant(P)) if branch.geared else 0.0 * m_m
-    m_esc = esc.mass(drive["esc_output_power"], slope=P.esc_mass_slope, offset=P.esc_mass_offset)
+    sz = blocks.electric_drive_sizing(tq_max, drive["motor_speed"], ratio, branch.geared, drive["esc_output_power"], P)
+    m_m, k_m, m_gb, m_esc = sz["motor_mass"], sz["motor_torque_constant"], sz["gearbox_mass"], sz["esc_mass"]
     per_rotor = hov["rotor_mass"] + m_gb + m_m
     carried = N * per_rotor + m_esc + payload_mass + battery_mass
     m_s = structure.structural_mass(carried, fraction=P.structural_fraction)
@@ -122,7 +119,7 @@ def design_point(gross_mass: Any, battery_mass: Any, payload_mass: Any, ratio: A
         "hover.rotor_speed": hov["rotor_speed"], "hover.rotor_torque": hov["rotor_torque"],
         "hover.rotor_power": hov["rotor_power"], "hover.thrust": hov["thrust"],
         "hover.motor_speed": drive["motor_speed"], "hover.motor_torque": tq_max,
-        "hover.motor_current": elec["motor_current"], "hover.motor_voltage": elec["motor_voltage"],
+        "hover.motor_current": sz["motor_current"], "hover.motor_voltage": sz["motor_voltage"],
         "hover.motor_efficiency": drive["motor_efficiency"],
         "hover.esc_output_power": drive["esc_output_power"], "hover.battery_power": drive["esc_input_power"],
     }

@@ -122,6 +122,19 @@ def electric_drive(rotor_torque: Any, rotor_speed: Any, ratio: Any, gear_efficie
             "esc_input_power": esc.input_power(p_out, efficiency=P.esc_efficiency)}
 
 
+def electric_drive_sizing(motor_torque_max: Any, motor_speed: Any, ratio: Any, geared: bool,
+                          esc_output_power: Any, P: Params) -> dict[str, Any]:
+    """Masses of the hover-sized electric drive: motor (Eq 23) with its K_v/K_m (Eqs 22/24) and hover
+    electrics, the motor/rotor gearbox (Eq 37/100, exactly 0 for direct drive) and the ESC (Eq 52)."""
+    m_m = electric_machine.mass(motor_torque_max, coeff=P.machine_mass_coeff, exponent=P.machine_mass_exp)
+    k_m = electric_machine.torque_constant(m_m, b_k=P.machine_kv_coeff)
+    elec = motor_electrics(motor_torque_max, motor_speed, k_m, P)
+    m_gb = gears.stage_mass(motor_torque_max, ratio, k_gear=gear_constant(P)) if geared else 0.0 * m_m
+    return {"motor_mass": m_m, "motor_torque_constant": k_m, "motor_current": elec["motor_current"],
+            "motor_voltage": elec["motor_voltage"], "gearbox_mass": m_gb,
+            "esc_mass": esc.mass(esc_output_power, slope=P.esc_mass_slope, offset=P.esc_mass_offset)}
+
+
 def motor_electrics(motor_torque: Any, motor_speed: Any, torque_constant: Any, P: Params) -> dict[str, Any]:
     """Motor current and terminal voltage (Eq 21; R_m = a_m K_m^2, E6)."""
     i = electric_machine.current(motor_torque, torque_constant)

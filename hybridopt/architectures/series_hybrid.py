@@ -50,7 +50,7 @@ import numpy as np
 from hybridopt import units
 from hybridopt._math import sqrt
 from hybridopt.architectures import DesignVariable, blocks, matching
-from hybridopt.components import battery, electric_machine, engine, esc, fuel, gears, structure
+from hybridopt.components import battery, electric_machine, engine, fuel, structure
 from hybridopt.nlp import NLP, Solver
 from hybridopt.numerics import fixed_point
 from hybridopt.parameters import DeSmidt2020, Parameters
@@ -244,11 +244,8 @@ def design_point(gross_mass: Any, fuel_mass: Any, payload_mass: Any, ratio_I: An
     sub = matching.subsystem_masses(generator_torque, st["engine_torque"], displacement, ratio_I, branch.geared_I, P)
     gen = matching.generator_point(generator_torque, generator_speed, sub["generator_torque_constant"], P)
     tq_m = hov["motor_torque"]
-    m_m = electric_machine.mass(tq_m, coeff=P.machine_mass_coeff, exponent=P.machine_mass_exp)
-    k_m = electric_machine.torque_constant(m_m, b_k=P.machine_kv_coeff)
-    elec = blocks.motor_electrics(tq_m, hov["motor_speed"], k_m, P)
-    m_gb2 = gears.stage_mass(tq_m, ratio_II, k_gear=blocks.gear_constant(P)) if branch.geared_II else 0.0 * m_m
-    m_esc = esc.mass(hov["esc_output_power"], slope=P.esc_mass_slope, offset=P.esc_mass_offset)
+    sz = blocks.electric_drive_sizing(tq_m, hov["motor_speed"], ratio_II, branch.geared_II, hov["esc_output_power"], P)
+    m_m, k_m, m_gb2, m_esc = sz["motor_mass"], sz["motor_torque_constant"], sz["gearbox_mass"], sz["esc_mass"]
     t_b = battery_time(hover_time, P)
     m_b = battery.minimum_mass(hov["battery_power"], t_b, cell_voltage=P.cell_voltage,
                                cell_resistance=P.cell_resistance, cell_capacity=P.cell_capacity,
@@ -281,7 +278,7 @@ def design_point(gross_mass: Any, fuel_mass: Any, payload_mass: Any, ratio_I: An
         "hover.rotor_speed": hov["rotor_speed"], "hover.rotor_torque": hov["rotor_torque"],
         "hover.rotor_power": hov["rotor_power"], "hover.thrust": hov["thrust"],
         "hover.motor_speed": hov["motor_speed"], "hover.motor_torque": tq_m,
-        "hover.motor_current": elec["motor_current"], "hover.motor_voltage": elec["motor_voltage"],
+        "hover.motor_current": sz["motor_current"], "hover.motor_voltage": sz["motor_voltage"],
         "hover.motor_efficiency": hov["motor_efficiency"], "hover.esc_output_power": hov["esc_output_power"],
         "hover.esc_input_power": hov["esc_input_power"], "hover.battery_power": hov["battery_power"],
         "hover.generator_power": hov["generator_power"], "hover.generator_speed": generator_speed,
