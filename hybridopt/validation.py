@@ -64,6 +64,21 @@ def _best(rows: list[dict[str, Any]], key: str = "objective") -> dict[str, Any]:
     return max(ok, key=lambda r: r[key]) if ok else {}
 
 
+def _curves(res: SweepResult, branch: str, x: str, y: str, group: str, label: str, group_unit: str, y_unit: str,
+            x_unit: str | None, interior: list[bool]) -> list[tuple[str, list[float], list[float]]]:
+    """One curve of ``y`` over ``x`` per swept value of ``group`` (display units), appending to ``interior``
+    whether each curve's maximum lies strictly inside the swept range."""
+    series = []
+    for g in res.problem.sweep[group]:
+        xs, ys = _series(res, branch, x, y, **{group: g})
+        k = int(np.nanargmax(ys))
+        interior.append(0 < k < len(xs) - 1)
+        series.append((f"{label} = {units.convert(g, group_unit):.0f} {group_unit}",
+                       [units.convert(v, x_unit) for v in xs] if x_unit else xs,
+                       [units.convert(v, y_unit) for v in ys]))
+    return series
+
+
 def _series(res: SweepResult, branch: str, x: str, y: str, **where: float) -> tuple[list[float], list[float]]:
     rows = [r for r in res.rows if r["branch"] == branch and all(math.isclose(r[k], v) for k, v in where.items())]
     return [r[x] for r in rows], [r[y] if _ok(r) else math.nan for r in rows]
@@ -130,13 +145,7 @@ def battery_electric_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
     interior = []
     for res, ykey, yunit, ylabel, fig in ((end, "hover_endurance", "min", "hover endurance [min]", "fig11"),
                                           (rng, "range", "mi", "maximum range [mi]", "fig12a")):
-        series = []
-        for wp in res.problem.sweep["payload"]:
-            xs, ys = _series(res, direct, "battery_mass", ykey, payload=wp)
-            k = int(np.nanargmax(ys))
-            interior.append(0 < k < len(xs) - 1)
-            series.append((f"W_p = {units.convert(wp, 'lb'):.0f} lb", [units.convert(v, "lb") for v in xs],
-                           [units.convert(v, yunit) for v in ys]))
+        series = _curves(res, direct, "battery_mass", ykey, "payload", "W_p", "lb", yunit, "lb", interior)
         plots.line_figure(series, "battery weight [lb]", ylabel, f"{fig.capitalize()}: direct drive, N_r = 4",
                           figdir / f"{fig}_direct_drive.png")
     series = []
@@ -214,12 +223,7 @@ def battery_electric_rows(problems: Path, figdir: Path) -> list[dict[str, str]]:
     interior_n = []
     for res, ykey, yunit, ylabel, fig in ((r17, "hover_endurance", "min", "hover endurance [min]", "fig17"),
                                           (r18, "range", "mi", "maximum range [mi]", "fig18")):
-        series = []
-        for wb in res.problem.sweep["battery_mass"]:
-            xs, ys = _series(res, geared, "gear_ratio", ykey, battery_mass=wb)
-            k = int(np.nanargmax(ys))
-            interior_n.append(0 < k < len(xs) - 1)
-            series.append((f"W_b = {units.convert(wb, 'lb'):.0f} lb", xs, [units.convert(v, yunit) for v in ys]))
+        series = _curves(res, geared, "gear_ratio", ykey, "battery_mass", "W_b", "lb", yunit, None, interior_n)
         plots.line_figure(series, "gear ratio n_gb", ylabel, f"{fig.capitalize()}: W_p = 400 lb, N_r = 4",
                           figdir / f"{fig}_ratio.png")
     rows.append({"id": "S2-d", "source": "Figs 17/18", "report": "an optimum gear ratio maximises range and endurance",
