@@ -53,13 +53,20 @@ def median_time(fn, repeats: int) -> tuple[float, object]:
     return statistics.median(times), out
 
 
+def _built(problem, branch, guess, opts=None):
+    """A branch's solver built and its IPOPT instances (cold and warm) compiled for the problem's bounds: the
+    build as a hand-written nlpsol pays it (hybridopt otherwise compiles them on the first solve)."""
+    solver = problem.arch.build(branch, opts or problem.options(), problem.params, guess=guess)
+    solver.prepare({k: v for k, v in problem.bounds(branch).items() if k in solver.nlp.variables})
+    return solver
+
+
 def bench_architecture(name: str, repeats: int) -> dict[str, object]:
     problem = load_problem(ROOT / "problems" / PROBLEMS[name])
     arch = problem.arch
     branch = problem.branches()[0]
     guess = problem.initial(branch)
-    build_s, solver = median_time(lambda: arch.build(branch, problem.options(), problem.params, guess=guess),
-                                  repeats)
+    build_s, solver = median_time(lambda: _built(problem, branch, guess), repeats)
     pv = parameter_values(problem.params, problem.payload)
     bounds = {k: v for k, v in problem.bounds(branch).items() if k in solver.nlp.variables}
     start = {k: v for k, v in arch.start_point(branch, guess, problem.payload, problem.params,
@@ -126,7 +133,7 @@ def bench_versus_hand(name: str, repeats: int) -> dict[str, object]:
 
     def build_h() -> None:
         clear()
-        holder["s"] = arch.build(branch, opts, problem.params, guess=guess)
+        holder["s"] = _built(problem, branch, guess, opts)
 
     def build_w() -> None:
         clear()
@@ -254,6 +261,7 @@ def bench_mission(repeats: int) -> dict[str, object]:
         api.clear_cache()
         t0 = time.perf_counter()
         solver = api.problem_solver(problem, branch)
+        solver.prepare(api._bounds(problem, branch, solver))  # IPOPT's instances, else compiled on first solve
         out[f"mission{n}_build_s"] = time.perf_counter() - t0
         sol = api.solve_branch(problem, branch)
         pv = api.problem_parameters(problem)

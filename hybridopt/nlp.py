@@ -24,8 +24,10 @@ import casadi as ca
 import numpy as np
 
 from hybridopt import interrupts
+from hybridopt.nlp_ipopt import Buffered, Instance
+from hybridopt.nlp_result import SolutionAssembly
 from hybridopt.nlp_symbols import ConstraintGroup, Parameter, Variable
-from hybridopt.solution import Solution, best_of  # noqa: F401 (re-exported: the solve result types)
+from hybridopt.solution import Named, Solution, best_of  # noqa: F401 (re-exported: the solve result types)
 
 
 class NLP:
@@ -165,7 +167,7 @@ class NLP:
 _QUIET = {"ipopt.print_level": 0, "ipopt.sb": "yes", "print_time": False, "show_eval_warnings": False}
 
 
-class Solver:
+class Solver(SolutionAssembly):
     """A compiled NLP: solve with new parameters, bounds and warm starts, never rebuilding."""
 
     def __init__(self, nlp: NLP, *, verbose: bool = False, ipopt_options: Mapping[str, Any] | None = None):
@@ -190,28 +192,37 @@ class Solver:
         fname = "nlp_" + "_".join(re.findall(r"[A-Za-z0-9]+", nlp.name))
         self._problem = {"x": x, "p": p, "f": f, "g": g}
         self._fname, self._opts = fname, opts
-        self._solver = ca.nlpsol(fname, "ipopt", self._problem, opts)
-        self._warm_solver: Any = None
+        # one IPOPT instance per pattern of fixed unknowns (nlp_ipopt), compiled on first use or by prepare()
+        self._instances: dict[bytes, Instance] = {}
         names = list(nlp.outputs)
         self._out_names = names
         out = ca.vertcat(*[ca.SX(nlp.outputs[n][0]) for n in names])
-        self._out_g: Any = None  # (outputs, g) at any point: built on first use (evaluate, residuals)
         lam = ca.SX.sym("lam_g", g.shape[0])
         lag = f + ca.dot(lam, g)
-        # everything a Solution needs at the optimum in one call (each CasADi call costs tens of microseconds)
-        # ... as one vector (one conversion back to numpy), split at these offsets
-        self._at_optimum = ca.Function("at_optimum", [x, p, lam],
-                                       [ca.vertcat(out, g, ca.SX(nlp.objective), ca.gradient(lag, p))])
-        self._at_split = np.cumsum([out.shape[0], g.shape[0], 1])
+        # what a Solution needs at the optimum, in two buffered calls (a CasADi call from Python with array
+        # conversions costs ~60 us, a buffered one a few): at once the rows, the objective and d(Lagrangian)/dx
+        # (the multipliers of fixed unknowns); on first read the outputs and d(Lagrangian)/dp (sensitivities)
+        self._at_optimum = Buffered(ca.Function("at_optimum", [x, p, lam], [g, ca.SX(nlp.objective),
+                                                                            ca.gradient(lag, x)]))
+        self._on_read = Buffered(ca.Function("on_read", [x, p, lam], [out, ca.gradient(lag, p)]))
         self._kinds = {n: o[1] for n, o in nlp.outputs.items()}
+        self._out_index = {n: i for i, n in enumerate(names)}
+        self._sens_names: dict[bytes, dict[str, int]] = {}
         groups = list(nlp.groups.values())
         self._group_names = [grp.name for grp in groups]
         self._group_scale = np.array([grp.scale for grp in groups])
         self._group_start = np.array([grp.start for grp in groups], dtype=int)
         self._group_size = np.array([grp.stop - grp.start for grp in groups], dtype=int)
         self._group_ineq = np.array([not grp.equality for grp in groups], dtype=bool)
+        self._group_lo, self._group_n = self._group_start.tolist(), self._group_size.tolist()
+        self._groups_full = bool(groups) and bool((self._group_size > 0).all())  # reduceat needs no mask
         self._var_names = list(nlp.variables)
         self._par_names = list(nlp.parameters)
+        self._par_index = {n: i for i, n in enumerate(self._par_names)}
+        # per unknown: index, scale, whether its lower/upper bound is a model limit (a parameter expression)
+        self._bound_info = {v.name: (v.index, v.scale, (v.name, "lb") in nlp.param_bounds,
+                                     (v.name, "ub") in nlp.param_bounds) for v in nlp.variables.values()}
+        self._group_index = {n: i for i, n in enumerate(self._group_names)}
         self._x0 = np.array([v.init / v.scale for v in nlp.variables.values()])
         self._scales = np.array([v.scale for v in nlp.variables.values()])
         self._lbx = np.array([v.lb for v in nlp.variables.values()]) / self._scales
@@ -226,6 +237,11 @@ class Solver:
         if sp is not None:
             rows, cols = sp.get_triplet()
             self._rows_of[rows, cols] = True
+        self._parameter_side(nlp, p)
+        self.build_time = time.perf_counter() - t0
+
+    def _parameter_side(self, nlp: NLP, p: Any) -> None:
+        """What depends on the parameters only: defaults, bounds that are parameter expressions, checks."""
         self._p0 = np.array([q.value for q in nlp.parameters.values()])
         # bounds that are parameter expressions: one function p -> their scaled values, evaluated per solve
         self._pb_index = [(nlp.variables[v].index, side) for v, side in nlp.param_bounds]
@@ -242,7 +258,6 @@ class Solver:
         self._pb_upper = np.array([side == "ub" for _, side in self._pb_index], dtype=bool).reshape(n_pb)
         self._check_lim = [(name, lo, hi) for name, (_, lo, hi) in nlp.checks.items()]
         self._p_last: tuple[bytes, tuple[np.ndarray, np.ndarray, np.ndarray]] | None = None
-        self.build_time = time.perf_counter() - t0
 
     # helpers ----------------------------------------------------------------------------------------
     @property
@@ -256,10 +271,12 @@ class Solver:
     def parameter_vector(self, params: Mapping[str, float] | None = None) -> np.ndarray:
         """Default parameter vector with ``params`` (SI, by name) substituted."""
         p = self._p0.copy()
-        for k, v in (params or {}).items():
-            if k not in self.nlp.parameters:
-                raise KeyError(f"unknown NLP parameter {k!r}; known: {self.parameter_names}")
-            p[self.nlp.parameters[k].index] = v
+        if params:
+            idx = self._par_index
+            try:
+                p[[idx[k] for k in params]] = list(params.values())
+            except KeyError as e:
+                raise KeyError(f"unknown NLP parameter {e.args[0]!r}; known: {self.parameter_names}") from None
         return p
 
     def evaluate(self, x: Mapping[str, float] | np.ndarray, params: Mapping[str, float] | None = None
@@ -271,12 +288,7 @@ class Solver:
 
     def _point_values(self, xs: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(outputs SI, scaled constraint rows) at scaled point ``xs``."""
-        if self._out_g is None:
-            pr = self._problem
-            out = ca.vertcat(*[ca.SX(self.nlp.outputs[n][0]) for n in self._out_names])
-            self._out_g = ca.Function("out_g", [pr["x"], pr["p"]], [out, pr["g"]])
-        out, g = self._out_g(xs, p)
-        return np.array(out).ravel(), np.array(g).ravel()
+        return self._on_read.call(xs, p, 0.0)[0].copy(), self._at_optimum.call(xs, p, 0.0)[0].copy()
 
     def _scaled(self, x: Mapping[str, float] | np.ndarray) -> np.ndarray:
         if isinstance(x, Mapping):
@@ -292,14 +304,6 @@ class Solver:
         """Largest violation of each constraint group (SI units of the group) at a point."""
         gv = self._point_values(self._scaled(x), self.parameter_vector(params))[1]
         return self._group_violation(gv)
-
-    def _group_max(self, values: np.ndarray) -> np.ndarray:
-        """Largest entry of ``values`` (>= 0, one per constraint row) per group; 0 for an empty group."""
-        out = np.zeros(len(self._group_names))
-        nonempty = self._group_size > 0
-        if values.size and nonempty.any():
-            out[nonempty] = np.maximum.reduceat(values, self._group_start[nonempty])
-        return out
 
     def _group_violation(self, gv: np.ndarray) -> dict[str, float]:
         viol = np.maximum(np.maximum(self._lbg - gv, gv - self._ubg), 0.0)
@@ -330,16 +334,27 @@ class Solver:
         self._p_last = (key, vals)
         return vals
 
-    @property
-    def warm_solver(self) -> Any:
-        """The same NLP with IPOPT's warm-start settings (primal-dual start, small barrier parameter), built
-        on first use: a neighbouring solve then takes a few iterations instead of re-centring from mu = 0.1."""
-        if self._warm_solver is None:
-            opts = {**self._opts, "ipopt.warm_start_init_point": "yes", "ipopt.mu_init": 1e-6,
-                    "ipopt.warm_start_bound_push": 1e-9, "ipopt.warm_start_mult_bound_push": 1e-9,
-                    "ipopt.warm_start_slack_bound_push": 1e-9, "ipopt.mu_strategy": "monotone"}
-            self._warm_solver = ca.nlpsol(self._fname + "_warm", "ipopt", self._problem, opts)
-        return self._warm_solver
+    def prepare(self, bounds: Mapping[str, tuple[float, float]] | None = None,
+                params: Mapping[str, float] | None = None, *, warm: bool = True) -> None:
+        """Compile the IPOPT instances (cold and, with ``warm``, warm-start) that the solves with ``bounds``
+        (SI) will use, which are otherwise compiled on the first such solve: a build that is timed, or
+        finished before its solves."""
+        lbx, ubx, _ = self._narrowed_bounds(self.parameter_vector(params), bounds or {})
+        inst = self._instance(lbx, ubx)
+        if warm:
+            inst.warm_instance()
+
+    def _instance(self, lbx: np.ndarray, ubx: np.ndarray) -> Instance:
+        """The IPOPT instance of this pattern of fixed unknowns (and of those fixed at 0), compiled on its first
+        solve."""
+        fixed = lbx == ubx
+        zero = fixed & (lbx == 0.0)
+        key = fixed.tobytes() + zero.tobytes()
+        inst = self._instances.get(key)
+        if inst is None:
+            inst = self._instances[key] = Instance(self._problem, fixed, zero, self._rows_of, self._opts,
+                                                   self._fname)
+        return inst
 
     # solve ------------------------------------------------------------------------------------------
     def solve(self, params: Mapping[str, float] | None = None, *,
@@ -354,46 +369,24 @@ class Solver:
         p = self.parameter_vector(params)
         side = self._p_side_values(p)
         lbx, ubx, conflicts = self._narrowed_bounds(p, bounds or {}, side)
-        if isinstance(x0, Solution):
-            xs = x0.x_scaled.copy()
-        else:
-            xs = self._scaled(x0 or {})
+        xs = x0.x_scaled if isinstance(x0, Solution) else self._scaled(x0 or {})
         xs = np.clip(xs, lbx, ubx)
-        lbg, ubg = self._posed_rows(lbx == ubx)
-        args: dict[str, Any] = {"x0": xs, "p": p, "lbx": lbx, "ubx": ubx, "lbg": lbg, "ubg": ubg}
-        solver = self._solver
-        if warm is not None:
-            args["lam_g0"], args["lam_x0"] = warm.lam_g, warm.lam_x
-            solver = self.warm_solver
+        inst = self._instance(lbx, ubx)
+        lam = (warm.lam_g, warm.lam_x) if warm is not None else (None, None)
         t0 = time.perf_counter()
-        with interrupts.guard() as hit:
-            res = solver(**args)
+        # a Ctrl-C inside IPOPT: CasADi either turns it into a failed solve (hit) or, in a buffered call,
+        # surfaces it as SystemError (translated)
+        with interrupts.guard() as hit, interrupts.translated():
+            xopt, lam_g, lam_x, stats = inst.solve(xs, p, lbx, ubx, self._lbg, self._ubg, *lam)
         if hit:  # CasADi turned a Ctrl-C into a failed solve: stop the caller (a study) too
             raise KeyboardInterrupt
         wall = time.perf_counter() - t0
-        with interrupts.translated():  # a Ctrl-C inside these CasADi conversions surfaces as SystemError
-            stats = solver.stats()
-            xopt = np.array(res["x"]).ravel()
-            lam_g = np.array(res["lam_g"]).ravel()
-            lam_x = np.array(res["lam_x"]).ravel()
-            sol = self._solution(xopt, p, lam_g, lam_x, stats, wall, lbx, ubx, feas_tol, side)
+        with interrupts.translated():  # a Ctrl-C inside a CasADi call from C surfaces as SystemError
+            sol = self._solution(xopt, p, lam_g, lam_x, stats, wall, lbx, ubx, feas_tol, side, inst)
         if conflicts:  # a value fixed or bounded outside the model's own limits: the answer is "infeasible"
             sol.violated = conflicts + sol.violated
             sol.status, sol.success = "infeasible", False
         return sol
-
-    def _posed_rows(self, fixed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Constraint bounds with every row that depends on fixed unknowns only relaxed to (-inf, inf): such a
-        row cannot be changed by the solve; its residual is still checked against the real bounds afterwards
-        (a frozen design that no longer closes at new parameter values is reported violated)."""
-        if not fixed.any() or not self._rows_of.size:
-            return self._lbg, self._ubg
-        constant = ~(self._rows_of & ~fixed).any(axis=1)
-        if not constant.any():
-            return self._lbg, self._ubg
-        lbg, ubg = self._lbg.copy(), self._ubg.copy()
-        lbg[constant], ubg[constant] = -np.inf, np.inf
-        return lbg, ubg
 
     def _narrowed_bounds(self, p: np.ndarray, bounds: Mapping[str, tuple[float, float]],
                          side: tuple[Any, ...] | None = None
@@ -405,10 +398,9 @@ class Solver:
         lbx, ubx = self.parameter_bounds(p, side)
         conflicts = []
         for k, (lo, hi) in bounds.items():
-            var = self.nlp.variables[k]
-            i, sc = var.index, var.scale
-            lo_m = lbx[i] * sc if (k, "lb") in self.nlp.param_bounds else -math.inf
-            hi_m = ubx[i] * sc if (k, "ub") in self.nlp.param_bounds else math.inf
+            i, sc, model_lb, model_ub = self._bound_info[k]
+            lo_m = lbx[i] * sc if model_lb else -math.inf
+            hi_m = ubx[i] * sc if model_ub else math.inf
             lo_n, hi_n = max(lo, lo_m), min(hi, hi_m)
             if lo_n > hi_n:
                 amount = max(lo - hi_m, lo_m - hi)
@@ -416,67 +408,6 @@ class Solver:
                 lo_n, hi_n = lo, hi
             lbx[i], ubx[i] = lo_n / sc, hi_n / sc
         return lbx, ubx, conflicts
-
-    def _solution(self, xopt: np.ndarray, p: np.ndarray, lam_g: np.ndarray, lam_x: np.ndarray,
-                  stats: dict[str, Any], wall: float, lbx: np.ndarray, ubx: np.ndarray,
-                  feas_tol: float, side: tuple[Any, ...] | None = None) -> Solution:
-        nlp = self.nlp
-        out, gv, obj, dl = np.split(self._at_optimum(xopt, p, lam_g).full().ravel(), self._at_split)
-        values = dict(zip(self._out_names, out.tolist(), strict=True))
-        viol = np.maximum(np.maximum(self._lbg - gv, gv - self._ubg), 0.0)
-        rel = self._group_max(viol)  # relative to each group's scale: the feasibility verdict is unit-free
-        resid_v = rel * self._group_scale
-        resid = dict(zip(self._group_names, resid_v.tolist(), strict=True))
-        bad = np.flatnonzero(rel > feas_tol)
-        violated = [(self._group_names[i], float(resid_v[i])) for i in bad[np.argsort(-rel[bad], kind="stable")]]
-        xb_viol = np.maximum(np.maximum(lbx - xopt, xopt - ubx), 0.0)
-        violated += [(f"bounds of {self._var_names[i]}", float(xb_viol[i] * self._scales[i]))
-                     for i in np.flatnonzero(xb_viol > feas_tol)]
-        pb, jac, chk = side if side is not None else self._p_side_values(p)
-        for (name, lo, hi), v in zip(self._check_lim, chk.tolist(), strict=True):
-            if v < lo - feas_tol or v > hi + feas_tol:
-                violated.append((name, max(lo - v, v - hi)))
-        ipopt_status = str(stats.get("return_status", "unknown"))
-        ok = bool(stats.get("success", False)) and not violated
-        if ok:
-            status = "optimal" if ipopt_status == "Solve_Succeeded" else "acceptable"
-        elif "Infeasible" in ipopt_status or violated:
-            status = "infeasible"
-        else:
-            status = "failed"
-        sign = -1.0 if nlp.sense == "max" else 1.0
-        unit = sign * nlp.objective_scale
-        objective = float(obj[0])
-        # d(objective)/d(parameter): envelope theorem, converted back from the scaled, signed objective
-        rows = self._pb_rows
-        if rows.size and np.any(lam_x[rows] != 0):
-            model = pb / self._scales[rows]
-            for row, i in enumerate(rows.tolist()):
-                # only where the model's own bound is the active one (not a caller's narrower or fixing bound)
-                upper = bool(self._pb_upper[row])
-                eff = ubx[i] if upper else lbx[i]
-                own = lbx[i] != ubx[i] and abs(eff - model[row]) <= 1e-12 * max(1.0, abs(model[row]))
-                if own and ((upper and lam_x[i] > 0) or (not upper and lam_x[i] < 0)):
-                    dl = dl - lam_x[i] * jac[row] / self._scales[i]
-        sens = dict(zip(self._par_names, (dl * unit).tolist(), strict=True))
-        active: list[tuple[str, float]] = []
-        lam_abs = np.abs(lam_g)
-        for gi in np.flatnonzero(self._group_ineq & (self._group_max(lam_abs) > 1e-8)):
-            lo = self._group_start[gi]
-            k = lo + int(np.argmax(lam_abs[lo:lo + self._group_size[gi]]))
-            active.append((self._group_names[gi], float(-lam_g[k] * unit / self._group_scale[gi])))
-        dobj = -lam_x * unit / self._scales
-        fixed = lbx == ubx
-        sens.update({self._var_names[i]: float(dobj[i]) for i in np.flatnonzero(fixed)})
-        active += [(f"{'upper' if lam_x[i] > 0 else 'lower'} bound of {self._var_names[i]}", float(dobj[i]))
-                   for i in np.flatnonzero(~fixed & (np.abs(lam_x) > 1e-8))]
-        return Solution(
-            status=status, success=ok, objective=objective, objective_name=nlp.objective_name,
-            objective_kind=nlp.objective_kind, sense=nlp.sense, iterations=int(stats.get("iter_count", -1)),
-            wall_time=wall, values=values, kinds=self._kinds,
-            parameters=dict(zip(self._par_names, p.tolist(), strict=True)), residuals=resid,
-            violated=violated, active=active, sensitivities=sens, x_scaled=xopt, lam_g=lam_g, lam_x=lam_x,
-            branch=nlp.name, extra={"ipopt_status": ipopt_status})
 
 
 ObjectiveFn = Callable[[Mapping[str, Any]], Any]

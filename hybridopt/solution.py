@@ -7,12 +7,58 @@ studies, reports) reads; it carries no solver and no CasADi object, so it pickle
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from hybridopt.quantities import si_unit, to_display
+
+
+class Named(Mapping[str, float]):
+    """A read-only name -> float view of a vector: a solve returns its outputs, parameters, residuals and
+    sensitivities this way, so the hundreds of names cost no Python work unless a caller reads them.
+
+    ``index`` (name -> position) is shared by every solution of one solver; ``vector`` belongs to this one,
+    or is computed by ``compute()`` on the first read (what a caller never reads is never evaluated).
+    """
+
+    __slots__ = ("_compute", "_index", "_vector")
+
+    def __init__(self, index: Mapping[str, int], vector: np.ndarray | None = None,
+                 compute: Callable[[], np.ndarray] | None = None) -> None:
+        self._index = index
+        self._vector = vector
+        self._compute = compute
+
+    @property
+    def vector(self) -> np.ndarray:
+        if self._vector is None:
+            assert self._compute is not None
+            self._vector, self._compute = self._compute(), None
+        return self._vector
+
+    def __getitem__(self, name: str) -> float:
+        return float(self.vector[self._index[name]])
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._index
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._index)
+
+    def __len__(self) -> int:
+        return len(self._index)
+
+    def items(self) -> Any:  # one conversion of the vector, not one per name
+        return zip(self._index, self.vector[list(self._index.values())].tolist(), strict=True)
+
+    def __repr__(self) -> str:
+        return repr(dict(self.items()))
+
+    def __reduce__(self) -> tuple[Any, ...]:  # pickles (to a study's worker and back) as a plain dict
+        return dict, (dict(self.items()),)
 
 
 @dataclass
@@ -27,13 +73,13 @@ class Solution:
     sense: str
     iterations: int
     wall_time: float
-    values: dict[str, float]
-    kinds: dict[str, str]
-    parameters: dict[str, float]
-    residuals: dict[str, float]
+    values: Mapping[str, float]
+    kinds: Mapping[str, str]
+    parameters: Mapping[str, float]
+    residuals: Mapping[str, float]
     violated: list[tuple[str, float]]
     active: list[tuple[str, float]]
-    sensitivities: dict[str, float]
+    sensitivities: Mapping[str, float]
     x_scaled: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
     lam_g: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
     lam_x: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))

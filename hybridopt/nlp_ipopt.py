@@ -1,0 +1,162 @@
+"""The IPOPT instances of a :class:`hybridopt.nlp.Solver`: one per pattern of fixed unknowns, called through
+CasADi function buffers.
+
+Why per pattern: a solve that fixes unknowns by equal bounds (a branch's gear ratios, a frozen design, the
+fuel loaded) would otherwise hand IPOPT those unknowns to eliminate itself (``fixed_variable_treatment
+make_parameter``): their rows and columns stay in every Jacobian and Hessian evaluation, and IPOPT evaluates
+the objective gradient twice per iteration to return their bound multipliers. Here they are NLP parameters
+of an instance compiled for that pattern (once, on the first solve with it), and the rows that depend on
+fixed unknowns only (constant there) are left out. Their multipliers are computed by the caller from the
+Lagrangian's gradient (``lam_x = -d(f + lam_g' g)/dx``), which is what IPOPT returns for them.
+
+Why buffers: a CasADi ``Function`` called from Python with a dict of numpy arrays converts every argument and
+result (tens of microseconds per call, about 0.2 ms per IPOPT solve here); a :meth:`casadi.Function.buffer`
+reads and writes preallocated numpy arrays in place.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Mapping
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+#: IPOPT's warm-start settings (primal-dual start, small barrier parameter): a neighbouring solve then takes a
+#: few iterations instead of re-centring from mu = 0.1
+WARM_OPTIONS = {"ipopt.warm_start_init_point": "yes", "ipopt.mu_init": 1e-6, "ipopt.warm_start_bound_push": 1e-9,
+                "ipopt.warm_start_mult_bound_push": 1e-9, "ipopt.warm_start_slack_bound_push": 1e-9,
+                "ipopt.mu_strategy": "monotone"}
+
+
+class Buffered:
+    """A CasADi function called in place: ``call(*inputs)`` copies the inputs into preallocated arrays, runs
+    the function and returns its outputs (views of its own arrays: copy what must outlive the next call).
+
+    Each thread has its own buffer and arrays (a study's tasks may share a process's cached solvers on
+    several threads, e.g. a Dask worker), as CasADi gives each ordinary call its own memory.
+    """
+
+    def __init__(self, fn: ca.Function) -> None:
+        self.fn = fn
+        self._local = threading.local()
+
+    def _own(self) -> _Buffer:
+        own = getattr(self._local, "buffer", None)
+        if own is None:
+            own = self._local.buffer = _Buffer(self.fn)
+        return own
+
+    def call(self, *inputs: Any) -> list[np.ndarray]:
+        own = self._own()
+        for a, v in zip(own.inputs, inputs, strict=False):
+            if a.size:
+                a[:] = v
+        own.run()
+        return own.outputs
+
+    def stats(self) -> dict[str, Any]:
+        """The statistics of this thread's last call (an nlpsol's return status, iterations, timings)."""
+        return self._own().buf.stats()
+
+
+class _Buffer:
+    """One thread's buffer of a function: its input and output arrays, bound once."""
+
+    def __init__(self, fn: ca.Function) -> None:
+        self.buf, self.run = fn.buffer()
+        self.inputs = [np.zeros(fn.numel_in(i)) for i in range(fn.n_in())]
+        self.outputs = [np.zeros(fn.numel_out(i)) for i in range(fn.n_out())]
+        for i, a in enumerate(self.inputs):
+            if a.size:  # an unset (empty) argument reads as zeros
+                self.buf.set_arg(i, memoryview(a))
+        for i, a in enumerate(self.outputs):
+            if a.size:
+                self.buf.set_res(i, memoryview(a))
+
+
+class Instance:
+    """The IPOPT problem of a solver for one pattern of fixed unknowns.
+
+    Parameters
+    ----------
+    problem : dict
+        ``{"x", "p", "f", "g"}``: the solver's SX problem (x scaled unknowns, p parameters).
+    fixed : numpy.ndarray of bool
+        Which unknowns the solves of this instance fix (equal scaled bounds).
+    zero : numpy.ndarray of bool
+        Which of them are fixed at exactly 0 (a hover time or battery share of 0, as in the report's
+        problems): these are substituted as the constant 0, so that the terms they multiply (the hover fuel
+        of a zero hover time) vanish from the derivatives IPOPT evaluates, as in a hand-written NLP.
+    depends : numpy.ndarray of bool
+        ``depends[row, j]``: constraint row ``row`` depends structurally on unknown ``j``.
+    options : dict
+        nlpsol options of the cold solve (the warm one adds :data:`WARM_OPTIONS`).
+    name : str
+        The solver's function name.
+    """
+
+    def __init__(self, problem: Mapping[str, Any], fixed: np.ndarray, zero: np.ndarray, depends: np.ndarray,
+                 options: Mapping[str, Any], name: str) -> None:
+        x, p, f, g = problem["x"], problem["p"], problem["f"], problem["g"]
+        # every unknown fixed: IPOPT keeps them (an empty x is not an NLP) and finds no freedom itself
+        eliminated = fixed & ~fixed.all()
+        zero = zero & eliminated
+        self.free = np.flatnonzero(~eliminated)
+        self.fixed = np.flatnonzero(eliminated & ~zero)  # NLP parameters of this instance
+        self.eliminated = np.flatnonzero(eliminated)  # not IPOPT's unknowns: their multipliers are the caller's
+        if zero.any():
+            zs = ca.vertcat(*[x[int(i)] for i in np.flatnonzero(zero)])
+            f, g = ca.substitute([f, g], [zs], [ca.DM.zeros(zs.shape[0])])
+            depends = np.zeros(depends.shape, dtype=bool)
+            rows, cols = ca.jacobian_sparsity(g, x).get_triplet()
+            depends[rows, cols] = True
+        # rows that depend on fixed unknowns only: constants of this pattern, checked afterwards, not posed
+        # (IPOPT would see a zero Jacobian row, a degree of freedom it does not have)
+        if depends.size and eliminated.any():
+            posed = (depends & ~eliminated).any(axis=1)
+        else:
+            posed = np.ones(g.shape[0], dtype=bool)
+        self.rows = np.flatnonzero(posed)
+        self.n_x, self.n_g, self.n_p = x.shape[0], g.shape[0], p.shape[0]
+        self._problem = {"x": ca.vertcat(*[x[int(i)] for i in self.free]),
+                         "p": ca.vertcat(p, *[x[int(i)] for i in self.fixed]),
+                         "f": f, "g": g if self.rows.size == self.n_g else
+                         ca.vertcat(*[g[int(i)] for i in self.rows]) if self.rows.size else ca.SX(0, 1)}
+        self._options, self._name = dict(options), name
+        self._cold = Buffered(ca.nlpsol(name, "ipopt", self._problem, self._options))
+        self._warm: Buffered | None = None  # built on the first warm start
+        self.last: Buffered = self._cold
+
+    def warm_instance(self) -> Buffered:
+        """The instance with IPOPT's warm-start options, compiled on first use."""
+        if self._warm is None:
+            self._warm = Buffered(ca.nlpsol(self._name + "_warm", "ipopt", self._problem,
+                                            {**self._options, **WARM_OPTIONS}))
+        return self._warm
+
+    def solve(self, x0: np.ndarray, p: np.ndarray, lbx: np.ndarray, ubx: np.ndarray, lbg: np.ndarray,
+              ubg: np.ndarray, lam_g0: np.ndarray | None = None, lam_x0: np.ndarray | None = None
+              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
+        """One IPOPT solve in the solver's full scaled coordinates (cold, or primal-dual warm where both
+        multiplier vectors are given). Returns (x, lam_g, lam_x, stats), full length; ``lam_x`` is 0 for the
+        fixed unknowns and ``lam_g`` 0 for the rows not posed (the caller fills the former)."""
+        free, rows = self.free, self.rows
+        pe = np.concatenate([p, lbx[self.fixed]]) if self.fixed.size else p
+        warm = lam_g0 is not None and lam_x0 is not None
+        fn = self.warm_instance() if warm else self._cold
+        args = [x0[free], pe, lbx[free], ubx[free], lbg[rows], ubg[rows]]
+        if warm:
+            args += [lam_x0[free], lam_g0[rows]]
+        else:
+            args += [0.0, 0.0]
+        x_f, _, _, lx_f, lg_r, _ = fn.call(*args)
+        self.last = fn
+        x = lbx.copy()  # the fixed unknowns at their values
+        x[free] = x_f
+        lam_x = np.zeros(self.n_x)
+        lam_x[free] = lx_f
+        lam_g = np.zeros(self.n_g)
+        lam_g[rows] = lg_r
+        return x, lam_g, lam_x, fn.stats()
