@@ -202,9 +202,12 @@ class Solver(SolutionAssembly):
         # what a Solution needs at the optimum, in two buffered calls (a CasADi call from Python with array
         # conversions costs ~60 us, a buffered one a few): at once the rows, the objective and d(Lagrangian)/dx
         # (the multipliers of fixed unknowns); on first read the outputs and d(Lagrangian)/dp (sensitivities)
-        self._at_optimum = Buffered(ca.Function("at_optimum", [x, p, lam], [g, ca.SX(nlp.objective),
-                                                                            ca.gradient(lag, x)]))
-        self._on_read = Buffered(ca.Function("on_read", [x, p, lam], [out, ca.gradient(lag, p)]))
+        # dense: a buffer reads the nonzeros only (an output that is structurally 0, a gradient entry of a
+        # parameter the problem does not use, would shift the values after it)
+        self._at_optimum = Buffered(ca.Function("at_optimum", [x, p, lam], [
+            ca.densify(g), ca.densify(ca.SX(nlp.objective)), ca.densify(ca.gradient(lag, x))]))
+        self._on_read = Buffered(ca.Function("on_read", [x, p, lam], [ca.densify(out),
+                                                                      ca.densify(ca.gradient(lag, p))]))
         self._kinds = {n: o[1] for n, o in nlp.outputs.items()}
         self._out_index = {n: i for i, n in enumerate(names)}
         self._sens_names: dict[bytes, dict[str, int]] = {}

@@ -65,6 +65,14 @@ class _Buffer:
     """One thread's buffer of a function: its input and output arrays, bound once."""
 
     def __init__(self, fn: ca.Function) -> None:
+        # a buffer reads and writes the nonzeros only: a sparse argument or result would be misaligned with
+        # its dense array (build the function with dense() expressions)
+        for i in range(fn.n_in()):
+            if fn.nnz_in(i) != fn.numel_in(i):
+                raise ValueError(f"input {fn.name_in(i)} of {fn.name()} is sparse: a buffer needs dense ones")
+        for i in range(fn.n_out()):
+            if fn.nnz_out(i) != fn.numel_out(i):
+                raise ValueError(f"output {fn.name_out(i)} of {fn.name()} is sparse: a buffer needs dense ones")
         self.buf, self.run = fn.buffer()
         self.inputs = [np.zeros(fn.numel_in(i)) for i in range(fn.n_in())]
         self.outputs = [np.zeros(fn.numel_out(i)) for i in range(fn.n_out())]

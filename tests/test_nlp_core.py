@@ -147,3 +147,20 @@ def test_threads_sharing_a_solver_each_get_their_own_answer():
     for c, (f, z) in zip(cs, got, strict=True):
         zc, fc, _ = _closed_form(0.5, c, 1.5)
         assert z == pytest.approx(zc, abs=1e-8) and f == pytest.approx(fc, rel=1e-9)
+
+
+def test_structurally_zero_outputs_and_unused_parameters_keep_their_names():
+    """The buffered evaluations read dense vectors: an output that is identically 0 and a parameter that no
+    expression uses (its sensitivity structurally 0) must not shift the values after them."""
+    nlp = NLP("sparse")
+    unused = nlp.parameter("unused", 3.0)
+    a = nlp.parameter("a", 1.0)
+    x = nlp.variable("x", 1.0)
+    nlp.output("zero", 0 * unused)
+    nlp.output("x_twice", 2 * x)
+    nlp.equal("no_row_in_unused", 0 * x)  # a row that is structurally 0 in every unknown
+    nlp.set_objective((x - a) ** 2, sense="min", name="f")
+    sol = nlp.build().solve({"a": 2.5})
+    assert sol.success
+    assert sol["zero"] == 0.0 and sol["x_twice"] == pytest.approx(5.0, rel=1e-9)
+    assert sol.sensitivities["unused"] == 0.0 and sol.sensitivities["a"] == pytest.approx(0.0, abs=1e-8)
