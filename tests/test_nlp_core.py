@@ -156,11 +156,12 @@ def test_structurally_zero_outputs_and_unused_parameters_keep_their_names():
     unused = nlp.parameter("unused", 3.0)
     a = nlp.parameter("a", 1.0)
     x = nlp.variable("x", 1.0)
-    nlp.output("zero", 0 * unused)
+    nlp.output("zero", ca.SX(1, 1))  # a structural zero (no nonzero stored)
+    nlp.output("unused_twice", 2 * unused)
     nlp.output("x_twice", 2 * x)
     nlp.equal("no_row_in_unused", 0 * x)  # a row that is structurally 0 in every unknown
     nlp.set_objective((x - a) ** 2, sense="min", name="f")
     sol = nlp.build().solve({"a": 2.5})
     assert sol.success
-    assert sol["zero"] == 0.0 and sol["x_twice"] == pytest.approx(5.0, rel=1e-9)
+    assert sol["zero"] == 0.0 and sol["unused_twice"] == 6.0 and sol["x_twice"] == pytest.approx(5.0, rel=1e-9)
     assert sol.sensitivities["unused"] == 0.0 and sol.sensitivities["a"] == pytest.approx(0.0, abs=1e-8)
