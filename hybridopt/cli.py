@@ -256,8 +256,9 @@ def _solve(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> 
     written = report.write_result(result, folder, plots=not args.no_plots, system=args.units)
     con.wrote(written)
     code = 0 if result.best is not None else 1
-    con.emit({"command": "solve", "exit_status": code, "folder": folder, "written": written,
-              "result": report.result_dict(result, args.units)})
+    if con.emits:  # the result dict costs as much as result.yaml's: built only when it is printed
+        con.emit({"command": "solve", "exit_status": code, "folder": folder, "written": written,
+                  "result": report.result_dict(result, args.units)})
     return code
 
 
@@ -359,7 +360,8 @@ def _sensitivity(args: argparse.Namespace, problem: Any, formats: tuple[str, ...
     result = solve(problem, speed_sweep=False)
     if result.best is None:
         con.say(report.summary(result, args.units))
-        con.emit({"command": "sensitivity", "exit_status": 1, "result": report.result_dict(result, args.units)})
+        if con.emits:
+            con.emit({"command": "sensitivity", "exit_status": 1, "result": report.result_dict(result, args.units)})
         return 1
     rows = report.sensitivity_table(result.best, problem.params, args.units)
     best = result.best

@@ -39,9 +39,14 @@ class Console:
     def wrote(self, paths: list[Any]) -> None:
         self.say("wrote: " + ", ".join(str(p) for p in paths))
 
+    @property
+    def emits(self) -> bool:
+        """Whether :meth:`emit` prints: a caller builds a costly document (a result dict) only then."""
+        return self.json and not self.quiet
+
     def emit(self, document: dict[str, Any]) -> None:
         """The ``--json`` document on stdout (non-finite numbers as null, so any JSON reader takes it)."""
-        if self.json and not self.quiet:
+        if self.emits:
             print(json.dumps(jsonable(document), indent=2, allow_nan=False))
 
     @property

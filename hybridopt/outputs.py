@@ -106,6 +106,14 @@ def save_figure_atomic(fig: Any, path: str | Path, **kw: Any) -> Path:
     """
     path = Path(path)
     kw.setdefault("format", path.suffix.lstrip(".").lower() or "png")
+    if kw["format"] == "png":  # zlib level 1: the same pixels, files as small (flat plot colours), half the time
+        kw.setdefault("pil_kwargs", {"compress_level": 1})
+    # ``tight_layout`` leaves a placeholder layout engine on the figure, and savefig then draws the whole
+    # figure twice (a layout pass, then the render: a third of a plot's time). The layout is already in
+    # place, so the engine goes (the same public call a figure without one has): one draw, the same pixels.
+    engine = fig.get_layout_engine() if hasattr(fig, "get_layout_engine") else None
+    if engine is not None and type(engine).__name__ == "PlaceHolderLayoutEngine":
+        fig.set_layout_engine(None)
     return _write_atomic(path, lambda f: fig.savefig(f, **kw))
 
 

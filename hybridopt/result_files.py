@@ -10,6 +10,7 @@ older files whose values were bare SI numbers.
 from __future__ import annotations
 
 import csv
+import functools
 import io
 import math
 from pathlib import Path
@@ -60,15 +61,23 @@ def parameter_unit(params: Parameters, name: str, system: str = "us") -> tuple[s
     except KeyError:
         kind = kind_of(name)
         return display_unit(kind, system), from_display(1.0, kind, system)
-    kind = parameter_kind(name, info["user_unit"])
+    return _declared_unit(name, info["user_unit"], info["unit"], system)
+
+
+@functools.lru_cache(maxsize=4096)
+def _declared_unit(name: str, user_unit: str, unit: str, system: str) -> tuple[str, float]:
+    """:func:`parameter_unit` of a declared parameter: a pure function of its name, declared units and the
+    system (the registry is fixed), cached because a result file asks it for every parameter of every branch
+    and an unparsable unit costs a did-you-mean search each time."""
+    kind = parameter_kind(name, user_unit)
     if kind is not None:
         return display_unit(kind, system), from_display(1.0, kind, system)
-    for unit in (info["user_unit"], info["unit"]):
+    for u in (user_unit, unit):
         try:
-            return unit, units.parse_unit(unit)[0]
+            return u, units.parse_unit(u)[0]
         except units.UnitError:
             continue
-    return info["unit"], 1.0
+    return unit, 1.0
 
 
 def sensitivity_table(sol: Any, params: Parameters, system: str = "us", top: int | None = None
