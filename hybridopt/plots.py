@@ -40,6 +40,8 @@ STYLE = {"figure.dpi": 110, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9
 OPTIMUM = {"marker": "*", "ms": 13, "color": "k", "mfc": "gold", "ls": "none", "zorder": 5}
 INFEASIBLE = {"marker": "x", "ms": 6, "ls": "none", "mew": 1.2}
 OK = ("optimal", "acceptable")
+#: bottom margin of the speed plot's panels (fraction of the figure height), above the active-constraint line
+SPEED_BOTTOM = 0.095
 
 
 def _disp(v: float, kind: str, system: str = "us") -> float:
@@ -122,7 +124,11 @@ def performance_vs_speed(sweep: dict[str, list[float]], path: Path, title: str =
         fig.suptitle(title or "Forward-flight performance of the optimised design")
         if active:
             fig.text(0.01, 0.005, "active at the optimum: " + "; ".join(active), fontsize=7, va="bottom")
-        fig.tight_layout(rect=(0, 0.03 if active else 0, 1, 1))
+        # a fixed layout: tight_layout measured every tick label once more before the draw (a third of the
+        # quick start's plotting time); these margins hold the widest of the shipped problems' layouts in both
+        # unit systems (test_cli_speed checks that no label leaves the figure or reaches the next panel)
+        fig.subplots_adjust(left=0.09, right=0.985, bottom=SPEED_BOTTOM + (0.03 if active else 0.0), top=0.92,
+                            wspace=0.25, hspace=0.1)
         save_figure_atomic(fig, path)
         plt.close(fig)
     return path
