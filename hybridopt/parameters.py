@@ -163,10 +163,7 @@ class Parameters:
     @classmethod
     def info(cls, name: str) -> dict[str, str]:
         """Unit, source, description and display unit of one parameter."""
-        for f in dataclasses.fields(cls):
-            if f.name == name:
-                return dict(f.metadata)
-        raise KeyError(name)
+        return dict(_metadata(cls)[name])  # KeyError for an unknown name
 
     @classmethod
     def range(cls, name: str) -> Range:
@@ -228,3 +225,10 @@ class Parameters:
 
 DeSmidt2020 = Parameters()
 """The parameter set of ARL-CR-0850 (DeSmidt 2020), Tables 2, 5, 6 and the empirical fits."""
+
+
+@functools.cache
+def _metadata(cls: type) -> dict[str, Any]:
+    """Each declared field's metadata by name (a result file asks :meth:`Parameters.info` once per parameter
+    and branch; the fields of a dataclass never change)."""
+    return {f.name: f.metadata for f in dataclasses.fields(cls)}

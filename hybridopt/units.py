@@ -6,6 +6,7 @@ Angles are dimensionless (radians); rotational speeds are 1/s (RPM = pi/30 rad/s
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 
@@ -124,6 +125,7 @@ _QTY = re.compile(rf"^\s*({_NUM})\s*(.*?)\s*$")
 _TOKEN = re.compile(r"^([A-Za-z%]+)(?:\^?([-+]?\d+))?$")
 
 
+@functools.lru_cache(maxsize=1024)  # a pure function of the text, asked for each value of a result file
 def parse_unit(unit: str) -> tuple[float, tuple[int, int, int, int]]:
     """Factor to SI and dimension vector of a unit expression like ``ft/s``, ``N m``, ``kg/m^3``, ``1/s``."""
     unit = unit.strip()
