@@ -492,10 +492,10 @@ def main() -> None:
     for st in starts:
         lines.append(f"| numeric start point computed afresh (new design values), {st['architecture']} | "
                      f"{st['start_ms']:.1f} ms | - | - |")
-    row("`hybridopt solve problems/hybrid_400lb.yaml --no-plots` (4 branches, speed sweep; fresh process, bytecode cached)",
-        cli["cli_solve_s"], "s", TARGETS["cli_solve_s"])
-    row("`hybridopt solve problems/quickstart.yaml` with plots (fresh process, bytecode cached)", cli["cli_quickstart_s"], "s",
-        TARGETS["cli_quickstart_s"])
+    row("`hybridopt solve problems/hybrid_400lb.yaml --no-plots` (4 branches, speed sweep; fresh process, "
+        "bytecode cached)", cli["cli_solve_s"], "s", TARGETS["cli_solve_s"])
+    row("`hybridopt solve problems/quickstart.yaml` with plots (fresh process, bytecode cached)",
+        cli["cli_quickstart_s"], "s", TARGETS["cli_quickstart_s"])
     lines.append(f"| 1-segment series-hybrid mission: build / warm solve ({missions['mission1_unknowns']} unknowns, "
                  f"{missions['mission1_status']}) | {missions['mission1_build_s']:.3f} s / "
                  f"{missions['mission1_warm_ms']:.1f} ms | - | - |")
