@@ -256,9 +256,8 @@ def _solve(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> 
     written = report.write_result(result, folder, plots=not args.no_plots, system=args.units)
     con.wrote(written)
     code = 0 if result.best is not None else 1
-    if con.emits:  # the result dict costs as much as result.yaml's: built only when it is printed
-        con.emit({"command": "solve", "exit_status": code, "folder": folder, "written": written,
-                  "result": report.result_dict(result, args.units)})
+    con.emit(lambda: {"command": "solve", "exit_status": code, "folder": folder, "written": written,
+                      "result": report.result_dict(result, args.units)})  # built only when printed
     return code
 
 
@@ -360,8 +359,7 @@ def _sensitivity(args: argparse.Namespace, problem: Any, formats: tuple[str, ...
     result = solve(problem, speed_sweep=False)
     if result.best is None:
         con.say(report.summary(result, args.units))
-        if con.emits:
-            con.emit({"command": "sensitivity", "exit_status": 1, "result": report.result_dict(result, args.units)})
+        con.emit(lambda: {"command": "sensitivity", "exit_status": 1, "result": report.result_dict(result, args.units)})
         return 1
     rows = report.sensitivity_table(result.best, problem.params, args.units)
     best = result.best

@@ -52,9 +52,8 @@ def comparison(args: argparse.Namespace, cmp: Any) -> int:
     written = report_compare.write_comparison(res, folder, plots=not args.no_plots, system=args.units)
     con.wrote(written)
     code = 0 if res.status == "optimal" else 1
-    if con.emits:  # built only when printed (it costs as much as the written comparison file)
-        con.emit({"command": "solve", "exit_status": code, "folder": folder, "written": written,
-                  "result": report_compare.comparison_dict(res)})
+    con.emit(lambda: {"command": "solve", "exit_status": code, "folder": folder, "written": written,
+                      "result": report_compare.comparison_dict(res)})  # built only when printed
     return code
 
 

@@ -12,6 +12,7 @@ import argparse
 import json
 import math
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -41,13 +42,15 @@ class Console:
 
     @property
     def emits(self) -> bool:
-        """Whether :meth:`emit` prints: a caller builds a costly document (a result dict) only then."""
+        """Whether :meth:`emit` prints."""
         return self.json and not self.quiet
 
-    def emit(self, document: dict[str, Any]) -> None:
-        """The ``--json`` document on stdout (non-finite numbers as null, so any JSON reader takes it)."""
+    def emit(self, document: dict[str, Any] | Callable[[], dict[str, Any]]) -> None:
+        """The ``--json`` document on stdout (non-finite numbers as null, so any JSON reader takes it); a
+        callable is called only then (a result's document costs as much as its result file)."""
         if self.emits:
-            print(json.dumps(jsonable(document), indent=2, allow_nan=False))
+            doc = document() if callable(document) else document
+            print(json.dumps(jsonable(doc), indent=2, allow_nan=False))
 
     @property
     def progress(self) -> bool:
