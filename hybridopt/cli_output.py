@@ -12,6 +12,7 @@ import argparse
 import json
 import math
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -39,10 +40,17 @@ class Console:
     def wrote(self, paths: list[Any]) -> None:
         self.say("wrote: " + ", ".join(str(p) for p in paths))
 
-    def emit(self, document: dict[str, Any]) -> None:
-        """The ``--json`` document on stdout (non-finite numbers as null, so any JSON reader takes it)."""
-        if self.json and not self.quiet:
-            print(json.dumps(jsonable(document), indent=2, allow_nan=False))
+    @property
+    def emits(self) -> bool:
+        """Whether :meth:`emit` prints."""
+        return self.json and not self.quiet
+
+    def emit(self, document: dict[str, Any] | Callable[[], dict[str, Any]]) -> None:
+        """The ``--json`` document on stdout (non-finite numbers as null, so any JSON reader takes it); a
+        callable is called only then (a result's document costs as much as its result file)."""
+        if self.emits:
+            doc = document() if callable(document) else document
+            print(json.dumps(jsonable(doc), indent=2, allow_nan=False))
 
     @property
     def progress(self) -> bool:
