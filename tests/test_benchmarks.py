@@ -96,3 +96,69 @@ def test_start_point_is_computed_once_and_handed_out_as_copies():
         mod._guess_of.cache_clear()
         fresh = problem.arch.start_point(*args)
         assert fresh == second  # the cached start is the start
+
+
+def test_aerosandbox_peer_has_hybridopts_optimum():
+    """The AeroSandbox ``Opti`` model of the quick start (benchmarks/peer_asb.py) is the same problem as
+    hybridopt's geared quad: cold and after a +2 % payload primal-dual restart, the optima agree to 1e-6."""
+    pytest.importorskip("aerosandbox", reason="the optional `bench` extra (aerosandbox) is not installed")
+    from dataclasses import replace
+
+    import peer_asb
+
+    problem = load_problem(ROOT / "problems" / "quickstart.yaml")
+    problem = replace(problem, branch_spec={**problem.branch_spec, "drive": ("geared",)})
+    best = api.solve(problem, speed_sweep=False).best
+    heavier = api.solve(replace(problem, payload=1.02 * problem.payload), speed_sweep=False).best
+    peer = peer_asb.battery_electric(problem.params, problem.payload)
+    rng, sol, ok = peer.solve(peer_asb.PAYLOAD)
+    assert ok and best.success
+    assert rng == pytest.approx(best.objective, rel=1e-6)
+    assert problem.payload == pytest.approx(peer_asb.PAYLOAD, rel=1e-12)
+    rng2, _, ok2 = peer.solve(1.02 * peer_asb.PAYLOAD, sol)
+    assert ok2 and rng2 == pytest.approx(heavier.objective, rel=1e-6)
+    assert rng2 < rng  # the payload parameter reached the AeroSandbox model
+
+
+def test_coarse_to_fine_grid_finds_a_known_maximum_and_stops_when_flat():
+    """benchmarks/reference_grid.coarse_to_fine on f = -(x - 0.3)^2 - (y - 1)^2 over [0, 1]^2 (maximum 0 at
+    (0.3, 1), on the bound in y): the spacing halves each level, points are evaluated once, and it stops at the
+    first level whose grid values all lie within the accuracy of its best."""
+    import reference_grid as rg
+
+    calls: list[tuple[float, ...]] = []
+
+    def f(x: tuple[float, ...]) -> float:
+        calls.append(x)
+        return 10.0 - (x[0] - 0.3) ** 2 - (x[1] - 1.0) ** 2  # maximum 10
+
+    levels = rg.coarse_to_fine(f, {"x": (0.0, 1.0), "y": (0.0, 1.0)}, first=3, then=3, levels=30, accuracy=1e-6)
+    assert len(calls) == len(set(calls)) == levels[-1]["points"]
+    assert levels[0]["grid"] == [3, 3] and levels[0]["points"] == 9
+    last = levels[-1]
+    assert last["best"]["y"] == 1.0  # the bound is a point of every level's grid
+    assert last["objective"] == pytest.approx(10.0, abs=1e-6)
+    # level L has spacing s = 0.5 / 2^(L-1) in x and values down to ~s^2 below the best: flat to 1e-6 x 10
+    # once s <= 3.2e-3, i.e. 2^(L-1) >= 158: L = 9
+    assert len(levels) == 9
+    assert rg.first_reaching([r["objective"] for r in levels], 10.0, 1e-3) <= len(levels)
+    assert rg.first_reaching([9.0, 9.5], 10.0, 1e-3) is None
+
+
+def test_reference_history_and_speed_width_keep_the_reference_numbers():
+    """``refined_optimum(history=...)`` records each level's best (the last is the result), and the default
+    golden-section width is the reference's own: its grid optimum is unchanged by the new keyword."""
+    import numpy as np
+
+    from hybridopt import units
+    from hybridopt.architectures import battery_electric as be
+    from hybridopt.reference import battery_electric as ref
+
+    args = (400 * units.LB, be.Branch(4, True), np.linspace(1500, 3000, 4) * units.LB, [0.2, 0.6])
+    hist: list[dict[str, float]] = []
+    best = ref.refined_optimum(*args, levels=2, points=3, history=hist)
+    assert len(hist) == 2 and hist[-1] == best and hist[1]["range"] >= hist[0]["range"]
+    assert ref.refined_optimum(*args, levels=2, points=3, speed_tol=1e-7) == best
+    coarse = ref.refined_optimum(*args, levels=2, points=3, speed_tol=1e-3)
+    # range errs by about the width squared (measured 3e-9 at 1e-3)
+    assert coarse["range"] == pytest.approx(best["range"], rel=1e-7)

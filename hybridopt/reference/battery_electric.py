@@ -41,9 +41,10 @@ def hover_endurance(battery_mass: float, payload_mass: float, ratio: float, bran
 
 def max_range(battery_mass: float, payload_mass: float, ratio: float, branch: Branch,
               P: Parameters = DeSmidt2020, *, speeds: Sequence[float] = DEFAULT_SPEEDS, refine: bool = True,
-              induced_equation: str = "derived", cap_torque: bool = True, drag_in_lb: bool = False
-              ) -> dict[str, Any]:
-    """Maximum range [m] of the closed design over cruise speed: scan, then golden-section refinement.
+              induced_equation: str = "derived", cap_torque: bool = True, drag_in_lb: bool = False,
+              speed_tol: float = 1e-7) -> dict[str, Any]:
+    """Maximum range [m] of the closed design over cruise speed: scan, then golden-section refinement to the
+    relative speed width ``speed_tol`` (range errs by about its square: 1e-3 is enough for 1e-6 of range).
 
     ``induced_equation``, ``cap_torque`` and ``drag_in_lb`` are the variants V1, V7 and V6.
     """
@@ -66,7 +67,7 @@ def max_range(battery_mass: float, payload_mass: float, ratio: float, branch: Br
     if refine:
         lo = float(speeds[max(k - 1, 0)])
         hi = float(speeds[min(k + 1, len(speeds) - 1)])
-        best_v, best = golden_max(rng, lo, hi, best_v, best)
+        best_v, best = golden_max(rng, lo, hi, best_v, best, tol=speed_tol)
     return {"range": best, "speed": best_v, "feasible": True, "reason": "", "design": d,
             "cruise": cruise_numeric(d, best_v, ratio, branch, P, battery_mass=battery_mass, **variants)}
 
@@ -84,7 +85,7 @@ class GridResult:
 
 def grid_optimum(payload_mass: float, branch: Branch, battery_masses: Sequence[float],
                  ratios: Sequence[float] = (1.0,), objective: str = "range", P: Parameters = DeSmidt2020,
-                 *, speeds: Sequence[float] = DEFAULT_SPEEDS) -> GridResult:
+                 *, speeds: Sequence[float] = DEFAULT_SPEEDS, speed_tol: float = 1e-7) -> GridResult:
     """Grid search over battery mass and gear ratio (the report's outer loop) for range or hover endurance."""
     bm, rs = np.asarray(battery_masses, float), np.asarray(ratios, float)
     table = np.full((bm.size, rs.size), np.nan)
@@ -92,7 +93,7 @@ def grid_optimum(payload_mass: float, branch: Branch, battery_masses: Sequence[f
     for i, mb in enumerate(bm):
         for j, n in enumerate(rs):
             if objective == "range":
-                r = max_range(mb, payload_mass, n, branch, P, speeds=speeds)
+                r = max_range(mb, payload_mass, n, branch, P, speeds=speeds, speed_tol=speed_tol)
                 table[i, j], speed[i, j] = r["range"], r["speed"]
             elif objective == "hover_endurance":
                 table[i, j] = hover_endurance(mb, payload_mass, n, branch, P)["hover_endurance"]
@@ -109,15 +110,19 @@ def grid_optimum(payload_mass: float, branch: Branch, battery_masses: Sequence[f
 
 def refined_optimum(payload_mass: float, branch: Branch, battery_masses: Sequence[float],
                     ratios: Sequence[float] = (1.0,), objective: str = "range", P: Parameters = DeSmidt2020,
-                    *, levels: int = 4, points: int = 9) -> dict[str, float]:
-    """Grid search repeatedly zoomed around its best point (the reference's best effort at the optimum)."""
+                    *, levels: int = 4, points: int = 9, speed_tol: float = 1e-7,
+                    history: list[dict[str, float]] | None = None) -> dict[str, float]:
+    """Grid search repeatedly zoomed around its best point (the reference's best effort at the optimum);
+    ``speed_tol`` as in :func:`max_range`; ``history``, if given, receives the best point of every level."""
     bm, rs = np.asarray(battery_masses, float), np.asarray(ratios, float)
     best: dict[str, float] = {}
     for _ in range(levels):
-        res = grid_optimum(payload_mass, branch, bm, rs, objective, P)
+        res = grid_optimum(payload_mass, branch, bm, rs, objective, P, speed_tol=speed_tol)
         if not res.best:
             return best
         best = res.best
+        if history is not None:
+            history.append(best)
         db = (bm.max() - bm.min()) / max(bm.size - 1, 1)
         bm = np.linspace(max(best["battery_mass"] - db, 1e-3), best["battery_mass"] + db, points)
         if rs.size > 1:

@@ -40,8 +40,9 @@ def sequential_design(fuel_mass: float, payload_mass: float, ratio_I: float, rat
 def max_range(fuel_mass: float, payload_mass: float, ratio_I: float, ratio_II: float, gamma: float = 0.0,
               hover_time: float = 0.0, branch: Branch = QUAD_GEARED, P: Parameters = DeSmidt2020, *,
               speeds: Sequence[float] = DEFAULT_SPEEDS, refine: bool = True, n_nodes: int = 5,
-              design: dict[str, Any] | None = None, **variants: Any) -> dict[str, Any]:
-    """Maximum range [m] of the sequential design over one cruise speed: scan, then golden section.
+              design: dict[str, Any] | None = None, speed_tol: float = 1e-7, **variants: Any) -> dict[str, Any]:
+    """Maximum range [m] of the sequential design over one cruise speed: scan, then golden section to the
+    relative speed width ``speed_tol`` (range errs by about its square).
 
     ``variants``: ``induced_equation``, ``cap_torque``, ``drag_in_lb`` (V1, V7, V6) of
     :func:`hybridopt.architectures.series_hybrid.cruise_numeric`. ``design`` reuses a closed design.
@@ -64,7 +65,7 @@ def max_range(fuel_mass: float, payload_mass: float, ratio_I: float, ratio_II: f
     best_v, best = float(speeds[k]), float(vals[k])
     if refine:
         lo, hi = float(speeds[max(k - 1, 0)]), float(speeds[min(k + 1, len(speeds) - 1)])
-        best_v, best = golden_max(rng, lo, hi, best_v, best)
+        best_v, best = golden_max(rng, lo, hi, best_v, best, tol=speed_tol)
     return {"range": best, "speed": best_v, "feasible": True, "reason": "", "design": d,
             "mission": mission_numeric(d, best_v, branch, P, n_nodes=n_nodes, **variants)}
 
