@@ -2,15 +2,20 @@
 
     python benchmarks/run.py              # all figures, ~3 min on 2 cores (the map twice: serial, parallel)
     python benchmarks/run.py --quick      # fewer repeats
+    python benchmarks/run.py --reference-grid   # only the series hybrid's full-design reference grid (10-20
+                                                # min); records results/reference_grid.json for the next run
 
 Figures are medians of several runs. Targets (2-core machine): build <= 0.5 s; cold solve <= 50 ms; warm
 solve <= 10 ms; 50-point Pareto front <= 1 s serial; >= 100x faster than the reference sequential procedure at
-an equal or better objective (NLP build included); peak memory of a 10 000-point sweep <= 300 MB. Against the
+equal accuracy (battery-electric; NLP build included) and >= 1000x for the series hybrid's full design
+(benchmarks/reference_grid.py); peak memory of a 10 000-point sweep <= 300 MB. Against the
 hand-written nlpsol of the same problem (benchmarks/handwritten.py; measured in the same run, interleaved, as
 ratios): cold solve <= 1.5x, warm <= 1.2x, 100-point warm sweep <= 1.2x; Python time per warm solve outside
 IPOPT <= 0.2 ms. Commands: `hybridopt solve problems/hybrid_400lb.yaml --no-plots` <= 0.8 s wall, the quick
 start with plots <= 1.2 s. 12-segment series-hybrid mission: build <= 0.25 s, warm solve <= 15 ms. A 20 x 20
 architecture map of three architectures (problems/map_payload_distance.yaml) <= 60 s on 2 cores (issue 16).
+The peer: AeroSandbox's `Opti` on the quick start (benchmarks/peer_asb.py, the optional `bench` extra; its rows
+say why when it is absent), build, cold and warm solve interleaved with hybridopt's.
 """
 
 from __future__ import annotations
@@ -36,10 +41,13 @@ from hybridopt import __version__, architectures, studies, units  # noqa: E402
 from hybridopt.api import parameter_values  # noqa: E402
 from hybridopt.problem import load_problem  # noqa: E402
 
+sys.path.insert(0, str(ROOT / "benchmarks"))
+import reference_grid  # noqa: E402
+
 TARGETS = {"build_s": 0.5, "cold_ms": 50.0, "warm_ms": 10.0, "front_s": 1.0, "speedup": 100.0, "peak_mb": 300.0,
            "refuse_s": 1.0, "cold_ratio": 1.5, "warm_ratio": 1.2, "sweep_ratio": 1.2, "overhead_ms": 0.2,
            "cli_solve_s": 0.8, "cli_quickstart_s": 1.2, "mission12_build_s": 0.25, "mission12_warm_ms": 15.0,
-           "map_s": 60.0}
+           "map_s": 60.0, "hybrid_speedup": 1000.0}
 PROBLEMS = {"battery_electric": "quickstart.yaml", "ic_engine": "ic_engine_400lb.yaml",
             "series_hybrid": "hybrid_400lb.yaml"}
 
@@ -195,6 +203,71 @@ def bench_versus_hand(name: str, repeats: int) -> dict[str, object]:
             "best_ratios": best}
 
 
+def bench_peer(repeats: int) -> dict[str, object]:
+    """hybridopt against AeroSandbox's ``Opti`` on the quick start's geared battery-electric quad
+    (benchmarks/peer_asb.py), interleaved: build (hybridopt: its solver; AeroSandbox: the ``Opti`` model, whose
+    IPOPT instance ``opti.solve`` builds on every call), cold solve (hybridopt: its start point plus the
+    solve; AeroSandbox: ``opti.solve`` from the same start), warm (+2 % payload, primal-dual both). Without
+    aerosandbox: the reason, and no figures."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import peer_asb
+
+    t0 = time.perf_counter()
+    reason = peer_asb.missing()  # imports aerosandbox: once per process, not counted in the build
+    import_s = time.perf_counter() - t0
+    if reason:
+        return {"peer_missing": reason}
+    import aerosandbox
+
+    from hybridopt import solving
+
+    problem = load_problem(ROOT / "problems" / "quickstart.yaml")
+    arch, branch = problem.arch, problem.branches()[0]
+    guess, opts = problem.initial(branch), problem.options()
+    holder: dict[str, object] = {}
+
+    def build_h() -> None:
+        holder["s"] = arch.build(branch, opts, problem.params, guess=guess)
+
+    def build_a() -> None:
+        holder["a"] = peer_asb.battery_electric(problem.params, problem.payload)
+
+    build_h_s, build_a_s, build_r = _interleaved(build_h, build_a, repeats)
+    solver, peer = holder["s"], holder["a"]
+    pv = parameter_values(problem.params, problem.payload)
+    bounds = {k: v for k, v in problem.bounds(branch).items() if k in solver.nlp.variables}
+
+    def cold_h() -> None:
+        start = arch.start_point(branch, guess, problem.payload, problem.params, opts)
+        holder["sol"] = solving.attempt(solver, pv, bounds, start)
+
+    def cold_a() -> None:
+        holder["asol"] = peer.solve(problem.payload)
+
+    cold_h_s, cold_a_s, cold_r = _interleaved(cold_h, cold_a, repeats)
+    sol, (rng, asol, ok) = holder["sol"], holder["asol"]
+    cold_it = peer.iterations
+    pv2 = {**pv, "payload_mass": 1.02 * problem.payload}
+
+    def warm_h() -> None:
+        holder["warm"] = solver.solve(pv2, bounds=bounds, x0=sol, warm=sol)
+
+    def warm_a() -> None:
+        holder["awarm"] = peer.solve(1.02 * problem.payload, asol)
+
+    warm_h_s, warm_a_s, warm_r = _interleaved(warm_h, warm_a, 3 * repeats)
+    warm, (rng2, _, ok2) = holder["warm"], holder["awarm"]
+    return {"peer_version": aerosandbox.__version__, "peer_import_s": import_s, "branch": branch.name,
+            "peer_ok": ok and ok2,
+            "peer_gap": abs(rng - sol.objective) / sol.objective,
+            "peer_warm_gap": abs(rng2 - warm.objective) / warm.objective,
+            "peer_build_s": build_a_s, "peer_hbuild_s": build_h_s, "peer_build_ratio": 1 / build_r,
+            "peer_cold_ms": 1e3 * cold_a_s, "peer_hcold_ms": 1e3 * cold_h_s, "peer_cold_ratio": 1 / cold_r,
+            "peer_warm_ms": 1e3 * warm_a_s, "peer_hwarm_ms": 1e3 * warm_h_s, "peer_warm_ratio": 1 / warm_r,
+            "peer_cold_iterations": cold_it, "peer_warm_iterations": peer.iterations,
+            "peer_hcold_iterations": sol.iterations, "peer_hwarm_iterations": warm.iterations}
+
+
 def bench_start(name: str, repeats: int) -> dict[str, object]:
     """The architecture's numeric start point computed afresh (no cached start): new design values."""
     from hybridopt.architectures.ic_engine import numeric as icn
@@ -296,61 +369,6 @@ def bench_front(repeats: int) -> dict[str, object]:
     return {"front_s": t, "front_points": len(res.rows), "front_feasible": ok}
 
 
-def bench_reference(repeats: int) -> dict[str, object]:
-    """The report's Fig 3 procedure (fixed point + speed scan + grid over battery and ratio) vs one NLP solve."""
-    from hybridopt.architectures import battery_electric as be
-    from hybridopt.reference import battery_electric as ref
-
-    problem = load_problem(ROOT / "problems" / "quickstart.yaml")
-    problem = replace(problem, constraints=())
-    branch = be.Branch(4, True)
-    grid_b = np.linspace(200, 4000, 20) * units.LB
-    grid_n = np.linspace(0.2, 1.0, 9)
-    ref_s, best = median_time(lambda: ref.refined_optimum(problem.payload, branch, grid_b, grid_n, "range",
-                                                          problem.params, levels=3), max(1, repeats // 3))
-    pv = parameter_values(problem.params, problem.payload)
-
-    def nlp():  # build included: the reference needs none, so the NLP pays its own
-        solver = be.build(branch, be.Options("range"), problem.params, guess=problem.initial(branch))
-        s = be.start_point(branch, problem.initial(branch), problem.payload, problem.params)
-        return solver.solve(pv, x0={k: v for k, v in s.items() if k in solver.nlp.variables})
-
-    nlp_s, sol = median_time(nlp, repeats)
-    return {"reference_s": ref_s, "reference_range_mi": best["range"] / units.MILE, "nlp_s": nlp_s,
-            "nlp_range_mi": sol.objective / units.MILE, "speedup": ref_s / nlp_s,
-            "objective_ratio": sol.objective / best["range"]}
-
-
-def bench_hybrid_reference() -> dict[str, object]:
-    """The series hybrid's full design optimisation (both stage ratios, cruise speed, the hover generator speed
-    by the report's Fig 47 minimum-m_egg rule; 400 lb, 15 lb fuel), NLP build included, against the cost of ONE
-    point of the report's Fig 52 ratio grid (Fig 43 fixed point with the Fig 47 search at every pass, speed scan
-    with golden section, running-line search per node). A grid at the NLP's accuracy needs many such points;
-    the figure is the per-point ratio, a lower bound of the speed-up."""
-    from hybridopt import api
-    from hybridopt.architectures import series_hybrid as sh
-    from hybridopt.problem import problem_from_dict
-    from hybridopt.reference import series_hybrid as ref
-
-    problem = problem_from_dict({"architecture": "series_hybrid", "payload": "400 lb",
-                                 "design": {"fuel_mass": "15 lb", "battery_power_fraction": 0},
-                                 "branches": {"n_rotors": 4, "stage_I": "geared", "stage_II": "geared"},
-                                 "variants": {"generator_speed_rule": "min_egg"}, "objective": "range"})
-    t0 = time.perf_counter()
-    r = ref.max_range(15 * units.LB, 400 * units.LB, 2.0, 0.3)
-    ref_s = time.perf_counter() - t0
-
-    def nlp():
-        api.clear_cache()
-        sh.numeric._guess_of.cache_clear()
-        return api.solve(problem, speed_sweep=False).best
-
-    nlp_s, sol = median_time(nlp, 3)
-    return {"href_point_s": ref_s, "href_point_range_mi": r["range"] / units.MILE, "hnlp_s": nlp_s,
-            "hnlp_range_mi": sol.objective / units.MILE, "hnlp_ratio_I": sol["gear_ratio_I"],
-            "hnlp_ratio_II": sol["gear_ratio_II"], "hspeedup_point": ref_s / nlp_s}
-
-
 SWEEP_CHILD = """
 import resource, sys, time
 sys.path.insert(0, {root!r})
@@ -423,27 +441,94 @@ def bench_map(n: int = 20) -> dict[str, object]:
     return out
 
 
+def reference_rows(refb: list[dict[str, object]], href: dict[str, object] | None) -> list[str]:
+    """Rows of the reference procedure at equal accuracy (benchmarks/reference_grid.py)."""
+    out = []
+    for r in refb:
+        acc = r["accuracy"]
+        label = (f"speed-up over the reference procedure, battery-electric, at equal accuracy ({acc:g} of range), "
+                 f"NLP build included (reference: 20 x 9 grid over battery mass x ratio + {r['levels'] - 1} zooms of "
+                 f"9 x 9, {r['points']} points, golden-section speed width {r['speed_tol']:.1g}: "
+                 f"{r['reference_s']:.2f} s, {r['reference_range_mi']:.5f} mi, {r['gap']:.1e} below the NLP's "
+                 f"{r['nlp_range_mi']:.5f} mi in {1e3 * r['nlp_s']:.1f} ms; to the reference's own convergence test, "
+                 f"{r['converged_levels']} levels, {r['converged_points']} points: {r['converged_speedup']:.0f} x)")
+        if acc == min(x["accuracy"] for x in refb):
+            met = r["speedup"] >= TARGETS["speedup"]
+            out.append(f"| {label} | {r['speedup']:.0f} x | >= {TARGETS['speedup']:g} x | {'yes' if met else 'NO'} |")
+        else:
+            out.append(f"| {label} | {r['speedup']:.0f} x | - | - |")
+    label = ("series hybrid, full design (n_I, n_II, battery power fraction, fuel mass free; cruise speed; Fig 47 "
+             "generator-speed rule), NLP build included, vs the reference procedure at equal accuracy")
+    if href is None:
+        out.append(f"| {label} | not measured (run `python benchmarks/run.py --reference-grid`) | "
+                   f">= {TARGETS['hybrid_speedup']:g} x | - |")
+        return out
+    d, nd = href["reference_design"], href["nlp_design"]
+    label += (f" ({href['accuracy']:g} of range; measured {href['date']} by `--reference-grid`: coarse-to-fine grid, "
+              f"3 points per axis, each level half the spacing, {href['reference_levels']} levels, "
+              f"{href['reference_points']} points, golden-section speed width {href['speed_tol']:g}: "
+              f"{href['reference_s']:.0f} s, {href['reference_range_mi']:.1f} mi at fuel {d['fuel_mass']:.1f} kg, "
+              f"n_I {d['gear_ratio_I']:.3f}, n_II {d['gear_ratio_II']:.3f}, gamma {d['battery_power_fraction']:.3f}, "
+              f"{href['gap']:.1e} below the NLP's {href['nlp_range_mi']:.1f} mi (fuel {nd['fuel_mass']:.1f} kg, "
+              f"n_I {nd['gear_ratio_I']:.3f}, n_II {nd['gear_ratio_II']:.3f}, gamma "
+              f"{nd['battery_power_fraction']:.3f}) in {href['nlp_s']:.2f} s; in CPU time "
+              f"{href['cpu_speedup']:.0f} x; to the grid's own convergence test, {href['converged_levels']} levels, "
+              f"{href['converged_points']} points: {href['converged_speedup']:.0f} x)")
+    met = href["reached"] and href["speedup"] >= TARGETS["hybrid_speedup"]
+    out.append(f"| {label} | {href['speedup']:.0f} x | >= {TARGETS['hybrid_speedup']:g} x | "
+               f"{'yes' if met else 'NO'} |")
+    return out
+
+
+def peer_rows(peer: dict[str, object]) -> list[str]:
+    """Rows of AeroSandbox's ``Opti`` against hybridopt on the quick start (benchmarks/peer_asb.py)."""
+    label = "AeroSandbox `Opti` peer, battery-electric quick start (geared quad)"
+    if "peer_missing" in peer:
+        return [f"| {label} | not measured: {peer['peer_missing']} | - | - |"]
+    label += f", AeroSandbox {peer['peer_version']} / hybridopt"
+    same = (f"optima equal to {peer['peer_gap']:.1e}, +2 % payload {peer['peer_warm_gap']:.1e}" if peer["peer_ok"]
+            else "AeroSandbox FAILED to solve")
+    return [
+        f"| {label}: build ({1e3 * peer['peer_build_s']:.1f} ms / {1e3 * peer['peer_hbuild_s']:.1f} ms; "
+        f"AeroSandbox builds its IPOPT instance inside every solve; its import, {peer['peer_import_s']:.1f} s once "
+        f"per process, not counted) | {peer['peer_build_ratio']:.2f} x | - | - |",
+        f"| {label}: cold solve ({peer['peer_cold_ms']:.1f} ms / {peer['peer_hcold_ms']:.1f} ms, "
+        f"{peer['peer_cold_iterations']} / {peer['peer_hcold_iterations']} it; {same}) | "
+        f"{peer['peer_cold_ratio']:.1f} x | - | - |",
+        f"| {label}: warm solve +2 % payload, primal-dual ({peer['peer_warm_ms']:.1f} ms / "
+        f"{peer['peer_hwarm_ms']:.1f} ms, {peer['peer_warm_iterations']} / {peer['peer_hwarm_iterations']} it) | "
+        f"{peer['peer_warm_ratio']:.1f} x | - | - |"]
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="fewer repeats")
     ap.add_argument("--output", default=str(ROOT / "results" / "benchmarks.md"))
+    ap.add_argument("--reference-grid", action="store_true",
+                    help="only run the series hybrid's full-design reference grid (~10-20 min) and record its "
+                         "figures in results/reference_grid.json (the next full run reports them)")
     args = ap.parse_args()
+    if args.reference_grid:
+        print(json.dumps(reference_grid.run_hybrid(), indent=1))
+        print(f"wrote {reference_grid.RECORD}")
+        return
     repeats = 3 if args.quick else 7
     archs = [bench_architecture(a, repeats) for a in architectures.names()
              if (ROOT / "problems" / PROBLEMS[a]).exists()]
     hand = [bench_versus_hand(a, repeats) for a in ("series_hybrid", "ic_engine")]
     starts = [bench_start(a, repeats) for a in ("series_hybrid", "ic_engine")]
     front = bench_front(repeats)
-    refb = bench_reference(repeats)
-    href = bench_hybrid_reference()
+    refb = reference_grid.battery_electric(repeats=max(1, repeats // 2))
+    href = reference_grid.recorded()
+    peer = bench_peer(repeats)
     cli = bench_cli(repeats)
     missions = bench_mission(repeats)
     mem = bench_memory()
     par = bench_parallel()
     refusal = bench_refusal(repeats)
     amap = bench_map()
-    figures = {"architectures": archs, "versus_hand": hand, "starts": starts, **front, **refb, **href, **cli,
-               **missions, **mem, **par, **refusal, **amap}
+    figures = {"architectures": archs, "versus_hand": hand, "starts": starts, **front, "reference": refb,
+               "hybrid_reference_grid": href, **peer, **cli, **missions, **mem, **par, **refusal, **amap}
     print(json.dumps(figures, indent=2))
     cpu = platform.processor() or platform.machine()
     lines = [
@@ -500,18 +585,8 @@ def main() -> None:
         missions["mission12_warm_ms"], "ms", TARGETS["mission12_warm_ms"])
     row(f"50-point Pareto front range vs hover endurance, serial ({front['front_feasible']}/"
         f"{front['front_points']} feasible)", front["front_s"], "s", TARGETS["front_s"])
-    row(f"speed-up over the reference procedure, battery-electric, NLP build included (reference "
-        f"{refb['reference_s']:.2f} s, {refb['reference_range_mi']:.3f} mi; NLP {1e3 * refb['nlp_s']:.1f} ms, "
-        f"{refb['nlp_range_mi']:.3f} mi)",
-        refb["speedup"], "x", TARGETS["speedup"], "ge")
-    lines.append(f"| NLP objective / reference objective | {refb['objective_ratio']:.6f} | >= 1 | "
-                 f"{'yes' if refb['objective_ratio'] >= 1 - 1e-9 else 'NO'} |")
-    lines.append(f"| series hybrid, full design (ratios, speed, Fig 47 rule) by the NLP, build included "
-                 f"({1e3 * href['hnlp_s']:.0f} ms, {href['hnlp_range_mi']:.3f} mi at n_I {href['hnlp_ratio_I']:.3f}, "
-                 f"n_II {href['hnlp_ratio_II']:.3f}) vs ONE point (2.0 / 0.3) of the reference's ratio grid "
-                 f"({href['href_point_s']:.2f} s, {href['href_point_range_mi']:.3f} mi) | "
-                 f"{href['hspeedup_point']:.0f} x per grid point | >= 1000 x for the grid | "
-                 "not measured (grid not run) |")
+    lines += reference_rows(refb, href)
+    lines += peer_rows(peer)
     row(f"peak memory of a {mem['sweep_points']}-point sweep ({mem['sweep_feasible']} feasible, "
         f"{mem['sweep_s']:.1f} s)", mem["peak_mb"], "MB", TARGETS["peak_mb"])
     for n in par["parallel_sizes"]:

@@ -162,3 +162,12 @@ def test_reference_history_and_speed_width_keep_the_reference_numbers():
     coarse = ref.refined_optimum(*args, levels=2, points=3, speed_tol=1e-3)
     # range errs by about the width squared (measured 3e-9 at 1e-3)
     assert coarse["range"] == pytest.approx(best["range"], rel=1e-7)
+
+
+def test_peer_row_says_why_without_aerosandbox(monkeypatch):
+    """Without aerosandbox the benchmark reports the reason instead of failing (no figures, no traceback)."""
+    import peer_asb
+
+    monkeypatch.setitem(sys.modules, "aerosandbox", None)  # import of a None entry raises ModuleNotFoundError
+    reason = peer_asb.missing()
+    assert reason is not None and reason.startswith("aerosandbox not importable (ModuleNotFoundError")
