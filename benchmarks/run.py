@@ -445,10 +445,11 @@ def reference_rows(refb: list[dict[str, object]], href: dict[str, object] | None
     """Rows of the reference procedure at equal accuracy (benchmarks/reference_grid.py)."""
     out = []
     for r in refb:
-        acc = r["accuracy"]
+        acc, zooms = r["accuracy"], r["levels"] - 1
         label = (f"speed-up over the reference procedure, battery-electric, at equal accuracy ({acc:g} of range), "
-                 f"NLP build included (reference: 20 x 9 grid over battery mass x ratio + {r['levels'] - 1} zooms of "
-                 f"9 x 9, {r['points']} points, golden-section speed width {r['speed_tol']:.1g}: "
+                 f"NLP build included (reference: 20 x 9 grid over battery mass x ratio"
+                 f"{f' + {zooms} zooms of 9 x 9' if zooms else ', no zoom'}, {r['points']} points, "
+                 f"golden-section speed width {r['speed_tol']:.1g}: "
                  f"{r['reference_s']:.2f} s, {r['reference_range_mi']:.5f} mi, {r['gap']:.1e} below the NLP's "
                  f"{r['nlp_range_mi']:.5f} mi in {1e3 * r['nlp_s']:.1f} ms; to the reference's own convergence test, "
                  f"{r['converged_levels']} levels, {r['converged_points']} points: {r['converged_speedup']:.0f} x)")
