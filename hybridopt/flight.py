@@ -15,9 +15,12 @@ design gross mass). The node integration and the node masses therefore exist onc
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
+
+import casadi as ca
 
 from hybridopt.architectures import blocks
 
@@ -64,7 +67,8 @@ def fly_point(nlp: Any, A: Any, tag: str, d: Mapping[str, Any], mass: Any, speed
 def fly_on_fuel(nlp: Any, A: Any, tag: str, d: Mapping[str, Any], start_mass: Any, burned: Any,
                 speeds: Sequence[Any], mode: str, branch: Any, options: Any, P: Any,
                 guesses: Sequence[Mapping[str, float]],
-                cell_current: Callable[[str, dict[str, Any]], Any] | None = None) -> FlownSegment:
+                cell_current: Callable[[str, dict[str, Any]], Any] | None = None,
+                point: Callable[..., dict[str, Any]] = fly_point) -> FlownSegment:
     """A fuel-burning segment over ``len(speeds)`` mass nodes (D7): node k at ``tag.k``.
 
     Parameters
@@ -79,11 +83,13 @@ def fly_on_fuel(nlp: Any, A: Any, tag: str, d: Mapping[str, Any], start_mass: An
     cell_current : callable, optional
         ``cell_current(node_tag, point)`` -> per-cell current [A] of a node whose battery also delivers power;
         the segment's charge is then integrated over the same nodes.
+    point : callable
+        Declares one node (signature of :func:`fly_point`); a mission passes :meth:`PointTemplates.point`.
     """
     K = len(speeds)
     points, flows, currents = [], [], []
     for k, mk in enumerate(node_masses(start_mass, burned, K)):
-        pt = fly_point(nlp, A, f"{tag}.{k}", d, mk, speeds[k], mode, branch, options, P, guesses[k])
+        pt = point(nlp, A, f"{tag}.{k}", d, mk, speeds[k], mode, branch, options, P, guesses[k])
         points.append(pt)
         flows.append(pt["fuel_flow"])
         if cell_current is not None and pt.get("battery_power") is not None:
@@ -91,3 +97,120 @@ def fly_on_fuel(nlp: Any, A: Any, tag: str, d: Mapping[str, Any], start_mass: An
     return FlownSegment(points, time=blocks.fuel_range([1.0] * K, flows, burned),
                         distance=blocks.fuel_range(list(speeds), flows, burned),
                         charge=blocks.fuel_range(currents, flows, burned) if currents else None)
+
+
+# one operating point declared once, replayed at every node ------------------------------------------------
+_TAG = "\x00node"  # the template's name prefix: no NLP name can start with it
+
+
+class _Recorder:
+    """Stands in for the NLP while an architecture's ``point_block`` is declared once as a template: it keeps
+    every declaration (in order) with the symbols of its unknowns, for :meth:`PointTemplates.point` to replay
+    at each node. Only the declarations a point block makes exist here (any other use of the NLP raises
+    AttributeError, and the node is then declared directly)."""
+
+    def __init__(self) -> None:
+        self.variables: list[tuple[ca.SX, str, dict[str, Any]]] = []
+        self.rows: list[tuple[str, str, Any, dict[str, Any]]] = []
+
+    def variable(self, name: str, init: float, scale: float | None = None, lb: Any = -math.inf,
+                 ub: Any = math.inf, kind: str = "dimensionless", doc: str = "") -> ca.SX:
+        u = ca.SX.sym(name)  # stands for the SI value (scale * x) that the NLP's variable returns
+        self.variables.append((u, name, {"init": init, "scale": scale, "lb": lb, "ub": ub, "kind": kind, "doc": doc}))
+        return u
+
+    def equal(self, name: str, expr: Any, scale: float = 1.0, doc: str = "") -> None:
+        self.rows.append(("equal", name, expr, {"scale": scale, "doc": doc}))
+
+    def bound(self, name: str, expr: Any, lb: float = -math.inf, ub: float = math.inf, scale: float = 1.0,
+              doc: str = "") -> None:
+        self.rows.append(("bound", name, expr, {"lb": lb, "ub": ub, "scale": scale, "doc": doc}))
+
+    def check(self, name: str, expr: Any, lb: float = -math.inf, ub: float = math.inf) -> None:
+        self.rows.append(("check", name, expr, {"lb": lb, "ub": ub}))
+
+    def output(self, name: str, expr: Any, kind: str = "dimensionless", doc: str = "") -> Any:
+        self.rows.append(("output", name, expr, {"kind": kind, "doc": doc}))
+        return expr
+
+
+@dataclass
+class _Template:
+    inputs: list[ca.SX]  # the unknowns' SI symbols, then the mass (and the speed where symbolic)
+    variables: list[tuple[str, dict[str, Any]]]
+    rows: list[tuple[str, str, int, dict[str, Any]]]  # (method, name, index into exprs, keywords)
+    point: dict[str, Any]  # point-block result: an int indexes exprs, anything else is returned as is
+    exprs: list[ca.SX]  # every symbolic expression of the point (common subexpressions shared)
+
+
+@dataclass
+class PointTemplates:
+    """A mission's operating points, each kind declared once and replayed at every node that flies it.
+
+    A mission flies the same point block at many nodes (every node of every segment): nodes that share the
+    design, the flight condition, the mode, the starting values and (unless symbolic) the speed differ only in
+    their mass, speed and unknowns. The block is declared once on a :class:`_Recorder` with symbols for those,
+    its expressions are merged where they repeat (``casadi.cse``: the same operations on the same operands,
+    so the same values), and every node is the template with its own unknowns, mass and speed substituted:
+    one CasADi call instead of the block's Python, and a smaller expression graph for the solver's
+    derivatives. The NLP gets the same unknowns, rows (same names, bounds, scales, order) and outputs as
+    declaring each node with :func:`fly_point`.
+    """
+
+    cache: dict[tuple[Any, ...], _Template | None] = field(default_factory=dict)
+
+    def point(self, nlp: Any, A: Any, tag: str, d: Mapping[str, Any], mass: Any, speed: Any, mode: str,
+              branch: Any, options: Any, P: Any, guess: Mapping[str, float]) -> dict[str, Any]:
+        """:func:`fly_point` of the node ``tag`` from the template of its kind (built on first use)."""
+        sym_mass, sym_speed = isinstance(mass, ca.SX), isinstance(speed, ca.SX)
+        if not sym_mass:  # a numeric mass or speed is part of the template's kind (its graph is folded)
+            return fly_point(nlp, A, tag, d, mass, speed, mode, branch, options, P, guess)
+        key = (A.NAME, mode, id(d), id(P), id(branch), id(options), "sym" if sym_speed else float(speed),
+               tuple(sorted(guess.items())))
+        if key not in self.cache:
+            self.cache[key] = _record(A, d, speed if not sym_speed else None, mode, branch, options, P, guess)
+        tpl = self.cache[key]
+        if tpl is None:
+            return fly_point(nlp, A, tag, d, mass, speed, mode, branch, options, P, guess)
+        return _replay(nlp, tpl, tag, mass, speed if sym_speed else None)
+
+
+def _record(A: Any, d: Mapping[str, Any], speed: float | None, mode: str, branch: Any, options: Any, P: Any,
+            guess: Mapping[str, float]) -> _Template | None:
+    rec = _Recorder()
+    m = ca.SX.sym("node_mass")
+    v = ca.SX.sym("node_speed") if speed is None else speed
+    try:
+        pt = A.point_block(rec, _TAG, d, m, v, mode, branch, options, P, guess)
+    except AttributeError:  # the block uses more of the NLP than a recorder has: declare its nodes directly
+        return None
+    exprs: list[ca.SX] = []
+
+    def slot(expr: Any) -> Any:
+        if isinstance(expr, ca.SX):
+            exprs.append(expr)
+            return len(exprs) - 1
+        return ("const", expr)
+
+    rows = [(meth, name, slot(expr), kw) for meth, name, expr, kw in rec.rows]
+    point = {k: slot(val) for k, val in pt.items()}
+    shared = ca.cse(exprs) if exprs else []
+    inputs = [u for u, _, _ in rec.variables] + [m] + ([v] if speed is None else [])
+    return _Template(inputs, [(name, kw) for _, name, kw in rec.variables], rows, point, shared)
+
+
+def _renamed(name: str, tag: str) -> str:
+    return tag + name[len(_TAG):] if name.startswith(_TAG) else name
+
+
+def _replay(nlp: Any, tpl: _Template, tag: str, mass: Any, speed: Any) -> dict[str, Any]:
+    values = [nlp.variable(_renamed(name, tag), **kw) for name, kw in tpl.variables]
+    values += [mass] + ([speed] if speed is not None else [])
+    exprs = ca.substitute(tpl.exprs, tpl.inputs, values)
+
+    def value(i: Any) -> Any:
+        return i[1] if isinstance(i, tuple) else exprs[i]
+
+    for meth, name, i, kw in tpl.rows:
+        getattr(nlp, meth)(_renamed(name, tag), value(i), **kw)
+    return {k: value(i) for k, i in tpl.point.items()}

@@ -23,7 +23,7 @@ from typing import Any
 
 from hybridopt import architectures
 from hybridopt.architectures import blocks
-from hybridopt.flight import fly_on_fuel, fly_point
+from hybridopt.flight import PointTemplates, fly_on_fuel
 from hybridopt.nlp import NLP, Solver
 from hybridopt.quantities import kind_of
 
@@ -135,6 +135,11 @@ class _Flight:
     Pf: Any = None  # the mission's flight condition (parameters mission.altitude, .temperature_offset, ...)
     altitude: Any = None  # the current altitude [m] (symbolic: the mission's, until a climb or descent)
     altitude_num: float = 0.0
+    #: every node of one kind declared once (flight.PointTemplates); the flight conditions and the numeric
+    #: starting values of the points, computed once per distinct condition / start (segments repeat them)
+    templates: PointTemplates = field(default_factory=PointTemplates)
+    _conditions: dict[tuple[Any, ...], tuple[Any, Any]] = field(default_factory=dict)
+    _guesses: dict[tuple[Any, ...], dict[str, float]] = field(default_factory=dict)
 
     # flight conditions --------------------------------------------------------------------------------
     def condition(self, tag: str, seg: Segment, altitude: Any = None, *, vertical: bool = False
@@ -143,8 +148,12 @@ class _Flight:
         flight's current altitude and the mission's offset; outputs ``{tag}.altitude``, ``{tag}.air_density``."""
         h = altitude if altitude is not None else (seg.altitude if seg.altitude is not None else self.altitude)
         h_num = float(h) if isinstance(h, int | float) else self.altitude_num
-        P = blocks.at_condition(self.Pf, h, seg.temperature_offset, vertical=vertical)
-        num = blocks.at_condition(self.params, h_num, seg.temperature_offset)
+        # the same condition twice is the same parameter set (one set of air-density expressions, one template)
+        key = (h if isinstance(h, int | float) else id(h), h_num, seg.temperature_offset, vertical)
+        if key not in self._conditions:
+            self._conditions[key] = (blocks.at_condition(self.Pf, h, seg.temperature_offset, vertical=vertical),
+                                     blocks.at_condition(self.params, h_num, seg.temperature_offset))
+        P, num = self._conditions[key]
         self.nlp.output(f"{tag}.altitude", h + 0 * self.mass, "length", "altitude of the segment's condition")
         self.nlp.output(f"{tag}.temperature_offset", P.temperature_offset + 0 * self.mass, "dimensionless",
                         "ISA temperature offset of the segment [K]")
@@ -160,11 +169,18 @@ class _Flight:
         ground speed to ``speed - headwind``. A vertical point's ``mode`` is 'hover' (its ``speed`` the climb
         rate, the battery share of the hover)."""
         P, num = cond
-        pg = self.A.point_guess(self.dnum, self.mass_num, 0.0 if blocks.is_vertical(P) else speed_num, self.branch,
-                                num, self.options)
+        pg = self.point_guess(0.0 if blocks.is_vertical(P) else speed_num, num)
         if self.has_fuel and pg.get("fuel_flow"):
             return self._fly_on_fuel(tag, speed, mode, length, duration, pg, P, headwind)
         return self._fly_on_battery(tag, speed, mode, length, duration, pg, P, headwind)
+
+    def point_guess(self, speed_num: float, num: Any) -> dict[str, float]:
+        """The architecture's numeric point start at the current numeric mass (once per mass, speed, condition)."""
+        key = (self.mass_num, speed_num, id(num))
+        if key not in self._guesses:
+            self._guesses[key] = self.A.point_guess(self.dnum, self.mass_num, speed_num, self.branch, num,
+                                                    self.options)
+        return dict(self._guesses[key])
 
     def _fly_on_fuel(self, tag: str, speed: Any, mode: str, length: Any | None, duration: Any | None,
                      pg: Mapping[str, float], P: Any, headwind: float) -> tuple[Any, Any]:
@@ -178,7 +194,7 @@ class _Flight:
             return _cell_current(nlp, node, pt["battery_power"], self.d, P, pg, self.params.cell_mass)
 
         seg = fly_on_fuel(nlp, self.A, tag, self.d, self.mass, burn, [speed] * K, mode, self.branch, self.options,
-                          P, [pg] * K, current if self.has_battery else None)
+                          P, [pg] * K, current if self.has_battery else None, point=self.templates.point)
         _register(nlp, tag, seg.points[0], self.A)
         if seg.charge is not None:
             self.charge = self.charge + seg.charge
@@ -193,7 +209,8 @@ class _Flight:
     def _fly_on_battery(self, tag: str, speed: Any, mode: str, length: Any | None, duration: Any | None,
                         pg: Mapping[str, float], P: Any, headwind: float) -> tuple[Any, Any]:
         """A battery-only segment: one operating point at constant mass, charge = i_c t (Eq 43)."""
-        pt = fly_point(self.nlp, self.A, tag, self.d, self.mass, speed, mode, self.branch, self.options, P, pg)
+        pt = self.templates.point(self.nlp, self.A, tag, self.d, self.mass, speed, mode, self.branch, self.options,
+                                  P, pg)
         _register(self.nlp, tag, pt, self.A)
         if pt.get("battery_power") is None:
             raise ValueError(f"{self.A.NAME}: segment {tag} has neither fuel nor battery power")
@@ -287,8 +304,9 @@ class _Flight:
         current, throttle and C-rate limits posed by the architecture's point block), no energy drawn (its
         duration is not part of the mission; a hover segment flown there carries the energy)."""
         P, num = self.condition(tag, Segment("hover"))  # at the flight's current altitude (takeoff: the mission's)
-        pg = self.A.point_guess(self.dnum, self.mass_num, 0.0, self.branch, num, self.options)
-        pt = fly_point(self.nlp, self.A, tag, self.d, self.mass, 0.0, "hover", self.branch, self.options, P, pg)
+        pg = self.point_guess(0.0, num)
+        pt = self.templates.point(self.nlp, self.A, tag, self.d, self.mass, 0.0, "hover", self.branch,
+                                  self.options, P, pg)
         _register(self.nlp, tag, pt, self.A)
         if self.has_battery and pt.get("battery_power") is not None:
             _cell_current(self.nlp, tag, pt["battery_power"], self.d, P, pg, self.params.cell_mass)
