@@ -135,6 +135,7 @@ class _Flight:
     Pf: Any = None  # the mission's flight condition (parameters mission.altitude, .temperature_offset, ...)
     altitude: Any = None  # the current altitude [m] (symbolic: the mission's, until a climb or descent)
     altitude_num: float = 0.0
+    fuel_left_num: float = 0.0  # fuel left at the numeric start [kg] (the start's segments burn it in turn)
     #: every node of one kind declared once (flight.PointTemplates); the flight conditions and the numeric
     #: starting values of the points, computed once per distinct condition / start (segments repeat them)
     templates: PointTemplates = field(default_factory=PointTemplates)
@@ -146,6 +147,15 @@ class _Flight:
                   ) -> tuple[Any, Any]:
         """(symbolic, numeric) parameter sets of a segment: its own altitude / temperature offset, else the
         flight's current altitude and the mission's offset; outputs ``{tag}.altitude``, ``{tag}.air_density``."""
+        h, P, num = self._condition_sets(seg, altitude, vertical)
+        self.nlp.output(f"{tag}.altitude", h + 0 * self.mass, "length", "altitude of the segment's condition")
+        self.nlp.output(f"{tag}.temperature_offset", P.temperature_offset + 0 * self.mass, "dimensionless",
+                        "ISA temperature offset of the segment [K]")
+        self.nlp.output(f"{tag}.air_density", P.air_density + 0 * self.mass, "density")
+        return P, num
+
+    def _condition_sets(self, seg: Segment, altitude: Any = None, vertical: bool = False) -> tuple[Any, Any, Any]:
+        """(altitude, symbolic and numeric parameter sets) of a segment's condition, without outputs."""
         h = altitude if altitude is not None else (seg.altitude if seg.altitude is not None else self.altitude)
         h_num = float(h) if isinstance(h, int | float) else self.altitude_num
         # the same condition twice is the same parameter set (one set of air-density expressions, one template)
@@ -153,25 +163,22 @@ class _Flight:
         if key not in self._conditions:
             self._conditions[key] = (blocks.at_condition(self.Pf, h, seg.temperature_offset, vertical=vertical),
                                      blocks.at_condition(self.params, h_num, seg.temperature_offset))
-        P, num = self._conditions[key]
-        self.nlp.output(f"{tag}.altitude", h + 0 * self.mass, "length", "altitude of the segment's condition")
-        self.nlp.output(f"{tag}.temperature_offset", P.temperature_offset + 0 * self.mass, "dimensionless",
-                        "ISA temperature offset of the segment [K]")
-        self.nlp.output(f"{tag}.air_density", P.air_density + 0 * self.mass, "density")
-        return P, num
+        return (h, *self._conditions[key])
 
     # flown segments ------------------------------------------------------------------------------------
     def fly(self, tag: str, speed: Any, speed_num: float, mode: str, length: Any | None,
-            duration: Any | None, cond: tuple[Any, Any], headwind: float = 0.0) -> tuple[Any, Any]:
+            duration: Any | None, cond: tuple[Any, Any], headwind: float = 0.0, time_num: float | None = None
+            ) -> tuple[Any, Any]:
         """Declare one flown segment from the current mass; returns (fuel burned, time) and leaves the mass at
         its end. ``length`` [m over ground] or ``duration`` [s] (one of them) is what the segment must achieve;
         ``cond`` its (symbolic, numeric) parameter sets (:meth:`condition`); ``headwind`` [m/s] slows the
         ground speed to ``speed - headwind``. A vertical point's ``mode`` is 'hover' (its ``speed`` the climb
-        rate, the battery share of the hover)."""
+        rate, the battery share of the hover). ``time_num`` [s]: the segment's time at the numeric start (a
+        start consistent with its goal); None: the architecture's segment-time guess."""
         P, num = cond
         pg = self.point_guess(0.0 if blocks.is_vertical(P) else speed_num, num)
         if self.has_fuel and pg.get("fuel_flow"):
-            return self._fly_on_fuel(tag, speed, mode, length, duration, pg, P, headwind)
+            return self._fly_on_fuel(tag, speed, mode, length, duration, pg, P, headwind, time_num)
         return self._fly_on_battery(tag, speed, mode, length, duration, pg, P, headwind)
 
     def point_guess(self, speed_num: float, num: Any) -> dict[str, float]:
@@ -183,10 +190,14 @@ class _Flight:
         return dict(self._guesses[key])
 
     def _fly_on_fuel(self, tag: str, speed: Any, mode: str, length: Any | None, duration: Any | None,
-                     pg: Mapping[str, float], P: Any, headwind: float) -> tuple[Any, Any]:
+                     pg: Mapping[str, float], P: Any, headwind: float, time_num: float | None = None
+                     ) -> tuple[Any, Any]:
         """A fuel-burning segment over ``nodes`` mass nodes (D7: the vehicle gets lighter as it burns)."""
         nlp, K = self.nlp, self.nodes
-        burn_guess = max(pg["fuel_flow"] * (pg.get("time_guess", 600.0)), 1e-3)
+        t0 = time_num if time_num is not None else pg.get("time_guess", 600.0)
+        # the start burns what the segment needs at the start's fuel flow, within the fuel the start has left
+        burn_guess = max(min(pg["fuel_flow"] * t0, self.fuel_left_num), 1e-3)
+        self.fuel_left_num = max(self.fuel_left_num - burn_guess, 0.0)
         burn = nlp.variable(f"{tag}.fuel_burned", burn_guess, scale=max(self.fuel_num, 1.0), lb=0.0, kind="mass",
                             doc="fuel burned in the segment")
 
@@ -237,7 +248,7 @@ class _Flight:
         """Keep an energy fraction unused and, with a reserve time, fly it as a hover."""
         self.reserve_fraction = seg.energy_fraction
         if seg.time > 0:
-            burn, _ = self.fly(tag, 0.0, 0.0, "hover", None, seg.time, self.condition(tag, seg))
+            burn, _ = self.fly(tag, 0.0, 0.0, "hover", None, seg.time, self.condition(tag, seg), time_num=seg.time)
             self.fuel_used = self.fuel_used + burn
 
     def hover(self, tag: str, seg: Segment) -> None:
@@ -248,7 +259,7 @@ class _Flight:
         if dur is None:
             dur = self.nlp.variable(f"{tag}.duration", 600.0, lb=0.0, ub=1e6, kind="time", doc="hover duration")
             self.free_hover.append(dur)
-        burn, t = self.fly(tag, 0.0, 0.0, "hover", None, dur, self.condition(tag, seg))
+        burn, t = self.fly(tag, 0.0, 0.0, "hover", None, dur, self.condition(tag, seg), time_num=seg.duration)
         self._flown(tag, burn, t)
 
     def climb(self, tag: str, seg: Segment) -> None:
@@ -274,8 +285,16 @@ class _Flight:
         v = seg.speed
         if v is None:
             v = nlp.variable(f"{tag}.speed", 30.0, scale=30.0, lb=1.0, ub=120.0, kind="speed", doc="speed")
+        v_num, time_num = seg.speed or 30.0, None
+        if seg.distance not in ("max", "radius"):
+            time_num = float(seg.distance) / max(v_num - seg.headwind, 0.1)
+        elif seg.distance == "max" and self.has_fuel and self.fuel_left_num > 0:
+            # the start flies the fuel left: distance and fuel burned consistent at the start's fuel flow
+            flow = self.point_guess(v_num, self._condition_sets(seg)[2]).get("fuel_flow") or 0.0
+            time_num = self.fuel_left_num / flow if flow > 0 else None
         if seg.distance == "max":
-            dist = nlp.variable(f"{tag}.distance", 2e4, lb=0.0, ub=1e7, kind="distance", doc="distance")
+            d0 = max(v_num - seg.headwind, 0.1) * time_num if time_num is not None else 2e4
+            dist = nlp.variable(f"{tag}.distance", d0, lb=0.0, ub=1e7, kind="distance", doc="distance")
             self.distances["max"].append(dist)
         elif seg.distance == "radius":
             if self.radius is None:
@@ -290,7 +309,7 @@ class _Flight:
             nlp.bound(f"{tag}.ground_speed", v - seg.headwind, lb=0.1, scale=10.0,
                       doc="ground speed = airspeed - headwind > 0")
             nlp.output(f"{tag}.ground_speed", v - seg.headwind + 0 * self.mass, "speed")
-        burn, t = self.fly(tag, v, seg.speed or 30.0, "cruise", dist, None, self.condition(tag, seg), seg.headwind)
+        burn, t = self.fly(tag, v, v_num, "cruise", dist, None, self.condition(tag, seg), seg.headwind, time_num)
         nlp.output(f"{tag}.distance", dist + 0 * self.mass, "distance")
         self._flown(tag, burn, t)
 
@@ -359,6 +378,7 @@ def _takeoff(nlp: NLP, A: Any, branch: Any, options: Any, params: Any, g0: Mappi
         ("battery_temperature", "dimensionless", "cell temperature [K]"))}
     flight.Pf = blocks.at_condition(P, cond["altitude"], cond["temperature_offset"], cond["battery_temperature"])
     flight.altitude, flight.altitude_num = cond["altitude"], float(params.altitude)
+    flight.fuel_left_num = flight.fuel_num
     return flight, fuel_loaded
 
 
