@@ -157,13 +157,15 @@ class PointTemplates:
     declaring each node with :func:`fly_point`.
     """
 
+    #: False: every node declared by :func:`fly_point` itself (the direct route, for comparison)
+    share: bool = True
     cache: dict[tuple[Any, ...], _Template | None] = field(default_factory=dict)
 
     def point(self, nlp: Any, A: Any, tag: str, d: Mapping[str, Any], mass: Any, speed: Any, mode: str,
               branch: Any, options: Any, P: Any, guess: Mapping[str, float]) -> dict[str, Any]:
         """:func:`fly_point` of the node ``tag`` from the template of its kind (built on first use)."""
-        sym_mass, sym_speed = isinstance(mass, ca.SX), isinstance(speed, ca.SX)
-        if not sym_mass:  # a numeric mass or speed is part of the template's kind (its graph is folded)
+        sym_mass, sym_speed = isinstance(mass, ca.SX), isinstance(speed, ca.SX)  # a numeric speed: part of the kind
+        if not sym_mass or not self.share:  # a numeric mass: declared directly (its graph is folded)
             return fly_point(nlp, A, tag, d, mass, speed, mode, branch, options, P, guess)
         key = (A.NAME, mode, id(d), id(P), id(branch), id(options), "sym" if sym_speed else float(speed),
                tuple(sorted(guess.items())))

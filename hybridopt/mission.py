@@ -384,17 +384,20 @@ def _takeoff(nlp: NLP, A: Any, branch: Any, options: Any, params: Any, g0: Mappi
 
 def build(architecture: str, branch: Any, options: Any, mission: Mission, params: Any, *,
           guess: Mapping[str, float] | None = None, objective: str = "range", sense: str | None = None,
-          verbose: bool = False) -> Solver:
+          verbose: bool = False, shared_points: bool = True) -> Solver:
     """Build the NLP of ``mission`` flown by the ``architecture``'s vehicle (design block + segments), once.
 
     Parameters besides the model's: ``payload_mass`` (design payload), ``mission.payload`` (payload at
     takeoff) and ``mission.fuel_fraction`` (fuel loaded / capacity). ``objective`` is one of
     :data:`MISSION_OBJECTIVES` or any output name; ``options.constraints`` apply to mission outputs too.
+    ``shared_points`` False declares every node's operating point by itself instead of replaying one template
+    per kind of point (:class:`hybridopt.flight.PointTemplates`): the same NLP, built slower.
     """
     A = architectures.get(architecture)
     g0 = {**A.default_guess(branch), **(guess or {})}
     nlp = NLP(f"{A.NAME} mission [{branch.name}]")
     flight, fuel_loaded = _takeoff(nlp, A, branch, options, params, g0, mission.nodes)
+    flight.templates.share = shared_points
     declare = {"hover": flight.hover, "cruise": flight.cruise, "climb": flight.climb, "descend": flight.descend,
                "payload_change": flight.payload_change, "reserve": flight.reserve}
     if "takeoff" in mission.vertical:
