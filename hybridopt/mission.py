@@ -289,9 +289,10 @@ class _Flight:
         if seg.distance not in ("max", "radius"):
             time_num = float(seg.distance) / max(v_num - seg.headwind, 0.1)
         elif seg.distance == "max" and self.has_fuel and self.fuel_left_num > 0:
-            # the start flies the fuel left: distance and fuel burned consistent at the start's fuel flow
+            # the start flies 90 % of the fuel left, distance and fuel burned consistent at the start's fuel flow:
+            # strictly inside the fuel bound (all of it would start IPOPT on the bound mission.fuel)
             flow = self.point_guess(v_num, self._condition_sets(seg)[2]).get("fuel_flow") or 0.0
-            time_num = self.fuel_left_num / flow if flow > 0 else None
+            time_num = 0.9 * self.fuel_left_num / flow if flow > 0 else None
         if seg.distance == "max":
             d0 = max(v_num - seg.headwind, 0.1) * time_num if time_num is not None else 2e4
             dist = nlp.variable(f"{tag}.distance", d0, lb=0.0, ub=1e7, kind="distance", doc="distance")
