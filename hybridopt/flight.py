@@ -169,6 +169,10 @@ class PointTemplates:
             return fly_point(nlp, A, tag, d, mass, speed, mode, branch, options, P, guess)
         key = (A.NAME, mode, id(d), id(P), id(branch), id(options), "sym" if sym_speed else float(speed),
                tuple(sorted(guess.items())))
+        try:
+            hash(key)
+        except TypeError:  # a starting value that is not a number: no kind to share
+            return fly_point(nlp, A, tag, d, mass, speed, mode, branch, options, P, guess)
         if key not in self.cache:
             self.cache[key] = _record(A, d, speed if not sym_speed else None, mode, branch, options, P, guess)
         tpl = self.cache[key]
