@@ -23,7 +23,7 @@ from typing import Any
 
 from hybridopt import architectures
 from hybridopt.architectures import blocks
-from hybridopt.flight import fly_on_fuel, fly_point
+from hybridopt.flight import PointTemplates, fly_on_fuel
 from hybridopt.nlp import NLP, Solver
 from hybridopt.quantities import kind_of
 
@@ -135,42 +135,69 @@ class _Flight:
     Pf: Any = None  # the mission's flight condition (parameters mission.altitude, .temperature_offset, ...)
     altitude: Any = None  # the current altitude [m] (symbolic: the mission's, until a climb or descent)
     altitude_num: float = 0.0
+    fuel_left_num: float = 0.0  # fuel left at the numeric start [kg] (the start's segments burn it in turn)
+    #: every node of one kind declared once (flight.PointTemplates); the flight conditions and the numeric
+    #: starting values of the points, computed once per distinct condition / start (segments repeat them)
+    templates: PointTemplates = field(default_factory=PointTemplates)
+    _conditions: dict[tuple[Any, ...], tuple[Any, Any]] = field(default_factory=dict)
+    _guesses: dict[tuple[Any, ...], dict[str, float]] = field(default_factory=dict)
 
     # flight conditions --------------------------------------------------------------------------------
     def condition(self, tag: str, seg: Segment, altitude: Any = None, *, vertical: bool = False
                   ) -> tuple[Any, Any]:
         """(symbolic, numeric) parameter sets of a segment: its own altitude / temperature offset, else the
         flight's current altitude and the mission's offset; outputs ``{tag}.altitude``, ``{tag}.air_density``."""
-        h = altitude if altitude is not None else (seg.altitude if seg.altitude is not None else self.altitude)
-        h_num = float(h) if isinstance(h, int | float) else self.altitude_num
-        P = blocks.at_condition(self.Pf, h, seg.temperature_offset, vertical=vertical)
-        num = blocks.at_condition(self.params, h_num, seg.temperature_offset)
+        h, P, num = self._condition_sets(seg, altitude, vertical)
         self.nlp.output(f"{tag}.altitude", h + 0 * self.mass, "length", "altitude of the segment's condition")
         self.nlp.output(f"{tag}.temperature_offset", P.temperature_offset + 0 * self.mass, "dimensionless",
                         "ISA temperature offset of the segment [K]")
         self.nlp.output(f"{tag}.air_density", P.air_density + 0 * self.mass, "density")
         return P, num
 
+    def _condition_sets(self, seg: Segment, altitude: Any = None, vertical: bool = False) -> tuple[Any, Any, Any]:
+        """(altitude, symbolic and numeric parameter sets) of a segment's condition, without outputs."""
+        h = altitude if altitude is not None else (seg.altitude if seg.altitude is not None else self.altitude)
+        h_num = float(h) if isinstance(h, int | float) else self.altitude_num
+        # the same condition twice is the same parameter set (one set of air-density expressions, one template)
+        key = (h if isinstance(h, int | float) else id(h), h_num, seg.temperature_offset, vertical)
+        if key not in self._conditions:
+            self._conditions[key] = (blocks.at_condition(self.Pf, h, seg.temperature_offset, vertical=vertical),
+                                     blocks.at_condition(self.params, h_num, seg.temperature_offset))
+        return (h, *self._conditions[key])
+
     # flown segments ------------------------------------------------------------------------------------
     def fly(self, tag: str, speed: Any, speed_num: float, mode: str, length: Any | None,
-            duration: Any | None, cond: tuple[Any, Any], headwind: float = 0.0) -> tuple[Any, Any]:
+            duration: Any | None, cond: tuple[Any, Any], headwind: float = 0.0, time_num: float | None = None
+            ) -> tuple[Any, Any]:
         """Declare one flown segment from the current mass; returns (fuel burned, time) and leaves the mass at
         its end. ``length`` [m over ground] or ``duration`` [s] (one of them) is what the segment must achieve;
         ``cond`` its (symbolic, numeric) parameter sets (:meth:`condition`); ``headwind`` [m/s] slows the
         ground speed to ``speed - headwind``. A vertical point's ``mode`` is 'hover' (its ``speed`` the climb
-        rate, the battery share of the hover)."""
+        rate, the battery share of the hover). ``time_num`` [s]: the segment's time at the numeric start (a
+        start consistent with its goal); None: the architecture's segment-time guess."""
         P, num = cond
-        pg = self.A.point_guess(self.dnum, self.mass_num, 0.0 if blocks.is_vertical(P) else speed_num, self.branch,
-                                num, self.options)
+        pg = self.point_guess(0.0 if blocks.is_vertical(P) else speed_num, num)
         if self.has_fuel and pg.get("fuel_flow"):
-            return self._fly_on_fuel(tag, speed, mode, length, duration, pg, P, headwind)
+            return self._fly_on_fuel(tag, speed, mode, length, duration, pg, P, headwind, time_num)
         return self._fly_on_battery(tag, speed, mode, length, duration, pg, P, headwind)
 
+    def point_guess(self, speed_num: float, num: Any) -> dict[str, float]:
+        """The architecture's numeric point start at the current numeric mass (once per mass, speed, condition)."""
+        key = (self.mass_num, speed_num, id(num))
+        if key not in self._guesses:
+            self._guesses[key] = self.A.point_guess(self.dnum, self.mass_num, speed_num, self.branch, num,
+                                                    self.options)
+        return dict(self._guesses[key])
+
     def _fly_on_fuel(self, tag: str, speed: Any, mode: str, length: Any | None, duration: Any | None,
-                     pg: Mapping[str, float], P: Any, headwind: float) -> tuple[Any, Any]:
+                     pg: Mapping[str, float], P: Any, headwind: float, time_num: float | None = None
+                     ) -> tuple[Any, Any]:
         """A fuel-burning segment over ``nodes`` mass nodes (D7: the vehicle gets lighter as it burns)."""
         nlp, K = self.nlp, self.nodes
-        burn_guess = max(pg["fuel_flow"] * (pg.get("time_guess", 600.0)), 1e-3)
+        t0 = time_num if time_num is not None else pg.get("time_guess", 600.0)
+        # the start burns what the segment needs at the start's fuel flow, within the fuel the start has left
+        burn_guess = max(min(pg["fuel_flow"] * t0, self.fuel_left_num), 1e-3)
+        self.fuel_left_num = max(self.fuel_left_num - burn_guess, 0.0)
         burn = nlp.variable(f"{tag}.fuel_burned", burn_guess, scale=max(self.fuel_num, 1.0), lb=0.0, kind="mass",
                             doc="fuel burned in the segment")
 
@@ -178,7 +205,7 @@ class _Flight:
             return _cell_current(nlp, node, pt["battery_power"], self.d, P, pg, self.params.cell_mass)
 
         seg = fly_on_fuel(nlp, self.A, tag, self.d, self.mass, burn, [speed] * K, mode, self.branch, self.options,
-                          P, [pg] * K, current if self.has_battery else None)
+                          P, [pg] * K, current if self.has_battery else None, point=self.templates.point)
         _register(nlp, tag, seg.points[0], self.A)
         if seg.charge is not None:
             self.charge = self.charge + seg.charge
@@ -193,7 +220,8 @@ class _Flight:
     def _fly_on_battery(self, tag: str, speed: Any, mode: str, length: Any | None, duration: Any | None,
                         pg: Mapping[str, float], P: Any, headwind: float) -> tuple[Any, Any]:
         """A battery-only segment: one operating point at constant mass, charge = i_c t (Eq 43)."""
-        pt = fly_point(self.nlp, self.A, tag, self.d, self.mass, speed, mode, self.branch, self.options, P, pg)
+        pt = self.templates.point(self.nlp, self.A, tag, self.d, self.mass, speed, mode, self.branch, self.options,
+                                  P, pg)
         _register(self.nlp, tag, pt, self.A)
         if pt.get("battery_power") is None:
             raise ValueError(f"{self.A.NAME}: segment {tag} has neither fuel nor battery power")
@@ -220,7 +248,7 @@ class _Flight:
         """Keep an energy fraction unused and, with a reserve time, fly it as a hover."""
         self.reserve_fraction = seg.energy_fraction
         if seg.time > 0:
-            burn, _ = self.fly(tag, 0.0, 0.0, "hover", None, seg.time, self.condition(tag, seg))
+            burn, _ = self.fly(tag, 0.0, 0.0, "hover", None, seg.time, self.condition(tag, seg), time_num=seg.time)
             self.fuel_used = self.fuel_used + burn
 
     def hover(self, tag: str, seg: Segment) -> None:
@@ -231,7 +259,7 @@ class _Flight:
         if dur is None:
             dur = self.nlp.variable(f"{tag}.duration", 600.0, lb=0.0, ub=1e6, kind="time", doc="hover duration")
             self.free_hover.append(dur)
-        burn, t = self.fly(tag, 0.0, 0.0, "hover", None, dur, self.condition(tag, seg))
+        burn, t = self.fly(tag, 0.0, 0.0, "hover", None, dur, self.condition(tag, seg), time_num=seg.duration)
         self._flown(tag, burn, t)
 
     def climb(self, tag: str, seg: Segment) -> None:
@@ -257,8 +285,17 @@ class _Flight:
         v = seg.speed
         if v is None:
             v = nlp.variable(f"{tag}.speed", 30.0, scale=30.0, lb=1.0, ub=120.0, kind="speed", doc="speed")
+        v_num, time_num = seg.speed or 30.0, None
+        if seg.distance not in ("max", "radius"):
+            time_num = float(seg.distance) / max(v_num - seg.headwind, 0.1)
+        elif seg.distance == "max" and self.has_fuel and self.fuel_left_num > 0:
+            # the start flies 90 % of the fuel left, distance and fuel burned consistent at the start's fuel flow:
+            # strictly inside the fuel bound (all of it would start IPOPT on the bound mission.fuel)
+            flow = self.point_guess(v_num, self._condition_sets(seg)[2]).get("fuel_flow") or 0.0
+            time_num = 0.9 * self.fuel_left_num / flow if flow > 0 else None
         if seg.distance == "max":
-            dist = nlp.variable(f"{tag}.distance", 2e4, lb=0.0, ub=1e7, kind="distance", doc="distance")
+            d0 = max(v_num - seg.headwind, 0.1) * time_num if time_num is not None else 2e4
+            dist = nlp.variable(f"{tag}.distance", d0, lb=0.0, ub=1e7, kind="distance", doc="distance")
             self.distances["max"].append(dist)
         elif seg.distance == "radius":
             if self.radius is None:
@@ -273,7 +310,7 @@ class _Flight:
             nlp.bound(f"{tag}.ground_speed", v - seg.headwind, lb=0.1, scale=10.0,
                       doc="ground speed = airspeed - headwind > 0")
             nlp.output(f"{tag}.ground_speed", v - seg.headwind + 0 * self.mass, "speed")
-        burn, t = self.fly(tag, v, seg.speed or 30.0, "cruise", dist, None, self.condition(tag, seg), seg.headwind)
+        burn, t = self.fly(tag, v, v_num, "cruise", dist, None, self.condition(tag, seg), seg.headwind, time_num)
         nlp.output(f"{tag}.distance", dist + 0 * self.mass, "distance")
         self._flown(tag, burn, t)
 
@@ -287,8 +324,9 @@ class _Flight:
         current, throttle and C-rate limits posed by the architecture's point block), no energy drawn (its
         duration is not part of the mission; a hover segment flown there carries the energy)."""
         P, num = self.condition(tag, Segment("hover"))  # at the flight's current altitude (takeoff: the mission's)
-        pg = self.A.point_guess(self.dnum, self.mass_num, 0.0, self.branch, num, self.options)
-        pt = fly_point(self.nlp, self.A, tag, self.d, self.mass, 0.0, "hover", self.branch, self.options, P, pg)
+        pg = self.point_guess(0.0, num)
+        pt = self.templates.point(self.nlp, self.A, tag, self.d, self.mass, 0.0, "hover", self.branch,
+                                  self.options, P, pg)
         _register(self.nlp, tag, pt, self.A)
         if self.has_battery and pt.get("battery_power") is not None:
             _cell_current(self.nlp, tag, pt["battery_power"], self.d, P, pg, self.params.cell_mass)
@@ -341,22 +379,26 @@ def _takeoff(nlp: NLP, A: Any, branch: Any, options: Any, params: Any, g0: Mappi
         ("battery_temperature", "dimensionless", "cell temperature [K]"))}
     flight.Pf = blocks.at_condition(P, cond["altitude"], cond["temperature_offset"], cond["battery_temperature"])
     flight.altitude, flight.altitude_num = cond["altitude"], float(params.altitude)
+    flight.fuel_left_num = flight.fuel_num
     return flight, fuel_loaded
 
 
 def build(architecture: str, branch: Any, options: Any, mission: Mission, params: Any, *,
           guess: Mapping[str, float] | None = None, objective: str = "range", sense: str | None = None,
-          verbose: bool = False) -> Solver:
+          verbose: bool = False, shared_points: bool = True) -> Solver:
     """Build the NLP of ``mission`` flown by the ``architecture``'s vehicle (design block + segments), once.
 
     Parameters besides the model's: ``payload_mass`` (design payload), ``mission.payload`` (payload at
     takeoff) and ``mission.fuel_fraction`` (fuel loaded / capacity). ``objective`` is one of
     :data:`MISSION_OBJECTIVES` or any output name; ``options.constraints`` apply to mission outputs too.
+    ``shared_points`` False declares every node's operating point by itself instead of replaying one template
+    per kind of point (:class:`hybridopt.flight.PointTemplates`): the same NLP, built slower.
     """
     A = architectures.get(architecture)
     g0 = {**A.default_guess(branch), **(guess or {})}
     nlp = NLP(f"{A.NAME} mission [{branch.name}]")
     flight, fuel_loaded = _takeoff(nlp, A, branch, options, params, g0, mission.nodes)
+    flight.templates.share = shared_points
     declare = {"hover": flight.hover, "cruise": flight.cruise, "climb": flight.climb, "descend": flight.descend,
                "payload_change": flight.payload_change, "reserve": flight.reserve}
     if "takeoff" in mission.vertical:
