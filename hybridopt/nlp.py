@@ -114,15 +114,20 @@ class NLP:
                    doc: str) -> None:
         if name in self.groups:
             raise ValueError(f"duplicate constraint group {name!r}")
-        e = ca.vec(ca.SX(expr)) / scale
-        n = e.shape[0]
+        # a mission declares hundreds of rows: no conversion or CasADi shape query that is not needed
+        e = expr if isinstance(expr, ca.SX) else ca.SX(expr)
+        if e.size2() != 1:
+            e = ca.vec(e)
+        if scale != 1.0:
+            e = e / scale
+        n = e.size1()
         start = len(self._glb)
         lbv = np.broadcast_to(np.asarray(lb, float), (n,)) / scale
         ubv = np.broadcast_to(np.asarray(ub, float), (n,)) / scale
         self._g.append(e)
         self._glb.extend(lbv.tolist())
         self._gub.extend(ubv.tolist())
-        self.groups[name] = ConstraintGroup(name, start, start + n, lbv.copy(), ubv.copy(), scale, equality, doc)
+        self.groups[name] = ConstraintGroup(name, start, start + n, lbv, ubv, scale, equality, doc)
 
     def equal(self, name: str, expr: Any, scale: float = 1.0, doc: str = "") -> None:
         """Add the equality group ``expr == 0`` (``scale``: typical magnitude of the terms of ``expr``)."""
@@ -196,7 +201,7 @@ class Solver(SolutionAssembly):
         self._instances: dict[bytes, Instance] = {}
         names = list(nlp.outputs)
         self._out_names = names
-        out = ca.vertcat(*[ca.SX(nlp.outputs[n][0]) for n in names])
+        out = ca.vertcat(*[o if isinstance(o, ca.SX) else ca.SX(o) for o in (nlp.outputs[n][0] for n in names)])
         lam = ca.SX.sym("lam_g", g.shape[0])
         lag = f + ca.dot(lam, g)
         # what a Solution needs at the optimum, in two buffered calls (a CasADi call from Python with array

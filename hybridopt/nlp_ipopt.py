@@ -24,7 +24,9 @@ import casadi as ca
 import numpy as np
 
 #: IPOPT's warm-start settings (primal-dual start, small barrier parameter): a neighbouring solve then takes a
-#: few iterations instead of re-centring from mu = 0.1
+#: few iterations instead of re-centring from mu = 0.1. (mu_init 1e-8 took the 12-segment mission's +2 % payload
+#: restart from 11 iterations to 6, but moved the warm-started validation sweeps: R14's H-over-X verdict at the
+#: optimum fell from 6/6 to 5/6 curves; the warm path is part of the validated numbers, so 1e-6 stays)
 WARM_OPTIONS = {"ipopt.warm_start_init_point": "yes", "ipopt.mu_init": 1e-6, "ipopt.warm_start_bound_push": 1e-9,
                 "ipopt.warm_start_mult_bound_push": 1e-9, "ipopt.warm_start_slack_bound_push": 1e-9,
                 "ipopt.mu_strategy": "monotone"}
@@ -140,8 +142,13 @@ class Instance:
     def warm_instance(self) -> Buffered:
         """The instance with IPOPT's warm-start options, compiled on first use."""
         if self._warm is None:
+            # the same derivatives as the cold instance's (their symbolic generation is most of an nlpsol's
+            # build): only IPOPT's options differ
+            cold = self._cold.fn
+            shared = {"grad_f": cold.get_function("nlp_grad_f"), "jac_g": cold.get_function("nlp_jac_g"),
+                      "hess_lag": cold.get_function("nlp_hess_l")}
             self._warm = Buffered(ca.nlpsol(self._name + "_warm", "ipopt", self._problem,
-                                            {**self._options, **WARM_OPTIONS}))
+                                            {**self._options, **WARM_OPTIONS, **shared}))
         return self._warm
 
     def solve(self, x0: np.ndarray, p: np.ndarray, lbx: np.ndarray, ubx: np.ndarray, lbg: np.ndarray,
