@@ -395,7 +395,9 @@ def performance_vs_speed(problem: Problem, sol: Solution, speeds: Sequence[float
             if edge:
                 results[v] = None
                 continue
-            s = solving.attempt(solver, pv, {**fixed, "cruise_speed": (v, v)}, prev if prev else start)
+            # the edge's verdict is all the sweep keeps: no numeric diagnosis of why (30 ms for the hybrid)
+            s = solving.attempt(solver, pv, {**fixed, "cruise_speed": (v, v)}, prev if prev else start,
+                                diagnose=False)
             results[v] = s
             if s.success:
                 prev = s

@@ -368,11 +368,13 @@ class Solver(SolutionAssembly):
     def solve(self, params: Mapping[str, float] | None = None, *,
               bounds: Mapping[str, tuple[float, float]] | None = None,
               x0: Mapping[str, float] | Solution | None = None, warm: Solution | None = None,
-              feas_tol: float = 1e-6) -> Solution:
+              feas_tol: float = 1e-6, diagnose: bool = True) -> Solution:
         """Solve with parameter values (SI), variable bounds (SI, ``(v, v)`` fixes a variable) and a start.
 
         ``x0`` may be a previous :class:`Solution` (warm start of the primal point) or a dict of SI values
-        overriding the declared initial guesses; ``warm`` also passes its multipliers.
+        overriding the declared initial guesses; ``warm`` also passes its multipliers. ``diagnose`` False: an
+        architecture's solver that explains a failure by a numeric check of the design (the series hybrid)
+        skips it, for a caller that only needs the verdict (a speed sweep's feasibility edge).
         """
         p = self.parameter_vector(params)
         side = self._p_side_values(p)

@@ -64,32 +64,33 @@ def _x0(solver: Solver, start: Mapping[str, float]) -> dict[str, float]:
 
 
 def attempt(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
-            start: Start, *, dual: bool = True) -> Solution:
+            start: Start, *, dual: bool = True, diagnose: bool = True) -> Solution:
     """One solve from ``start`` (cold from a mapping; primal-dual warm from a Solution, then cold from its
     primal point where the warm solve fails; ``dual=False``: from its primal point only), polished where IPOPT
-    stops at a feasible point."""
+    stops at a feasible point. ``diagnose``: see :meth:`hybridopt.nlp.Solver.solve`."""
+    d = {"diagnose": diagnose}
     if isinstance(start, Solution) and not dual:
-        sol = solver.solve(params, bounds=bounds, x0=start)
+        sol = solver.solve(params, bounds=bounds, x0=start, **d)
         sol.extra["solves"] = 1
     elif isinstance(start, Solution):
-        sol = solver.solve(params, bounds=bounds, x0=start, warm=start if start.lam_g.size else None)
+        sol = solver.solve(params, bounds=bounds, x0=start, warm=start if start.lam_g.size else None, **d)
         sol.extra["solves"] = 1
         if not sol.success:
-            cold = solver.solve(params, bounds=bounds, x0=start)
+            cold = solver.solve(params, bounds=bounds, x0=start, **d)
             cold.extra["solves"] = 2
             sol = cold if cold.success or not sol.violated else sol
     else:
-        sol = solver.solve(params, bounds=bounds, x0=_x0(solver, start))
+        sol = solver.solve(params, bounds=bounds, x0=_x0(solver, start), **d)
         sol.extra["solves"] = 1
     if not sol.success and not sol.violated and sol.x_scaled.size:
-        sol = _polish(solver, params, bounds, sol)
+        sol = _polish(solver, params, bounds, sol, diagnose)
     return sol
 
 
 def _polish(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
-            sol: Solution) -> Solution:
+            sol: Solution, diagnose: bool = True) -> Solution:
     """A warm re-solve from a feasible point IPOPT gave up at; the original where it does not succeed."""
-    again = solver.solve(params, bounds=bounds, x0=sol, warm=sol)
+    again = solver.solve(params, bounds=bounds, x0=sol, warm=sol, diagnose=diagnose)
     if again.success:
         status = sol.extra.get("ipopt_status")
         again.extra["polished"] = f"re-solved from the feasible point IPOPT stopped at ({status})"

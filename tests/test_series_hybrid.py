@@ -281,6 +281,22 @@ def test_gamma_too_large_is_infeasible_naming_the_cruise_throttle():
     assert not r["feasible"] and "cruise power" in r["reason"]
 
 
+def test_a_failure_without_diagnosis_keeps_the_verdict_and_skips_the_numeric_check():
+    """``diagnose=False`` (a speed sweep's feasibility edge): the same infeasible verdict and IPOPT residuals,
+    without the numeric check of the design (which costs a fixed point per failed solve)."""
+    s = solver(DIRECT, generator_speed_rule="min_egg")
+    bounds = design(gamma=0.6, branch=DIRECT)
+    x0 = {k: v for k, v in sh.start_point(DIRECT, {k: v[0] for k, v in bounds.items()}, 400 * LB, P,
+                                          s.options).items() if k in s.nlp.variables}
+    pv = parameter_values(P, 400 * LB)
+    full = s.solve(pv, bounds=bounds, x0=x0)
+    bare = s.solve(pv, bounds=bounds, x0=x0, diagnose=False)
+    assert full.status == bare.status == "infeasible"
+    assert "diagnosis" in full.extra and "diagnosis" not in bare.extra
+    ipopt_only = [v for v in full.violated if "numeric check" not in v[0]]
+    assert bare.violated == ipopt_only
+
+
 def test_joint_nlp_oversizes_the_engine_instead():
     """With the hover generator speed free, the optimiser sizes the engine at a low hover speed (a big engine
     at beta_h), so the same gamma = 0.6 still flies: the project's finding, documented in docs/model.md."""

@@ -43,7 +43,7 @@ class HybridSolver(Solver):
 
     def solve(self, params: Mapping[str, float] | None = None, **kwargs: Any) -> Any:
         sol = super().solve(params, **kwargs)
-        if sol.success:
+        if sol.success or not kwargs.get("diagnose", True):
             return sol
         bounds = kwargs.get("bounds") or {}
         design = {}
