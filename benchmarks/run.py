@@ -396,7 +396,12 @@ t0 = time.perf_counter()
 r = studies.run_sweep(p, workers=1)
 dt = time.perf_counter() - t0
 ok = sum(x["status"] in studies.OK for x in r.rows)
-print(len(r.rows), ok, dt, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
+# VmHWM: this process's own peak (ru_maxrss survives fork + exec and can report the parent's size)
+try:
+    peak = next(int(line.split()[1]) for line in open("/proc/self/status") if line.startswith("VmHWM")) / 1024
+except (OSError, StopIteration):
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+print(len(r.rows), ok, dt, peak)
 """
 
 
