@@ -11,7 +11,7 @@ from typing import Any
 
 import yaml
 
-from hybridopt import report
+from hybridopt import report, yaml_text
 from hybridopt.outputs import make_folder, write_text_atomic
 from hybridopt.quantities import display_unit, label, to_display
 
@@ -150,7 +150,7 @@ def write_comparison(res: Any, folder: str | Path, *, plots: bool = True, system
     """``result.yaml`` (with ``comparison:``), each architecture's own result folder, the grouped mass
     breakdown and the payload-range plots of every architecture on one plot per off-design sweep."""
     folder = make_folder(folder)
-    written = [write_text_atomic(folder / "result.yaml", yaml.safe_dump(comparison_dict(res), sort_keys=False))]
+    written = [write_text_atomic(folder / "result.yaml", yaml_text.dump(comparison_dict(res)))]
     for arch, r in res.results.items():
         sub = make_folder(folder / arch)
         written += report.write_result(r, sub, plots=plots, system=system)

@@ -18,7 +18,7 @@ from typing import Any
 
 import yaml
 
-from hybridopt import units
+from hybridopt import units, yaml_text
 from hybridopt.api import branch_of
 from hybridopt.mission_profile import FIELDS, mission_profile
 from hybridopt.outputs import make_folder, write_text_atomic
@@ -38,12 +38,10 @@ from hybridopt.quantities import (
     to_display,
 )
 
-# libyaml's emitter where PyYAML has it (the same text, ~5x faster on a result with a speed sweep)
-_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
-
 
 def _yaml_text(data: Any) -> str:
-    return yaml.dump(data, Dumper=_DUMPER, sort_keys=False)
+    # PyYAML's text, written without its Python representer (yaml_text: 8 ms instead of 48 for a 4-branch result)
+    return yaml_text.dump(data)
 
 
 #: study columns that hold text, not numbers

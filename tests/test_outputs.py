@@ -300,3 +300,34 @@ def test_three_objective_front_labels_and_infeasible_points(figures):
     assert bar.get_ylabel() == "gross mass [kg]"
     crosses = [ln for ln in ax.lines if ln.get_marker() == "x"]
     assert list(crosses[0].get_xdata()) == [pytest.approx(30.0)]  # the infeasible corner at 30 min, shown
+
+
+def test_result_yaml_text_is_pyyaml_text(tmp_path):
+    """hybridopt.yaml_text writes PyYAML's own text (block style, quoting, no folding) without its representer:
+    compared on a solved four-branch result, on an infeasible one (reasons with ': ' are quoted), and on
+    random documents of words near the 80-column fold."""
+    import random
+
+    from hybridopt import result_files, yaml_text
+
+    dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+    for name, data in (("hybrid", None), ("infeasible", {"design": {"battery_mass": "10 lb"}})):
+        p = load_problem(ROOT / "problems" / ("hybrid_400lb.yaml" if name == "hybrid" else "quickstart.yaml"))
+        if data:
+            from hybridopt.problem import problem_from_dict
+
+            p = problem_from_dict({"architecture": "battery_electric", "payload": "400 lb", **data})
+        res = solve(p, speed_sweep=(name == "hybrid"))
+        doc = result_files.result_dict(res)
+        assert yaml_text.dump(doc) == yaml.dump(doc, Dumper=dumper, sort_keys=False)
+    rng = random.Random(7)
+    words = ["a", "bb", "ccc", "dddd", "x=1", "N_r=4,", "(1.2)", "'q'", "a: b", "é", "true", "1e5", "#"]
+    for _ in range(2000):
+        text = " ".join(rng.choice(words) for _ in range(rng.randint(1, 30)))
+        doc = {"k" * rng.randint(1, 40): {"v" * rng.randint(1, 12): text, "l": [text[: rng.randint(0, 60)],
+                                                                             {"m": text, "n": [], "o": {}}]},
+               "x": [[1, 2.5e-7], [float("inf"), None, True]], "y": -0.0}
+        assert yaml_text.dump(doc) == yaml.dump(doc, Dumper=dumper, sort_keys=False)
+    shared = [1, 2]
+    assert yaml_text.dump({"a": shared, "b": shared}) == yaml.dump({"a": shared, "b": shared}, Dumper=dumper,
+                                                                       sort_keys=False)  # an alias
