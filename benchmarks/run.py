@@ -171,7 +171,7 @@ def bench_versus_hand(name: str, repeats: int) -> dict[str, object]:
     def warm_h():
         t0 = time.perf_counter()
         w = solver.solve(pv2, bounds=bounds, x0=sol, warm=sol)
-        overhead.append(time.perf_counter() - t0 - w.wall_time)
+        overhead.append(time.perf_counter() - t0 - solver.last_call_s)  # all but IPOPT's call (as the hand-written's)
         holder["warm"] = w
 
     warm_h_s, warm_w_s, warm_r = _interleaved(warm_h, lambda: hand.solve(1.02 * hw.PAYLOAD, res), 3 * repeats)

@@ -34,37 +34,43 @@ class _Hit:
         return self.hit
 
 
-@contextlib.contextmanager
-def guard() -> Iterator[_Hit]:
+class guard:  # noqa: N801 (used as a function: ``with guard() as hit``)
     """Record a SIGINT during the block (and still raise :class:`KeyboardInterrupt` so IPOPT aborts at once).
 
     Only active in the main thread while Python's default SIGINT handler is installed: a process that ignores
-    SIGINT (a study worker) or has its own handler keeps its behaviour.
+    SIGINT (a study worker) or has its own handler keeps its behaviour. (A class, not a generator context
+    manager: it wraps every solve, and ``contextlib``'s generator protocol costs a few microseconds.)
 
     Yields
     ------
     _Hit
         True after the block when a SIGINT arrived in it.
     """
-    hit = _Hit()
-    if threading.current_thread() is not threading.main_thread() or \
-            _sig.getsignal(_SIGINT) is not signal.default_int_handler:
-        yield hit
-        return
 
-    def handler(signum: int, frame: Any) -> None:
-        hit.hit = True
-        raise KeyboardInterrupt
+    __slots__ = ("_hit", "_set")
 
-    _sig.signal(_SIGINT, handler)
-    try:
-        yield hit
-    finally:
-        _sig.signal(_SIGINT, signal.default_int_handler)
+    def __init__(self) -> None:
+        self._hit = _Hit()
+        self._set = False
+
+    def __enter__(self) -> _Hit:
+        hit = self._hit
+        if threading.current_thread() is threading.main_thread() and \
+                _sig.getsignal(_SIGINT) is signal.default_int_handler:
+            def handler(signum: int, frame: Any) -> None:
+                hit.hit = True
+                raise KeyboardInterrupt
+
+            _sig.signal(_SIGINT, handler)
+            self._set = True
+        return hit
+
+    def __exit__(self, *exc: Any) -> None:
+        if self._set:
+            _sig.signal(_SIGINT, signal.default_int_handler)
 
 
-@contextlib.contextmanager
-def translated() -> Iterator[None]:
+class translated:  # noqa: N801 (used as a function: ``with translated():``)
     """Turn a Ctrl-C that surfaced as a :class:`SystemError` back into :class:`KeyboardInterrupt`.
 
     A SIGINT handled while Python code runs inside a CasADi call made from C (e.g. ``DM.__array__`` during
@@ -72,12 +78,16 @@ def translated() -> Iterator[None]:
     exception set and the caller sees ``SystemError: ... returned a result with an exception set`` whose
     cause is the interrupt. A study would report that as a crash instead of stopping and keeping its points.
     """
-    try:
-        yield
-    except SystemError as e:
-        if isinstance(e.__cause__, KeyboardInterrupt) or isinstance(e.__context__, KeyboardInterrupt):
+
+    __slots__ = ()
+
+    def __enter__(self) -> None:
+        return None
+
+    def __exit__(self, kind: Any, e: BaseException | None, tb: Any) -> None:
+        if isinstance(e, SystemError) and (isinstance(e.__cause__, KeyboardInterrupt)
+                                           or isinstance(e.__context__, KeyboardInterrupt)):
             raise KeyboardInterrupt from None
-        raise
 
 
 def ignore_in_worker(*_: Any) -> None:

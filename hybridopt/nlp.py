@@ -24,7 +24,7 @@ import casadi as ca
 import numpy as np
 
 from hybridopt import interrupts
-from hybridopt.nlp_ipopt import Buffered, Instance
+from hybridopt.nlp_ipopt import Buffered, Instance, Setup
 from hybridopt.nlp_result import SolutionAssembly
 from hybridopt.nlp_symbols import ConstraintGroup, Parameter, Variable
 from hybridopt.solution import Named, Solution, best_of  # noqa: F401 (re-exported: the solve result types)
@@ -199,18 +199,22 @@ class Solver(SolutionAssembly):
         self._fname, self._opts = fname, opts
         # one IPOPT instance per pattern of fixed unknowns (nlp_ipopt), compiled on first use or by prepare()
         self._instances: dict[bytes, Instance] = {}
+        self.last_call_s = 0.0
         names = list(nlp.outputs)
         self._out_names = names
         out = ca.vertcat(*[o if isinstance(o, ca.SX) else ca.SX(o) for o in (nlp.outputs[n][0] for n in names)])
         lam = ca.SX.sym("lam_g", g.shape[0])
         lag = f + ca.dot(lam, g)
+        gx = ca.gradient(lag, x)
+        # an IPOPT instance's expressions: the NLP and what it adds to IPOPT's answer (nlp_ipopt.Instance)
+        self._exprs = {**self._problem, "lam": lam, "gx": gx}
         # what a Solution needs at the optimum, in two buffered calls (a CasADi call from Python with array
         # conversions costs ~60 us, a buffered one a few): at once the rows, the objective and d(Lagrangian)/dx
         # (the multipliers of fixed unknowns); on first read the outputs and d(Lagrangian)/dp (sensitivities)
         # dense: a buffer reads the nonzeros only (an output that is structurally 0, a gradient entry of a
         # parameter the problem does not use, would shift the values after it)
         self._at_optimum = Buffered(ca.Function("at_optimum", [x, p, lam], [
-            ca.densify(g), ca.densify(ca.SX(nlp.objective)), ca.densify(ca.gradient(lag, x))]))
+            ca.densify(g), ca.densify(ca.SX(nlp.objective)), ca.densify(gx)]))
         self._on_read = Buffered(ca.Function("on_read", [x, p, lam], [ca.densify(out),
                                                                       ca.densify(ca.gradient(lag, p))]))
         self._kinds = {n: o[1] for n, o in nlp.outputs.items()}
@@ -231,6 +235,8 @@ class Solver(SolutionAssembly):
         self._bound_info = {v.name: (v.index, v.scale, (v.name, "lb") in nlp.param_bounds,
                                      (v.name, "ub") in nlp.param_bounds) for v in nlp.variables.values()}
         self._group_index = {n: i for i, n in enumerate(self._group_names)}
+        self._p_at: dict[tuple[str, ...], np.ndarray] = {}
+        self._setups: dict[tuple[Any, ...], Setup] = {}
         self._x0 = np.array([v.init / v.scale for v in nlp.variables.values()])
         self._scales = np.array([v.scale for v in nlp.variables.values()])
         self._lbx = np.array([v.lb for v in nlp.variables.values()]) / self._scales
@@ -280,11 +286,18 @@ class Solver(SolutionAssembly):
         """Default parameter vector with ``params`` (SI, by name) substituted."""
         p = self._p0.copy()
         if params:
-            idx = self._par_index
-            try:
-                p[[idx[k] for k in params]] = list(params.values())
-            except KeyError as e:
-                raise KeyError(f"unknown NLP parameter {e.args[0]!r}; known: {self.parameter_names}") from None
+            # the positions of a set of names, cached: a study passes the same names at every point
+            names = tuple(params)
+            at = self._p_at.get(names)
+            if at is None:
+                idx = self._par_index
+                try:
+                    at = np.array([idx[k] for k in names], dtype=int)
+                except KeyError as e:
+                    raise KeyError(f"unknown NLP parameter {e.args[0]!r}; known: {self.parameter_names}") from None
+                if len(self._p_at) < 64:
+                    self._p_at[names] = at
+            p[at] = np.fromiter(params.values(), float, at.size)
         return p
 
     def evaluate(self, x: Mapping[str, float] | np.ndarray, params: Mapping[str, float] | None = None
@@ -347,8 +360,8 @@ class Solver(SolutionAssembly):
         """Compile the IPOPT instances (cold and, with ``warm``, warm-start) that the solves with ``bounds``
         (SI) will use, which are otherwise compiled on the first such solve: a build that is timed, or
         finished before its solves."""
-        lbx, ubx, _ = self._narrowed_bounds(self.parameter_vector(params), bounds or {})
-        inst = self._instance(lbx, ubx)
+        p = self.parameter_vector(params)
+        inst = self._setup(p, self._p_side_values(p), bounds or {}).inst
         if warm:
             inst.warm_instance()
 
@@ -360,7 +373,7 @@ class Solver(SolutionAssembly):
         key = fixed.tobytes() + zero.tobytes()
         inst = self._instances.get(key)
         if inst is None:
-            inst = self._instances[key] = Instance(self._problem, fixed, zero, self._rows_of, self._opts,
+            inst = self._instances[key] = Instance(self._exprs, fixed, zero, self._rows_of, self._opts,
                                                    self._fname)
         return inst
 
@@ -378,25 +391,46 @@ class Solver(SolutionAssembly):
         """
         p = self.parameter_vector(params)
         side = self._p_side_values(p)
-        lbx, ubx, conflicts = self._narrowed_bounds(p, bounds or {}, side)
+        st = self._setup(p, side, bounds or {})
+        inst = st.inst
         xs = x0.x_scaled if isinstance(x0, Solution) else self._scaled(x0 or {})
-        xs = np.clip(xs, lbx, ubx)
-        inst = self._instance(lbx, ubx)
-        lam = (warm.lam_g, warm.lam_x) if warm is not None else (None, None)
+        xs = np.minimum(np.maximum(xs, st.lbx), st.ubx)  # np.clip's wrapper costs several microseconds
+        # a warm start reads no multiplier of an unknown this solve eliminates (not worked out if deferred)
+        lam = (warm.lam_g, warm.lam_x_except(inst.eliminated)) if warm is not None else (None, None)
         t0 = time.perf_counter()
         # a Ctrl-C inside IPOPT: CasADi either turns it into a failed solve (hit) or, in a buffered call,
         # surfaces it as SystemError (translated)
         with interrupts.guard() as hit, interrupts.translated():
-            xopt, lam_g, lam_x, stats = inst.solve(xs, p, lbx, ubx, self._lbg, self._ubg, *lam)
+            xopt, lam_g, lam_x, f, gv, stats = inst.solve(xs, p, st, *lam)
         if hit:  # CasADi turned a Ctrl-C into a failed solve: stop the caller (a study) too
             raise KeyboardInterrupt
         wall = time.perf_counter() - t0
+        self.last_call_s = inst.call_s  # IPOPT's call alone (what a benchmark of the Python overhead subtracts)
         with interrupts.translated():  # a Ctrl-C inside a CasADi call from C surfaces as SystemError
-            sol = self._solution(xopt, p, lam_g, lam_x, stats, wall, lbx, ubx, feas_tol, side, inst)
-        if conflicts:  # a value fixed or bounded outside the model's own limits: the answer is "infeasible"
-            sol.violated = conflicts + sol.violated
+            sol = self._solution(xopt, p, lam_g, lam_x, f, gv, stats, wall, st, feas_tol, side)
+        if st.conflicts:  # a value fixed or bounded outside the model's own limits: the answer is "infeasible"
+            sol.violated = st.conflicts + sol.violated
             sol.status, sol.success = "infeasible", False
         return sol
+
+    def _setup(self, p: np.ndarray, side: tuple[Any, ...], bounds: Mapping[str, tuple[float, float]]) -> Setup:
+        """The bounds of a solve and what its IPOPT instance takes from them (:class:`Setup`), kept for the
+        next solves with the same bounds and parameter-expression bound values (a study's points)."""
+        try:
+            key: tuple[Any, ...] | None = (side[0].tobytes(), *bounds.items())
+            hash(key)
+        except TypeError:  # a bound given as a list: not a key, worked out afresh
+            key = None
+        st = self._setups.get(key) if key is not None else None
+        if st is None:
+            lbx, ubx, conflicts = self._narrowed_bounds(p, bounds, side)
+            inst = self._instance(lbx, ubx)
+            st = Setup(lbx, ubx, conflicts, inst, self._lbg, self._ubg, self._sens_index(lbx == ubx))
+            if key is not None:
+                if len(self._setups) >= 64:  # a speed sweep's moving bounds: the oldest go
+                    self._setups.pop(next(iter(self._setups)))
+                self._setups[key] = st
+        return st
 
     def _narrowed_bounds(self, p: np.ndarray, bounds: Mapping[str, tuple[float, float]],
                          side: tuple[Any, ...] | None = None
@@ -407,6 +441,7 @@ class Solver(SolutionAssembly):
         the fixed value and reported as a violated bound (name, amount SI)."""
         lbx, ubx = self.parameter_bounds(p, side)
         conflicts = []
+        # a Python loop: a problem passes a handful of bounds, for which numpy's per-call cost is the larger
         for k, (lo, hi) in bounds.items():
             i, sc, model_lb, model_ub = self._bound_info[k]
             lo_m = lbx[i] * sc if model_lb else -math.inf

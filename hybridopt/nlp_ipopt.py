@@ -17,6 +17,7 @@ reads and writes preallocated numpy arrays in place.
 from __future__ import annotations
 
 import threading
+import time
 from collections.abc import Mapping
 from typing import Any
 
@@ -50,12 +51,17 @@ class Buffered:
             own = self._local.buffer = _Buffer(self.fn)
         return own
 
-    def call(self, *inputs: Any) -> list[np.ndarray]:
+    def call(self, *inputs: Any, timed: Any = None) -> list[np.ndarray]:
+        """Run on ``inputs``; with ``timed``, the call (the arguments' copies and the run: what an ordinary
+        CasADi call's argument conversion and run are) is timed into ``timed.call_s``."""
+        t0 = time.perf_counter()
         own = self._own()
         for a, v in zip(own.inputs, inputs, strict=False):
             if a.size:
                 a[:] = v
         own.run()
+        if timed is not None:
+            timed.call_s = time.perf_counter() - t0
         return own.outputs
 
     def stats(self) -> dict[str, Any]:
@@ -92,7 +98,8 @@ class Instance:
     Parameters
     ----------
     problem : dict
-        ``{"x", "p", "f", "g"}``: the solver's SX problem (x scaled unknowns, p parameters).
+        ``{"x", "p", "f", "g", "lam", "gx"}``: the solver's SX problem (x scaled unknowns, p parameters), the
+        constraint multipliers' symbol and the Lagrangian's gradient d(f + lam' g)/dx.
     fixed : numpy.ndarray of bool
         Which unknowns the solves of this instance fix (equal scaled bounds).
     zero : numpy.ndarray of bool
@@ -129,6 +136,14 @@ class Instance:
         else:
             posed = np.ones(g.shape[0], dtype=bool)
         self.rows = np.flatnonzero(posed)
+        self.unposed = unposed = np.flatnonzero(~posed)
+        # what IPOPT's answer lacks: the rows not posed (for the verdict, at once) and d(Lagrangian)/dx of the
+        # eliminated unknowns (their multipliers, on demand), from the solver's own expressions (before any
+        # zero substitution)
+        self._unposed_g = Buffered(ca.Function("unposed_g", [x, p], [ca.densify(problem["g"][unposed.tolist()])])) \
+            if unposed.size else None
+        self._elim_gx = Buffered(ca.Function("eliminated_gx", [x, p, problem["lam"]], [
+            ca.densify(problem["gx"][self.eliminated.tolist()])])) if self.eliminated.size else None
         self.n_x, self.n_g, self.n_p = x.shape[0], g.shape[0], p.shape[0]
         self._problem = {"x": ca.vertcat(*[x[int(i)] for i in self.free]),
                          "p": ca.vertcat(p, *[x[int(i)] for i in self.fixed]),
@@ -138,6 +153,7 @@ class Instance:
         self._cold = Buffered(ca.nlpsol(name, "ipopt", self._problem, self._options))
         self._warm: Buffered | None = None  # built on the first warm start
         self.last: Buffered = self._cold
+        self.call_s = 0.0
 
     def warm_instance(self) -> Buffered:
         """The instance with IPOPT's warm-start options, compiled on first use."""
@@ -151,27 +167,61 @@ class Instance:
                                             {**self._options, **WARM_OPTIONS, **shared}))
         return self._warm
 
-    def solve(self, x0: np.ndarray, p: np.ndarray, lbx: np.ndarray, ubx: np.ndarray, lbg: np.ndarray,
-              ubg: np.ndarray, lam_g0: np.ndarray | None = None, lam_x0: np.ndarray | None = None
-              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
+    def solve(self, x0: np.ndarray, p: np.ndarray, setup: Setup, lam_g0: np.ndarray | None = None,
+              lam_x0: np.ndarray | None = None
+              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, np.ndarray, dict[str, Any]]:
         """One IPOPT solve in the solver's full scaled coordinates (cold, or primal-dual warm where both
-        multiplier vectors are given). Returns (x, lam_g, lam_x, stats), full length; ``lam_x`` is 0 for the
-        fixed unknowns and ``lam_g`` 0 for the rows not posed (the caller fills the former)."""
+        multiplier vectors are given) with the bounds of ``setup`` (one of this instance's). Returns (x, lam_g,
+        lam_x, f, g, stats), full length: ``f`` the scaled objective and ``g`` every constraint row at ``x``
+        (IPOPT's values where posed); ``lam_g`` is 0 for the rows not posed and ``lam_x`` of the eliminated
+        unknowns 0 (:meth:`eliminated_multipliers` works them out). :attr:`call_s` is IPOPT's call alone."""
         free, rows = self.free, self.rows
-        pe = np.concatenate([p, lbx[self.fixed]]) if self.fixed.size else p
         warm = lam_g0 is not None and lam_x0 is not None
         fn = self.warm_instance() if warm else self._cold
-        args = [x0[free], pe, lbx[free], ubx[free], lbg[rows], ubg[rows]]
+        pe = np.concatenate([p, setup.fixed_values]) if self.fixed.size else p
         if warm:
-            args += [lam_x0[free], lam_g0[rows]]
+            x_f, f, g_r, lx_f, lg_r, _ = fn.call(x0[free], pe, setup.lbx_free, setup.ubx_free, setup.lbg_rows,
+                                                 setup.ubg_rows, lam_x0[free], lam_g0[rows], timed=self)
         else:
-            args += [0.0, 0.0]
-        x_f, _, _, lx_f, lg_r, _ = fn.call(*args)
+            x_f, f, g_r, lx_f, lg_r, _ = fn.call(x0[free], pe, setup.lbx_free, setup.ubx_free, setup.lbg_rows,
+                                                 setup.ubg_rows, 0.0, 0.0, timed=self)
         self.last = fn
-        x = lbx.copy()  # the fixed unknowns at their values
+        x = setup.lbx.copy()  # the fixed unknowns at their values
         x[free] = x_f
         lam_x = np.zeros(self.n_x)
         lam_x[free] = lx_f
         lam_g = np.zeros(self.n_g)
         lam_g[rows] = lg_r
-        return x, lam_g, lam_x, fn.stats()
+        if self._unposed_g is None:
+            g = g_r.copy()
+        else:
+            g = np.empty(self.n_g)
+            g[rows] = g_r
+            g[self.unposed] = self._unposed_g.call(x, p)[0]
+        return x, lam_g, lam_x, float(f[0]), g, fn.stats()
+
+    def eliminated_multipliers(self, x: np.ndarray, p: np.ndarray, lam_g: np.ndarray) -> np.ndarray:
+        """``-d(f + lam_g' g)/dx`` of the eliminated unknowns at a solve's answer: what IPOPT returns as the
+        multipliers of fixed unknowns (their sensitivities; a warm start of a solve that frees them)."""
+        if self._elim_gx is None:
+            return np.zeros(0)
+        return -self._elim_gx.call(x, p, lam_g)[0]
+
+
+class Setup:
+    """What the solves with one set of bounds (scaled) hand IPOPT besides their start, worked out once: a
+    study or a speed sweep solves many times with the same bounds. Its arrays are read-only (shared)."""
+
+    __slots__ = ("conflicts", "fixed", "fixed_values", "inst", "lbg_rows", "lbx", "lbx_free", "sens_index",
+                 "ubg_rows", "ubx", "ubx_free")
+
+    def __init__(self, lbx: np.ndarray, ubx: np.ndarray, conflicts: list[tuple[str, float]], inst: Instance,
+                 lbg: np.ndarray, ubg: np.ndarray, sens_index: dict[str, int]) -> None:
+        self.lbx, self.ubx, self.conflicts, self.inst, self.sens_index = lbx, ubx, conflicts, inst, sens_index
+        self.fixed = lbx == ubx
+        self.lbx_free, self.ubx_free = lbx[inst.free], ubx[inst.free]
+        self.fixed_values = lbx[inst.fixed]
+        self.lbg_rows, self.ubg_rows = lbg[inst.rows], ubg[inst.rows]
+        for a in (lbx, ubx, self.fixed, self.lbx_free, self.ubx_free, self.fixed_values, self.lbg_rows,
+                  self.ubg_rows):
+            a.flags.writeable = False

@@ -13,14 +13,13 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt.nlp_ipopt import Instance
-from hybridopt.solution import Named, Solution
+from hybridopt.nlp_ipopt import Setup
+from hybridopt.solution import Later, Named, Solution
 
 
 class SolutionAssembly:
     """The Solution-building part of :class:`hybridopt.nlp.Solver` (its attributes are the solver's)."""
 
-    _at_optimum: Any
     _on_read: Any
     _par_names: list[str]
     _var_names: list[str]
@@ -55,22 +54,30 @@ class SolutionAssembly:
             out[nonempty] = np.maximum.reduceat(values, self._group_start[nonempty])
         return out
 
-    def _solution(self, xopt: np.ndarray, p: np.ndarray, lam_g: np.ndarray, lam_x: np.ndarray,
-                  stats: dict[str, Any], wall: float, lbx: np.ndarray, ubx: np.ndarray,
-                  feas_tol: float, side: tuple[Any, ...], inst: Instance) -> Solution:
-        """The Solution at IPOPT's answer: one buffered evaluation for the verdict, vectorised checks, and
-        name -> value views of vectors; outputs and sensitivities are evaluated on their first read."""
+    def _solution(self, xopt: np.ndarray, p: np.ndarray, lam_g: np.ndarray, lam_x: np.ndarray, f: float,
+                  gv: np.ndarray, stats: dict[str, Any], wall: float, st: Setup, feas_tol: float,
+                  side: tuple[Any, ...]) -> Solution:
+        """The Solution at IPOPT's answer (``f`` the scaled objective, ``gv`` every row, from the instance):
+        vectorised checks and name -> value views of vectors; the active limits, outputs and sensitivities
+        are worked out on their first read (a sweep that reads none of them pays for none)."""
         nlp = self.nlp
-        gv, obj, gx = (a.copy() for a in self._at_optimum.call(xopt, p, lam_g))
-        lam_x[inst.eliminated] = -gx[inst.eliminated]  # what IPOPT returns for a fixed unknown: -d(Lagrangian)/dx
-        viol = np.maximum(np.maximum(self._lbg - gv, gv - self._ubg), 0.0)
-        rel = self._group_max(viol)  # relative to each group's scale: the feasibility verdict is unit-free
-        resid_v = rel * self._group_scale
-        bad = np.flatnonzero(rel > feas_tol)
-        violated = [(self._group_names[i], float(resid_v[i]))
-                    for i in bad[np.argsort(-rel[bad], kind="stable")].tolist()] if bad.size else []
-        xb_viol = np.maximum(np.maximum(lbx - xopt, xopt - ubx), 0.0)
-        if xb_viol.max(initial=0.0) > feas_tol:
+        lbx, ubx, fixed = st.lbx, st.ubx, st.fixed
+        # the rows are scaled by their group's scale: the feasibility verdict is unit-free
+        viol = np.maximum(self._lbg - gv, gv - self._ubg)
+
+        def residuals() -> np.ndarray:  # each group's largest violation, SI (0 where met)
+            return self._group_max(np.maximum(viol, 0.0)) * self._group_scale
+
+        violated: list[tuple[str, float]] = []
+        resid: np.ndarray | None = None
+        if viol.size and viol.max() > feas_tol:
+            rel = self._group_max(np.maximum(viol, 0.0))
+            resid = rel * self._group_scale
+            bad = np.flatnonzero(rel > feas_tol)
+            violated = [(self._group_names[i], float(resid[i]))
+                        for i in bad[np.argsort(-rel[bad], kind="stable")].tolist()]
+        xb_viol = np.maximum(lbx - xopt, xopt - ubx)
+        if xb_viol.size and xb_viol.max() > feas_tol:
             violated += [(f"bounds of {self._var_names[i]}", float(xb_viol[i] * self._scales[i]))
                          for i in np.flatnonzero(xb_viol > feas_tol).tolist()]
         pb, jac, chk = side
@@ -87,7 +94,35 @@ class SolutionAssembly:
         else:
             status = "failed"
         unit = (-1.0 if nlp.sense == "max" else 1.0) * nlp.objective_scale
-        fixed = lbx == ubx
+        read: list[np.ndarray] = []  # (outputs, d(Lagrangian)/dp), evaluated once, on the first read of either
+
+        def on_read() -> list[np.ndarray]:
+            if not read:
+                read.extend(a.copy() for a in self._on_read.call(xopt, p, lam_g))
+            return read
+
+        def sensitivities() -> np.ndarray:
+            lx = sol.lam_x  # with the eliminated unknowns' multipliers worked out
+            dl = self._sensitivities(on_read()[1], lx, lbx, ubx, fixed, pb, jac) * unit
+            return np.concatenate([dl, -lx[fixed] * unit / self._scales[fixed]])
+
+        sol = Solution(
+            status=status, success=ok, objective=f * unit, objective_name=nlp.objective_name,
+            objective_kind=nlp.objective_kind, sense=nlp.sense, iterations=int(stats.get("iter_count", -1)),
+            wall_time=wall, values=Named(self._out_index, compute=lambda: on_read()[0]), kinds=self._kinds,
+            parameters=Named(self._par_index, p), residuals=Named(self._group_index, resid, compute=residuals),
+            violated=violated, active=Later(lambda: self._active(lam_g, lam_x, fixed, unit)),
+            sensitivities=Named(st.sens_index, compute=sensitivities),
+            x_scaled=xopt, lam_g=lam_g, lam_x=lam_x, branch=nlp.name, extra={"ipopt_status": ipopt_status})
+        inst = st.inst
+        if inst.eliminated.size:  # their multipliers: -d(Lagrangian)/dx, on the first read of lam_x
+            sol.defer_lam_x(inst.eliminated, lambda: inst.eliminated_multipliers(xopt, p, lam_g))
+        return sol
+
+    def _active(self, lam_g: np.ndarray, lam_x: np.ndarray, fixed: np.ndarray, unit: float
+                ) -> list[tuple[str, float]]:
+        """The active limits (name, d(objective SI)/d(limit) in the limit's SI unit): per inequality group
+        with a nonzero multiplier the row with the largest one, then each active bound of a free unknown."""
         active: list[tuple[str, float]] = []
         lam_abs = np.abs(lam_g)
         act = np.flatnonzero(self._group_ineq & (self._group_max(lam_abs) > 1e-8)).tolist()
@@ -100,26 +135,7 @@ class SolutionAssembly:
         dobj = -lam_x * unit / self._scales
         active += [(f"{'upper' if lam_x[i] > 0 else 'lower'} bound of {self._var_names[i]}", float(dobj[i]))
                    for i in np.flatnonzero(~fixed & (np.abs(lam_x) > 1e-8)).tolist()]
-        fixed_i = np.flatnonzero(fixed)
-        read: list[np.ndarray] = []  # (outputs, d(Lagrangian)/dp), evaluated once, on the first read of either
-
-        def on_read() -> list[np.ndarray]:
-            if not read:
-                read.extend(a.copy() for a in self._on_read.call(xopt, p, lam_g))
-            return read
-
-        def sensitivities() -> np.ndarray:
-            dl = self._sensitivities(on_read()[1], lam_x, lbx, ubx, fixed, pb, jac) * unit
-            return np.concatenate([dl, dobj[fixed_i]])
-
-        return Solution(
-            status=status, success=ok, objective=float(obj[0]), objective_name=nlp.objective_name,
-            objective_kind=nlp.objective_kind, sense=nlp.sense, iterations=int(stats.get("iter_count", -1)),
-            wall_time=wall, values=Named(self._out_index, compute=lambda: on_read()[0]), kinds=self._kinds,
-            parameters=Named(self._par_index, p), residuals=Named(self._group_index, resid_v),
-            violated=violated, active=active,
-            sensitivities=Named(self._sens_index(fixed_i), compute=sensitivities),
-            x_scaled=xopt, lam_g=lam_g, lam_x=lam_x, branch=nlp.name, extra={"ipopt_status": ipopt_status})
+        return active
 
     def _sensitivities(self, dl: np.ndarray, lam_x: np.ndarray, lbx: np.ndarray, ubx: np.ndarray,
                        fixed: np.ndarray, pb: np.ndarray, jac: np.ndarray) -> np.ndarray:
@@ -139,12 +155,13 @@ class SolutionAssembly:
             dl = dl - (lx[use] / self._scales[rows[use]]) @ jac[use]
         return dl
 
-    def _sens_index(self, fixed_i: np.ndarray) -> dict[str, int]:
+    def _sens_index(self, fixed: np.ndarray) -> dict[str, int]:
         """Names of the sensitivity vector: the parameters, then the fixed unknowns (``-lam_x``)."""
-        key = fixed_i.tobytes()
+        key = fixed.tobytes()
         idx = self._sens_names.get(key)
         if idx is None:
             n = len(self._par_names)
-            idx = {**self._par_index, **{self._var_names[i]: n + k for k, i in enumerate(fixed_i.tolist())}}
+            idx = {**self._par_index,
+                   **{self._var_names[i]: n + k for k, i in enumerate(np.flatnonzero(fixed).tolist())}}
             self._sens_names[key] = idx
         return idx

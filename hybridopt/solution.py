@@ -7,7 +7,7 @@ studies, reports) reads; it carries no solver and no CasADi object, so it pickle
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -61,6 +61,50 @@ class Named(Mapping[str, float]):
         return dict, (dict(self.items()),)
 
 
+class Later(Sequence[Any]):
+    """A read-only list worked out on its first read (a solve's active limits: a sweep that never reads them
+    never works them out); compares equal to the list and pickles as one."""
+
+    __slots__ = ("_compute", "_items")
+
+    def __init__(self, compute: Callable[[], list[Any]]) -> None:
+        self._compute: Callable[[], list[Any]] | None = compute
+        self._items: list[Any] | None = None
+
+    @property
+    def items(self) -> list[Any]:
+        if self._items is None:
+            assert self._compute is not None
+            self._items, self._compute = self._compute(), None
+        return self._items
+
+    def __getitem__(self, i: Any) -> Any:
+        return self.items[i]
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+    def __iter__(self) -> Iterator[Any]:
+        return iter(self.items)
+
+    def __eq__(self, other: object) -> bool:
+        return self.items == (other.items if isinstance(other, Later) else other)
+
+    __hash__ = None  # type: ignore[assignment] (a list is not hashable either)
+
+    def __add__(self, other: Any) -> list[Any]:
+        return self.items + list(other)
+
+    def __radd__(self, other: Any) -> list[Any]:
+        return list(other) + self.items
+
+    def __repr__(self) -> str:
+        return repr(self.items)
+
+    def __reduce__(self) -> tuple[Any, ...]:  # pickles (to a study's worker and back) as a plain list
+        return list, (self.items,)
+
+
 @dataclass
 class Solution:
     """Result of one solve: values in SI, status, residuals, multipliers and sensitivities."""
@@ -78,7 +122,7 @@ class Solution:
     parameters: Mapping[str, float]
     residuals: Mapping[str, float]
     violated: list[tuple[str, float]]
-    active: list[tuple[str, float]]
+    active: Sequence[tuple[str, float]]  # a list, or a Later worked out on first read
     sensitivities: Mapping[str, float]
     x_scaled: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
     lam_g: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
@@ -89,6 +133,22 @@ class Solution:
 
     def __getitem__(self, name: str) -> float:
         return self.values[name]
+
+    def defer_lam_x(self, at: np.ndarray, compute: Callable[[], np.ndarray]) -> None:
+        """Let ``lam_x[at]`` be ``compute()``, worked out on the first read of :attr:`lam_x`."""
+        self.__dict__["_lam_x_pending"] = (at, compute)
+
+    def lam_x_except(self, at: np.ndarray) -> np.ndarray:
+        """:attr:`lam_x` for a caller that reads none of the entries ``at`` (a warm start that keeps those
+        unknowns fixed): without working out the deferred ones when they all lie in ``at``."""
+        pending = self.__dict__.get("_lam_x_pending")
+        if pending is not None and (pending[0] is at or set(pending[0].tolist()) <= set(at.tolist())):
+            return self.__dict__["_lam_x"]
+        return self.lam_x
+
+    def __getstate__(self) -> dict[str, Any]:  # the deferred multipliers are worked out: no closure pickled
+        _ = self.lam_x
+        return self.__dict__
 
     def display(self, name: str, system: str = "us") -> tuple[float, str]:
         """Value of ``name`` in the display unit of ``system``."""
@@ -116,6 +176,27 @@ class Solution:
         }
 
 
+class _Multipliers:
+    """``Solution.lam_x``: the bound multipliers, of which those of the unknowns a solve eliminated (fixed
+    by equal bounds) are worked out on the first read (a warm-started sweep that keeps them fixed never
+    needs them). Set by :meth:`Solution.defer_lam_x`; pickling and copies read them first."""
+
+    def __get__(self, sol: Solution | None, owner: type) -> Any:
+        if sol is None:
+            return self
+        d = sol.__dict__
+        pending = d.get("_lam_x_pending")
+        if pending is not None:
+            d["_lam_x_pending"] = None
+            at, compute = pending
+            d["_lam_x"][at] = compute()
+        return d["_lam_x"]
+
+    def __set__(self, sol: Solution, value: np.ndarray) -> None:
+        sol.__dict__["_lam_x"] = value
+        sol.__dict__["_lam_x_pending"] = None
+
+
 def _finite(v: float) -> float | None:
     v = float(v)
     return v if math.isfinite(v) else None
@@ -128,3 +209,6 @@ def best_of(solutions: list[Solution]) -> Solution | None:
     if not ok:
         return None
     return max(ok, key=lambda s: s.objective if s.sense == "max" else -s.objective)
+
+
+Solution.lam_x = _Multipliers()  # type: ignore[assignment,misc] (after @dataclass: __init__ assigns through it)
