@@ -220,3 +220,161 @@ def _replay(nlp: Any, tpl: _Template, tag: str, mass: Any, speed: Any) -> dict[s
     for meth, name, i, kw in tpl.rows:
         getattr(nlp, meth)(_renamed(name, tag), value(i), **kw)
     return {k: value(i) for k, i in tpl.point.items()}
+
+
+# nodes whose starting values differ: one template, each node's own starting values and scales -------------
+_NUMBER = (int, float)
+
+
+class _Traced:
+    """A node's starting value (or a number computed from such values) while a point block is recorded once
+    for every node of a segment: it carries how it is computed from the node's starting values (``fn``), so
+    that each node's replay gets the starting values and scales its own point block would have declared.
+
+    Arithmetic with numbers is followed and comparisons are recorded in ``conds`` (a node whose values decide
+    a comparison otherwise is declared directly). Any other use raises TypeError: a starting value inside a
+    CasADi expression, ``float()`` or ``math``; the block is then declared directly at every node, so the
+    template never poses an NLP that the direct route would not."""
+
+    __slots__ = ("conds", "fn", "value")
+
+    def __init__(self, fn: Callable[[Mapping[str, Any]], Any], value: Any, conds: list[Any]) -> None:
+        self.fn, self.value, self.conds = fn, value, conds
+
+    def _op(self, other: Any, f: Callable[[Any, Any], Any], reflected: bool = False) -> _Traced:
+        a = self.fn
+        if isinstance(other, _Traced):
+            b = other.fn
+            fn = (lambda g: f(b(g), a(g))) if reflected else (lambda g: f(a(g), b(g)))
+            val = f(other.value, self.value) if reflected else f(self.value, other.value)
+        elif isinstance(other, _NUMBER) and not isinstance(other, bool):
+            fn = (lambda g: f(other, a(g))) if reflected else (lambda g: f(a(g), other))
+            val = f(other, self.value) if reflected else f(self.value, other)
+        else:
+            raise TypeError("a starting value used beyond arithmetic: the point is declared directly")
+        return _Traced(fn, val, self.conds)
+
+    def __add__(self, o: Any) -> _Traced:
+        return self._op(o, lambda x, y: x + y)
+
+    def __radd__(self, o: Any) -> _Traced:
+        return self._op(o, lambda x, y: x + y, True)
+
+    def __sub__(self, o: Any) -> _Traced:
+        return self._op(o, lambda x, y: x - y)
+
+    def __rsub__(self, o: Any) -> _Traced:
+        return self._op(o, lambda x, y: x - y, True)
+
+    def __mul__(self, o: Any) -> _Traced:
+        return self._op(o, lambda x, y: x * y)
+
+    def __rmul__(self, o: Any) -> _Traced:
+        return self._op(o, lambda x, y: x * y, True)
+
+    def __truediv__(self, o: Any) -> _Traced:
+        return self._op(o, lambda x, y: x / y)
+
+    def __rtruediv__(self, o: Any) -> _Traced:
+        return self._op(o, lambda x, y: x / y, True)
+
+    def __pow__(self, o: Any) -> _Traced:
+        return self._op(o, lambda x, y: x**y)
+
+    def __rpow__(self, o: Any) -> _Traced:
+        return self._op(o, lambda x, y: x**y, True)
+
+    def __neg__(self) -> _Traced:
+        a = self.fn
+        return _Traced(lambda g: -a(g), -self.value, self.conds)
+
+    def __abs__(self) -> _Traced:
+        a = self.fn
+        return _Traced(lambda g: abs(a(g)), abs(self.value), self.conds)
+
+    def _cmp(self, other: Any, f: Callable[[Any, Any], bool]) -> bool:
+        b = other.fn if isinstance(other, _Traced) else None
+        if b is None and not (isinstance(other, _NUMBER) and not isinstance(other, bool)):
+            raise TypeError("a starting value compared with a non-number: the point is declared directly")
+        a = self.fn
+        result = f(self.value, other.value if b is not None else other)
+        self.conds.append((lambda g: f(a(g), b(g) if b is not None else other), result))
+        return result
+
+    def __lt__(self, o: Any) -> bool:
+        return self._cmp(o, lambda x, y: x < y)
+
+    def __le__(self, o: Any) -> bool:
+        return self._cmp(o, lambda x, y: x <= y)
+
+    def __gt__(self, o: Any) -> bool:
+        return self._cmp(o, lambda x, y: x > y)
+
+    def __ge__(self, o: Any) -> bool:
+        return self._cmp(o, lambda x, y: x >= y)
+
+    def __eq__(self, o: Any) -> bool:  # type: ignore[override]
+        return self._cmp(o, lambda x, y: x == y)
+
+    def __ne__(self, o: Any) -> bool:  # type: ignore[override]
+        return self._cmp(o, lambda x, y: x != y)
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def _refuse(self, *_: Any) -> Any:
+        raise TypeError("a starting value used beyond arithmetic: the point is declared directly")
+
+    __float__ = __int__ = __index__ = __bool__ = __str__ = __repr__ = __format__ = __round__ = _refuse
+
+
+def _resolved(value: Any, guess: Mapping[str, Any]) -> Any:
+    return value.fn(guess) if isinstance(value, _Traced) else value
+
+
+@dataclass
+class NodeTemplates(PointTemplates):
+    """:class:`PointTemplates` for nodes whose starting values differ (a range problem's cruise nodes: each
+    node's own numeric trim): the block is recorded once with its starting values traced (:class:`_Traced`),
+    and each node replays it with its own starting values and the scales computed from them, exactly as its
+    own point block declares them. The NLP is the direct route's, row for row, with the same initial values
+    and scales (``tests/test_range_points.py``)."""
+
+    traced: dict[tuple[Any, ...], tuple[_Template, list[Any]] | None] = field(default_factory=dict)
+
+    def point(self, nlp: Any, A: Any, tag: str, d: Mapping[str, Any], mass: Any, speed: Any, mode: str,
+              branch: Any, options: Any, P: Any, guess: Mapping[str, float]) -> dict[str, Any]:
+        """:func:`fly_point` of the node ``tag`` from the template of its kind (starting values aside)."""
+        sym_mass, sym_speed = isinstance(mass, ca.SX), isinstance(speed, ca.SX)
+        numbers = {k for k, v in guess.items() if isinstance(v, _NUMBER) and not isinstance(v, bool)}
+        others = tuple(sorted((k, v) for k, v in guess.items() if k not in numbers))
+        key = (A.NAME, mode, id(d), id(P), id(branch), id(options), "sym" if sym_speed else float(speed),
+               tuple(sorted(numbers)), others)
+        try:
+            hash(key)
+        except TypeError:
+            key = None
+        if not sym_mass or not self.share or key is None:
+            return fly_point(nlp, A, tag, d, mass, speed, mode, branch, options, P, guess)
+        if key not in self.traced:
+            conds: list[Any] = []
+            traced = {k: (_Traced(lambda g, k=k: g[k], v, conds) if k in numbers else v) for k, v in guess.items()}
+            try:
+                tpl = _record(A, d, speed if not sym_speed else None, mode, branch, options, P, traced)
+            except (TypeError, NotImplementedError):  # a starting value inside an expression: declared directly
+                tpl = None
+            self.traced[key] = (tpl, conds) if tpl is not None else None
+        entry = self.traced[key]
+        if entry is None or not all(fn(guess) == result for fn, result in entry[1]):
+            return fly_point(nlp, A, tag, d, mass, speed, mode, branch, options, P, guess)
+        tpl = entry[0]
+
+        def own(kw: Mapping[str, Any]) -> dict[str, Any]:
+            return {k: _resolved(v, guess) for k, v in kw.items()}
+
+        def slot(i: Any) -> Any:
+            return ("const", _resolved(i[1], guess)) if isinstance(i, tuple) else i
+
+        node = _Template(tpl.inputs, [(name, own(kw)) for name, kw in tpl.variables],
+                         [(meth, name, slot(i), own(kw)) for meth, name, i, kw in tpl.rows],
+                         {k: slot(i) for k, i in tpl.point.items()}, tpl.exprs)
+        return _replay(nlp, node, tag, mass, speed if sym_speed else None)
