@@ -244,16 +244,16 @@ def _problems(args: argparse.Namespace) -> int:
 
 
 def _solve(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> int:
-    from hybridopt import outputs, report
+    from hybridopt import outputs, plot_process, report
     from hybridopt.api import solve
 
-    con = Console(args)
-    folder = folder_for(args, problem, "solve")
+    con, folder = Console(args), folder_for(args, problem, "solve")
     outputs.check_output_folder(folder)
-    result = solve(problem)
-    con.say(report.summary(result, args.units))
-    notice_overwrite(con, folder)
-    written = report.write_result(result, folder, plots=not args.no_plots, system=args.units)
+    with plot_process.started(not args.no_plots) as plotter:  # a child imports matplotlib while this solves
+        result = solve(problem)
+        con.say(report.summary(result, args.units))
+        notice_overwrite(con, folder)
+        written = report.write_result(result, folder, plots=not args.no_plots, system=args.units, plotter=plotter)
     con.wrote(written)
     code = 0 if result.best is not None else 1
     con.emit(lambda: {"command": "solve", "exit_status": code, "folder": folder, "written": written,

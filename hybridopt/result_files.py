@@ -303,8 +303,11 @@ def _row_kind(key: str, problem: Any, case_name: str) -> str:
 
 
 def write_result(result: Any, folder: str | Path, *, plots: bool = True, system: str = "us",
-                 provenance: dict[str, Any] | None = None) -> list[Path]:
-    """Write ``result.yaml`` (and plots) to ``folder``, each file atomically: nothing partial is left."""
+                 provenance: dict[str, Any] | None = None, plotter: Any = None) -> list[Path]:
+    """Write ``result.yaml`` (and plots) to ``folder``, each file atomically: nothing partial is left.
+
+    ``plotter``: a :class:`hybridopt.plot_process.PlotProcess` that draws the plots (the same figures), or
+    None to draw them here."""
     folder = make_folder(folder)
     data = result_dict(result, system, provenance)
     written = [write_text_atomic(folder / "result.yaml", _yaml_text(data))]
@@ -313,12 +316,18 @@ def write_result(result: Any, folder: str | Path, *, plots: bool = True, system:
     if result.best is not None:  # the payload-range (payload-endurance) CSV of every off-design payload sweep
         written += write_payload_range(result, folder, system)
     if plots and result.best is not None:
-        from hybridopt import plots as plotmod
-        from hybridopt import plots_compare
-
-        written += plotmod.standard_plots(result, folder, system)
-        written += plots_compare.payload_range_plots({result.problem.architecture: result}, folder, system)
+        written += plotter.run(result_figures, result, folder, system) if plotter is not None else \
+            result_figures(result, folder, system)
     return written
+
+
+def result_figures(result: Any, folder: Path, system: str = "us") -> list[Path]:
+    """The figures of a solved problem in ``folder``: the standard plots and the payload-range plots."""
+    from hybridopt import plots as plotmod
+    from hybridopt import plots_compare
+
+    return [*plotmod.standard_plots(result, folder, system),
+            *plots_compare.payload_range_plots({result.problem.architecture: result}, folder, system)]
 
 
 def study_meta(result: Any, system: str = "us", provenance: dict[str, Any] | None = None) -> dict[str, Any]:

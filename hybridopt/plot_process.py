@@ -1,0 +1,152 @@
+"""The plots of a solve drawn by a process that imported the plotting library while the solve ran.
+
+Importing matplotlib takes about a third of the quick start's time (0.35 s, as long as the builds and solves
+together), and nothing of it depends on the result. ``hybridopt solve`` therefore forks a child before it
+solves: the child imports the plotting modules on the second core while the parent builds and solves, then
+waits for one job (the pickled result, a few kB), draws the figures, and returns the paths written (or the
+exception raised, re-raised in the parent). The figures are the ones the parent would draw: the same
+functions on the same values, each file written atomically by the child.
+
+Where the child cannot help, the parent draws them itself, exactly as before: a platform without ``fork``, a
+single CPU, a child that died (its reply missing). Ctrl-C reaches both processes (one process group); the
+child's atomic writes clean up their temporary files and the parent reaps it.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import pickle
+import signal
+import sys
+from collections.abc import Callable, Iterator
+from typing import Any
+
+
+def _read_all(fd: int) -> bytes:
+    chunks = []
+    while chunk := os.read(fd, 1 << 16):
+        chunks.append(chunk)
+    return b"".join(chunks)
+
+
+def _write_all(fd: int, data: bytes) -> None:
+    view = memoryview(data)
+    while view:
+        view = view[os.write(fd, view):]
+
+
+class PlotProcess:
+    """A forked child that has the plotting modules imported; :meth:`run` hands it one drawing job.
+
+    Use :func:`started` around the solve (``with started() as plotter``); it gives None where a child cannot
+    help (then draw in this process).
+    """
+
+    def __init__(self, pid: int, jobs: int, replies: int) -> None:
+        self.pid, self._jobs, self._replies = pid, jobs, replies
+
+    @classmethod
+    def start(cls) -> PlotProcess | None:
+        """Fork the child (it starts importing at once); None without ``fork`` or with a single CPU."""
+        if not hasattr(os, "fork") or (os.cpu_count() or 1) < 2:
+            return None
+        jobs_r, jobs_w = os.pipe()
+        replies_r, replies_w = os.pipe()
+        for stream in (sys.stdout, sys.stderr):  # nothing buffered may be written twice
+            with contextlib.suppress(Exception):
+                stream.flush()
+        try:
+            pid = os.fork()
+        except OSError:
+            for fd in (jobs_r, jobs_w, replies_r, replies_w):
+                os.close(fd)
+            return None
+        if pid == 0:  # pragma: no cover (runs in the child; its effects are tested)
+            os.close(jobs_w)
+            os.close(replies_r)
+            _child(jobs_r, replies_w)
+        os.close(jobs_r)
+        os.close(replies_w)
+        return cls(pid, jobs_w, replies_r)
+
+    def run(self, fn: Callable[..., Any], *args: Any) -> Any:
+        """``fn(*args)`` in the child (``fn`` a module-level function, ``args`` picklable); its result, or
+        its exception raised here. Where the child gives no answer, ``fn(*args)`` in this process."""
+        try:
+            _write_all(self._jobs, pickle.dumps((fn, args)))
+        except (OSError, pickle.PicklingError, TypeError, AttributeError):
+            self.close()
+            return fn(*args)
+        os.close(self._jobs)
+        self._jobs = -1
+        reply = _read_all(self._replies)
+        self.close()
+        try:
+            kind, value = pickle.loads(reply)
+        except Exception:  # the child died before answering (killed, out of memory): draw here
+            return fn(*args)
+        if kind == "error":
+            raise value
+        return value
+
+    def close(self) -> None:
+        """End the child (it exits on the closed job pipe; a child still drawing is interrupted) and reap it."""
+        if self._jobs >= 0:
+            os.close(self._jobs)
+            self._jobs = -1
+        if self._replies >= 0:
+            os.close(self._replies)
+            self._replies = -1
+        if self.pid:
+            try:
+                pid, _ = os.waitpid(self.pid, os.WNOHANG)
+                if pid == 0:  # still running: only after an interrupt of this process
+                    with contextlib.suppress(OSError):
+                        os.kill(self.pid, signal.SIGINT)
+                    os.waitpid(self.pid, 0)
+            except ChildProcessError:
+                pass
+            self.pid = 0
+
+    def __enter__(self) -> PlotProcess:
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+
+@contextlib.contextmanager
+def started(enabled: bool = True) -> Iterator[PlotProcess | None]:
+    """A :class:`PlotProcess` for the block (None where disabled or unavailable), ended and reaped after it."""
+    plotter = PlotProcess.start() if enabled else None
+    try:
+        yield plotter
+    finally:
+        if plotter is not None:
+            plotter.close()
+
+
+def _child(jobs: int, replies: int) -> None:  # pragma: no cover (runs in the child; its effects are tested)
+    """Import the plotting modules, wait for one job, run it, send back its result or exception, exit."""
+    code = 0
+    try:
+        signal.signal(signal.SIGINT, signal.default_int_handler)  # Ctrl-C: the atomic writes clean up
+        from hybridopt import plots, plots_compare  # noqa: F401 (the import this process exists for)
+
+        data = _read_all(jobs)
+        if data:
+            fn, args = pickle.loads(data)
+            try:
+                reply = ("ok", fn(*args))
+            except Exception as e:
+                reply = ("error", e)
+            try:
+                payload = pickle.dumps(reply)
+            except Exception:
+                payload = pickle.dumps(("error", RuntimeError(f"plotting failed: {reply[1]!r}")))
+            _write_all(replies, payload)
+    except BaseException:  # an interrupt or a broken pipe: the parent reports it
+        code = 1
+    finally:
+        os._exit(code)

@@ -1,0 +1,72 @@
+"""``hybridopt solve`` draws its plots in a child process forked before the solve (hybridopt.plot_process): the
+figures must be byte for byte the ones drawn in the solving process, an error must reach the parent as itself,
+and a child that cannot answer must leave the drawing to the parent."""
+
+from __future__ import annotations
+
+import errno
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from hybridopt import api, plot_process, result_files
+from hybridopt.outputs import OutputError
+from hybridopt.problem import load_problem
+
+ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.skipif(not hasattr(os, "fork") or (os.cpu_count() or 1) < 2,
+                                reason="the plot process needs fork and two CPUs")
+
+
+def _pid_and_plotting_loaded() -> tuple[int, bool]:
+    return os.getpid(), "hybridopt.plots" in sys.modules
+
+
+def _refuse(path: str) -> None:
+    raise OutputError(errno.EACCES, f"cannot write {path}: permission denied")
+
+
+def _answer_here_only(parent: int) -> str:
+    if os.getpid() != parent:
+        os._exit(3)  # the child dies without a reply
+    return "drawn by the parent"
+
+
+def test_a_job_runs_in_the_child_that_imported_the_plotting_modules():
+    with plot_process.started() as plotter:
+        assert plotter is not None
+        pid, loaded = plotter.run(_pid_and_plotting_loaded)
+    assert pid != os.getpid() and loaded
+    assert plotter.pid == 0  # reaped
+    with plot_process.started(enabled=False) as none:
+        assert none is None
+
+
+def test_the_childs_error_is_raised_in_the_parent():
+    with plot_process.started() as plotter, pytest.raises(OutputError, match="cannot write x.png: permission"):
+        plotter.run(_refuse, "x.png")
+
+
+def test_a_child_that_dies_or_a_job_that_cannot_be_sent_leaves_the_drawing_to_the_parent():
+    with plot_process.started() as plotter:
+        assert plotter.run(_answer_here_only, os.getpid()) == "drawn by the parent"
+    with plot_process.started() as plotter:
+        assert plotter.run(lambda k: 2 * k, 21) == 42  # a lambda does not pickle: run here
+
+
+def test_solve_writes_the_figures_the_solving_process_draws(tmp_path):
+    out = tmp_path / "cli"
+    subprocess.run([sys.executable, "-m", "hybridopt.cli", "solve", str(ROOT / "problems" / "quickstart.yaml"),
+                    "--output", str(out), "--quiet"], check=True, cwd=tmp_path)
+    problem = load_problem(ROOT / "problems" / "quickstart.yaml")
+    here = tmp_path / "here"
+    here.mkdir()
+    written = result_files.result_figures(api.solve(problem), here)
+    names = sorted(p.name for p in written)
+    assert names == ["mass_breakdown.png", "performance_vs_speed.png"]
+    for name in names:
+        assert (out / name).read_bytes() == (here / name).read_bytes()
+    assert not [p for p in out.iterdir() if p.name.endswith(".tmp")]
