@@ -237,19 +237,19 @@ def _problems(args: argparse.Namespace) -> int:
     con.say(f"shipped problems ({shipped.problems_dir()}); solve one with `hybridopt solve NAME`:")
     for name, text in rows:
         con.say(f"  {name:<{width}}  {text}")
-    con.emit({"command": "problems", "folder": shipped.problems_dir(),
-              "problems": [{"name": n, "description": d, "path": shipped.problems_dir() / f"{n}.yaml"}
-                           for n, d in rows]})
+    con.emit({"command": "problems", "folder": shipped.problems_dir(), "problems": [
+        {"name": n, "description": d, "path": shipped.problems_dir() / f"{n}.yaml"} for n, d in rows]})
     return 0
 
 
 def _solve(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> int:
-    from hybridopt import outputs, plot_process, report
+    from hybridopt import outputs, plot_process, provenance, report
     from hybridopt.api import solve
 
     con, folder = Console(args), folder_for(args, problem, "solve")
     outputs.check_output_folder(folder)
     with plot_process.started(not args.no_plots) as plotter:  # a child imports matplotlib while this solves
+        provenance.start_git_commit()  # after the fork: the child holds none of git's pipes
         result = solve(problem)
         con.say(report.summary(result, args.units))
         notice_overwrite(con, folder)

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import errno
 import os
-import secrets
 from collections.abc import Callable
 from pathlib import Path
 from typing import IO, Any
@@ -31,7 +30,7 @@ def _open_temp(folder: Path, name: str) -> tuple[Path, IO[bytes]]:
     (and any default ACL) exactly as for a plain ``open(..., 'w')``; ``tempfile.mkstemp`` would force 0o600."""
     flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0) | getattr(os, "O_BINARY", 0)
     for _ in range(100):
-        tmp = folder / f".{name}.{secrets.token_hex(6)}.tmp"
+        tmp = folder / f".{name}.{os.urandom(6).hex()}.tmp"  # secrets.token_hex: the same bytes, without hmac
         try:
             fd = os.open(tmp, flags, 0o666)
         except FileExistsError:

@@ -175,10 +175,10 @@ def _mission(ctx: Ctx, data: Mapping[str, Any], payload: float, mission_payload:
              sweep: Mapping[str, list[float]]) -> Any:
     """The design mission (None without one), checked to carry what it drops at every payload it is flown
     with: the mission payload, else the design payload or each swept one (the design mission carries it)."""
-    from hybridopt.mission import parse_mission
-
     if "mission" not in data:
         return None
+    from hybridopt.mission import parse_mission  # only for a problem with a mission
+
     mission = parse_mission(data["mission"], ctx.err, ctx.qty)
     carried = [mission_payload] if mission_payload is not None else sweep.get("payload", [payload])
     studies.check_payload_on_board(ctx, "mission", mission, carried)

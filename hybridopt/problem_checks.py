@@ -246,9 +246,11 @@ def branches(ctx: Ctx, data: Mapping[str, Any], A: ModuleType, design_: Mapping[
 # objective, constraints, variants, solver ----------------------------------------------------------------
 def objective(ctx: Ctx, data: Mapping[str, Any], A: ModuleType, mission: Any) -> tuple[str, str]:
     """The ``objective``: (name, sense); a mission widens the named objectives to its free quantities."""
-    from hybridopt.mission import MISSION_OBJECTIVES
+    named = A.OBJECTIVES
+    if mission:  # the mission module only where there is one (a solve without imports none of it)
+        from hybridopt.mission import MISSION_OBJECTIVES
 
-    named = {**A.OBJECTIVES, **MISSION_OBJECTIVES} if mission else A.OBJECTIVES
+        named = {**A.OBJECTIVES, **MISSION_OBJECTIVES}
     allowed = ([o for o in named if o in mission.objectives or o in A.OBJECTIVES and o != "range"]
                if mission else list(A.OBJECTIVES))
     default = next(iter(A.OBJECTIVES))
@@ -279,9 +281,11 @@ def objective(ctx: Ctx, data: Mapping[str, Any], A: ModuleType, mission: Any) ->
 def expression_quantities(A: ModuleType, mission: Any = None) -> dict[str, str]:
     """name -> dimension of what constraints and objectives may use: the architecture's quantities, the
     payload and, with a mission, its quantities (``mission_time``, ``fuel_used``, ``radius``, ...)."""
-    from hybridopt.mission import MISSION_OBJECTIVES
+    extra = ["payload_mass"]
+    if mission is not None:
+        from hybridopt.mission import MISSION_OBJECTIVES
 
-    extra = ["payload_mass", *(MISSION_OBJECTIVES if mission is not None else ())]
+        extra += MISSION_OBJECTIVES
     return {**quantities.dimensions_of(extra), **A.QUANTITIES}
 
 

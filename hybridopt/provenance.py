@@ -21,19 +21,54 @@ import hybridopt
 _PACKAGE = Path(hybridopt.__file__).resolve().parent
 
 
-def git_commit() -> str | None:
-    """The commit of the clone the package runs from (``+dirty`` with uncommitted changes); None when the
-    package is installed from a wheel or git is not available."""
+_NOT_STARTED: Any = object()
+#: the git queries started ahead by :func:`start_git_commit` (None: not a clone or no git)
+_started: Any = _NOT_STARTED
+
+
+def _git_queries() -> tuple[subprocess.Popen[str], ...] | None:
     root = _PACKAGE.parent
     if not (root / ".git").exists():
         return None
+    queries: list[subprocess.Popen[str]] = []
     try:
-        head = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True,
-                              timeout=10, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
-                               capture_output=True, text=True, timeout=10, check=True).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
+        for args in (("rev-parse", "HEAD"), ("status", "--porcelain", "--untracked-files=no")):
+            queries.append(subprocess.Popen(["git", "-C", str(root), *args], stdin=subprocess.DEVNULL,
+                                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True))
+    except OSError:
+        for q in queries:
+            q.kill()
+            q.communicate()
         return None
+    return tuple(queries)
+
+
+def start_git_commit() -> None:
+    """Start the git queries of :func:`git_commit` in the background: a command that solves first finds
+    their answer waiting when it writes its result (two git processes, ~10 ms, off the critical path)."""
+    global _started
+    if _started is _NOT_STARTED:
+        _started = _git_queries()
+
+
+def git_commit() -> str | None:
+    """The commit of the clone the package runs from (``+dirty`` with uncommitted changes); None when the
+    package is installed from a wheel or git is not available."""
+    global _started
+    queries = _started if _started is not _NOT_STARTED else _git_queries()
+    _started = _NOT_STARTED  # a later record asks git afresh
+    if queries is None:
+        return None
+    try:
+        outs = [q.communicate(timeout=10)[0] for q in queries]
+    except subprocess.TimeoutExpired:
+        for q in queries:
+            q.kill()
+            q.communicate()
+        return None
+    if any(q.returncode for q in queries):
+        return None
+    head, dirty = outs[0].strip(), outs[1].strip()
     return head + ("+dirty" if dirty else "") if head else None
 
 

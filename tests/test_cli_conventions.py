@@ -182,6 +182,21 @@ def test_provenance_in_every_result_file(tmp_path):
             assert prov["git_commit"].split("+")[0] == commit
 
 
+def test_git_commit_started_ahead_is_the_one_asked_afresh():
+    """``solve`` starts its git queries before solving (provenance.start_git_commit): the same answer as
+    asking when the result is written, and each query is used once."""
+    from hybridopt import provenance
+
+    provenance.start_git_commit()
+    ahead = provenance.git_commit()
+    assert provenance._started is provenance._NOT_STARTED
+    assert ahead == provenance.git_commit()
+    if shutil.which("git") and (ROOT / ".git").exists():
+        head = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True,
+                              text=True).stdout.strip()
+        assert ahead is not None and ahead.split("+")[0] == head
+
+
 def test_validate_refuses_a_folder_without_the_shipped_problems(tmp_path):
     (tmp_path / "probs").mkdir()
     (tmp_path / "probs" / "quickstart.yaml").write_text(SMALL)
