@@ -189,15 +189,40 @@ def solve_branch(problem: Problem, branch: Any) -> Solution:
     return best
 
 
-def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True) -> ProblemResult:
+def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:
+    """:func:`solve_branch` of each branch, in order."""
+    return [solve_branch(problem, br) for br in branches]
+
+
+def _solve_branches(problem: Problem, branches: Sequence[Any], processes: int) -> list[Solution]:
+    """The branches' solutions; with ``processes`` 2, the second half solved by a forked child meanwhile
+    (:class:`hybridopt.forked.Forked`): the same builds from the same starts, so the same solutions,
+    in half the wall time on two free CPUs. Serial where a child cannot help (one branch, IPOPT output asked
+    for, no fork, one CPU) or cannot answer."""
+    if processes < 2 or len(branches) < 2 or problem.verbose:
+        return solve_branches(problem, branches)
+    from hybridopt.forked import Forked
+
+    mine, theirs = branches[:(len(branches) + 1) // 2], branches[(len(branches) + 1) // 2:]
+    child = Forked.start(imports=())
+    if child is None or not child.send(solve_branches, problem, theirs):
+        return solve_branches(problem, branches)
+    try:
+        return [*solve_branches(problem, mine), *child.receive(solve_branches, problem, theirs)]
+    finally:
+        child.close()
+
+
+def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, processes: int = 1) -> ProblemResult:
     """Solve every branch of ``problem`` and pick the best; optionally sweep speed at the best design.
 
     A branch that no start of its own solves is retried from the other branches' solutions before it is
     reported infeasible or failed (a feasible problem must not be called infeasible for a poor start). Where
     no branch is feasible and ``explain``, ``infeasibility`` says why in words: each user constraint with the
-    best value the others allow (one more solve per constraint), else the physical limits met."""
+    best value the others allow (one more solve per constraint), else the physical limits met. ``processes``
+    2: half the branches solved by a forked child (the same solutions; ``hybridopt solve`` does)."""
     branches = problem.branches()
-    sols = [solve_branch(problem, br) for br in branches]
+    sols = _solve_branches(problem, branches, processes)
     solved = [s for s in sols if s.success]
     if solved:
         sols = [s if s.success else _retry_from(problem, br, s, solved) for br, s in zip(branches, sols, strict=True)]

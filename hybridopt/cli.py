@@ -243,14 +243,14 @@ def _problems(args: argparse.Namespace) -> int:
 
 
 def _solve(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> int:
-    from hybridopt import outputs, plot_process, provenance, report
+    from hybridopt import forked, outputs, provenance, report
     from hybridopt.api import solve
 
     con, folder = Console(args), folder_for(args, problem, "solve")
     outputs.check_output_folder(folder)
-    with plot_process.started(not args.no_plots) as plotter:  # a child imports matplotlib while this solves
+    with forked.started(not args.no_plots) as plotter:  # a child imports matplotlib while this solves
         provenance.start_git_commit()  # after the fork: the child holds none of git's pipes
-        result = solve(problem)
+        result = solve(problem, processes=2)  # half the branches solved by a forked child meanwhile
         con.say(report.summary(result, args.units))
         notice_overwrite(con, folder)
         written = report.write_result(result, folder, plots=not args.no_plots, system=args.units, plotter=plotter)

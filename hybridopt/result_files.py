@@ -306,7 +306,7 @@ def write_result(result: Any, folder: str | Path, *, plots: bool = True, system:
                  provenance: dict[str, Any] | None = None, plotter: Any = None) -> list[Path]:
     """Write ``result.yaml`` (and plots) to ``folder``, each file atomically: nothing partial is left.
 
-    ``plotter``: a :class:`hybridopt.plot_process.PlotProcess` that draws the plots (the same figures), or
+    ``plotter``: a :class:`hybridopt.forked.Forked` that draws the plots (the same figures), or
     None to draw them here."""
     folder = make_folder(folder)
     data = result_dict(result, system, provenance)

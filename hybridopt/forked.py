@@ -1,26 +1,36 @@
-"""The plots of a solve drawn by a process that imported the plotting library while the solve ran.
+"""Work of one ``hybridopt solve`` done by a forked child on the second CPU while the parent works.
 
-Importing matplotlib takes about a third of the quick start's time (0.35 s, as long as the builds and solves
-together), and nothing of it depends on the result. ``hybridopt solve`` therefore forks a child before it
-solves: the child imports the plotting modules on the second core while the parent builds and solves, then
-waits for one job (the pickled result, a few kB), draws the figures, and returns the paths written (or the
-exception raised, re-raised in the parent). The figures are the ones the parent would draw: the same
-functions on the same values, each file written atomically by the child.
+Two jobs are cut out of the command's critical path this way:
 
-Where the child cannot help, the parent draws them itself, exactly as before: a platform without ``fork``, a
-single CPU, a child that died (its reply missing). Ctrl-C reaches both processes (one process group); the
-child's atomic writes clean up their temporary files and the parent reaps it.
+- **the plots**: importing matplotlib takes about a third of the quick start's time (0.35 s, as long as the
+  builds and solves together) and nothing of it depends on the result. A child is forked before the solve,
+  imports the plotting modules while the parent builds and solves, then receives one job (the pickled result,
+  a few kB), draws the figures and returns the paths written (or the exception raised, re-raised in the
+  parent). The same functions on the same values: the same files, each written atomically by the child;
+- **half the branches** (:func:`hybridopt.api.solve` with ``processes=2``): a child forked at the start
+  solves the second half of the branches while the parent solves the first, and returns their solutions
+  (pickled as plain values): the same builds from the same starts, so the same solutions.
+
+Where a child cannot help, the parent does the work itself, exactly as before: a platform without ``fork``,
+a single CPU, a job that does not pickle, a child that died (its reply missing). Ctrl-C reaches both processes
+(one process group): the child's atomic writes clean up their temporary files and the parent reaps it.
 """
 
 from __future__ import annotations
 
 import contextlib
+import importlib
 import os
 import pickle
 import signal
 import sys
 from collections.abc import Callable, Iterator
 from typing import Any
+
+
+def _cpus() -> int:
+    """CPUs this process may run on (its affinity where the platform tells it)."""
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
 def _read_all(fd: int) -> bytes:
@@ -36,8 +46,9 @@ def _write_all(fd: int, data: bytes) -> None:
         view = view[os.write(fd, view):]
 
 
-class PlotProcess:
-    """A forked child that has the plotting modules imported; :meth:`run` hands it one drawing job.
+class Forked:
+    """A forked child that imported some modules; :meth:`run` (or :meth:`send`, then :meth:`receive`) hands it
+    one job.
 
     Use :func:`started` around the solve (``with started() as plotter``); it gives None where a child cannot
     help (then draw in this process).
@@ -47,9 +58,9 @@ class PlotProcess:
         self.pid, self._jobs, self._replies = pid, jobs, replies
 
     @classmethod
-    def start(cls) -> PlotProcess | None:
-        """Fork the child (it starts importing at once); None without ``fork`` or with a single CPU."""
-        if not hasattr(os, "fork") or (os.cpu_count() or 1) < 2:
+    def start(cls, imports: tuple[str, ...] = ("hybridopt.plots", "hybridopt.plots_compare")) -> Forked | None:
+        """Fork the child (it starts importing ``imports`` at once); None without ``fork`` or with a single CPU."""
+        if not hasattr(os, "fork") or _cpus() < 2:
             return None
         jobs_r, jobs_w = os.pipe()
         replies_r, replies_w = os.pipe()
@@ -65,30 +76,39 @@ class PlotProcess:
         if pid == 0:  # pragma: no cover (runs in the child; its effects are tested)
             os.close(jobs_w)
             os.close(replies_r)
-            _child(jobs_r, replies_w)
+            _child(jobs_r, replies_w, imports)
         os.close(jobs_r)
         os.close(replies_w)
         return cls(pid, jobs_w, replies_r)
 
-    def run(self, fn: Callable[..., Any], *args: Any) -> Any:
-        """``fn(*args)`` in the child (``fn`` a module-level function, ``args`` picklable); its result, or
-        its exception raised here. Where the child gives no answer, ``fn(*args)`` in this process."""
+    def send(self, fn: Callable[..., Any], *args: Any) -> bool:
+        """Hand the child the job ``fn(*args)`` (``fn`` a module-level function, ``args`` picklable) and return
+        at once; False where it cannot be sent (the child is ended: run the job here)."""
         try:
             _write_all(self._jobs, pickle.dumps((fn, args)))
         except (OSError, pickle.PicklingError, TypeError, AttributeError):
             self.close()
-            return fn(*args)
+            return False
         os.close(self._jobs)
         self._jobs = -1
+        return True
+
+    def receive(self, fn: Callable[..., Any], *args: Any) -> Any:
+        """The sent job's result, or its exception raised here; ``fn(*args)`` in this process where the child
+        gives no answer (it died: killed, out of memory)."""
         reply = _read_all(self._replies)
         self.close()
         try:
             kind, value = pickle.loads(reply)
-        except Exception:  # the child died before answering (killed, out of memory): draw here
+        except Exception:
             return fn(*args)
         if kind == "error":
             raise value
         return value
+
+    def run(self, fn: Callable[..., Any], *args: Any) -> Any:
+        """``fn(*args)`` in the child: :meth:`send`, then :meth:`receive` (here where it cannot be sent)."""
+        return self.receive(fn, *args) if self.send(fn, *args) else fn(*args)
 
     def close(self) -> None:
         """End the child (it exits on the closed job pipe; a child still drawing is interrupted) and reap it."""
@@ -109,7 +129,7 @@ class PlotProcess:
                 pass
             self.pid = 0
 
-    def __enter__(self) -> PlotProcess:
+    def __enter__(self) -> Forked:
         return self
 
     def __exit__(self, *exc: Any) -> None:
@@ -117,9 +137,9 @@ class PlotProcess:
 
 
 @contextlib.contextmanager
-def started(enabled: bool = True) -> Iterator[PlotProcess | None]:
-    """A :class:`PlotProcess` for the block (None where disabled or unavailable), ended and reaped after it."""
-    plotter = PlotProcess.start() if enabled else None
+def started(enabled: bool = True) -> Iterator[Forked | None]:
+    """A :class:`Forked` for the block (None where disabled or unavailable), ended and reaped after it."""
+    plotter = Forked.start() if enabled else None
     try:
         yield plotter
     finally:
@@ -127,12 +147,13 @@ def started(enabled: bool = True) -> Iterator[PlotProcess | None]:
             plotter.close()
 
 
-def _child(jobs: int, replies: int) -> None:  # pragma: no cover (runs in the child; its effects are tested)
-    """Import the plotting modules, wait for one job, run it, send back its result or exception, exit."""
+def _child(jobs: int, replies: int, imports: tuple[str, ...]) -> None:  # pragma: no cover (runs in the child)
+    """Import ``imports``, wait for one job, run it, send back its result or exception, exit."""
     code = 0
     try:
         signal.signal(signal.SIGINT, signal.default_int_handler)  # Ctrl-C: the atomic writes clean up
-        from hybridopt import plots, plots_compare  # noqa: F401 (the import this process exists for)
+        for name in imports:  # what this process exists for: imported while the parent works
+            importlib.import_module(name)
 
         data = _read_all(jobs)
         if data:

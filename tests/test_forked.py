@@ -1,4 +1,4 @@
-"""``hybridopt solve`` draws its plots in a child process forked before the solve (hybridopt.plot_process): the
+"""``hybridopt solve`` draws its plots in a child process forked before the solve (hybridopt.forked): the
 figures must be byte for byte the ones drawn in the solving process, an error must reach the parent as itself,
 and a child that cannot answer must leave the drawing to the parent."""
 
@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from hybridopt import api, plot_process, result_files
+from hybridopt import api, forked, result_files
 from hybridopt.outputs import OutputError
 from hybridopt.problem import load_problem
 
@@ -36,24 +36,24 @@ def _answer_here_only(parent: int) -> str:
 
 
 def test_a_job_runs_in_the_child_that_imported_the_plotting_modules():
-    with plot_process.started() as plotter:
+    with forked.started() as plotter:
         assert plotter is not None
         pid, loaded = plotter.run(_pid_and_plotting_loaded)
     assert pid != os.getpid() and loaded
     assert plotter.pid == 0  # reaped
-    with plot_process.started(enabled=False) as none:
+    with forked.started(enabled=False) as none:
         assert none is None
 
 
 def test_the_childs_error_is_raised_in_the_parent():
-    with plot_process.started() as plotter, pytest.raises(OutputError, match="cannot write x.png: permission"):
+    with forked.started() as plotter, pytest.raises(OutputError, match="cannot write x.png: permission"):
         plotter.run(_refuse, "x.png")
 
 
 def test_a_child_that_dies_or_a_job_that_cannot_be_sent_leaves_the_drawing_to_the_parent():
-    with plot_process.started() as plotter:
+    with forked.started() as plotter:
         assert plotter.run(_answer_here_only, os.getpid()) == "drawn by the parent"
-    with plot_process.started() as plotter:
+    with forked.started() as plotter:
         assert plotter.run(lambda k: 2 * k, 21) == 42  # a lambda does not pickle: run here
 
 
@@ -70,3 +70,20 @@ def test_solve_writes_the_figures_the_solving_process_draws(tmp_path):
     for name in names:
         assert (out / name).read_bytes() == (here / name).read_bytes()
     assert not [p for p in out.iterdir() if p.name.endswith(".tmp")]
+
+
+def test_branches_solved_by_a_child_are_the_serial_solutions():
+    """``processes=2`` (what ``hybridopt solve`` asks): the second half of the four branches solved in a forked
+    child, every solution bit for bit the serial one's, in branch order; the best branch and the speed sweep
+    follow unchanged."""
+    problem = load_problem(ROOT / "problems" / "hybrid_400lb.yaml")
+    api.clear_cache()
+    parallel = api.solve(problem, processes=2)
+    api.clear_cache()
+    serial = api.solve(problem)
+    assert [s.branch for s in parallel.solutions] == [s.branch for s in serial.solutions] and len(serial.solutions) == 4
+    for a, b in zip(parallel.solutions, serial.solutions, strict=True):
+        assert (a.status, a.iterations, a.objective) == (b.status, b.iterations, b.objective)
+        assert dict(a.values) == dict(b.values)
+    assert parallel.best.branch == serial.best.branch
+    assert parallel.speed_sweep == serial.speed_sweep
