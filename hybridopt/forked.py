@@ -12,7 +12,8 @@ Two jobs are cut out of the command's critical path this way:
   (pickled as plain values): the same builds from the same starts, so the same solutions.
 
 Where a child cannot help, the parent does the work itself, exactly as before: a platform without ``fork``,
-a single CPU, a job that does not pickle, a child that died (its reply missing). Ctrl-C reaches both processes
+no free CPU (one CPU, or a load average that leaves none idle: :func:`free_cpu`), a job that does not pickle,
+a child that died (its reply missing). Ctrl-C reaches both processes
 (one process group): the child's atomic writes clean up their temporary files and the parent reaps it.
 """
 
@@ -31,6 +32,18 @@ from typing import Any
 def _cpus() -> int:
     """CPUs this process may run on (its affinity where the platform tells it)."""
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
+def free_cpu() -> bool:
+    """Whether a second CPU is likely free for a child: two or more CPUs and a load average over the last
+    minute below CPUs - 0.5 (a load of 1 on two CPUs, e.g. commands run one after another, leaves one idle). On
+    a busy machine the child would wait for a CPU while the parent waits for the child."""
+    cpus = _cpus()
+    try:
+        load = os.getloadavg()[0]
+    except (AttributeError, OSError):  # no load average on this platform: the CPU count decides
+        load = 0.0
+    return cpus >= 2 and load < cpus - 0.5
 
 
 def _read_all(fd: int) -> bytes:
@@ -59,8 +72,8 @@ class Forked:
 
     @classmethod
     def start(cls, imports: tuple[str, ...] = ("hybridopt.plots", "hybridopt.plots_compare")) -> Forked | None:
-        """Fork the child (it starts importing ``imports`` at once); None without ``fork`` or with a single CPU."""
-        if not hasattr(os, "fork") or _cpus() < 2:
+        """Fork the child (it starts importing ``imports`` at once); None without ``fork`` or a free CPU."""
+        if not hasattr(os, "fork") or not free_cpu():
             return None
         jobs_r, jobs_w = os.pipe()
         replies_r, replies_w = os.pipe()

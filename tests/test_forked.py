@@ -1,6 +1,6 @@
-"""``hybridopt solve`` draws its plots in a child process forked before the solve (hybridopt.forked): the
-figures must be byte for byte the ones drawn in the solving process, an error must reach the parent as itself,
-and a child that cannot answer must leave the drawing to the parent."""
+"""``hybridopt solve`` draws its plots in a child forked before the solve and solves half the branches in another
+(hybridopt.forked): the figures and solutions must be bit for bit the ones of the solving process, an error
+must reach the parent as itself, and a child that cannot answer must leave the work to the parent."""
 
 from __future__ import annotations
 
@@ -17,8 +17,16 @@ from hybridopt.outputs import OutputError
 from hybridopt.problem import load_problem
 
 ROOT = Path(__file__).resolve().parents[1]
-pytestmark = pytest.mark.skipif(not hasattr(os, "fork") or (os.cpu_count() or 1) < 2,
-                                reason="the plot process needs fork and two CPUs")
+pytestmark = pytest.mark.skipif(not hasattr(os, "fork") or forked._cpus() < 2, reason="a child needs fork and two CPUs")
+
+
+FREE_CPU = forked.free_cpu
+
+
+@pytest.fixture(autouse=True)
+def _idle(monkeypatch):
+    """A child is forked whatever the machine's load (the tests check the child's work, not the heuristic)."""
+    monkeypatch.setattr(forked, "free_cpu", lambda: True)
 
 
 def _pid_and_plotting_loaded() -> tuple[int, bool]:
@@ -55,6 +63,18 @@ def test_a_child_that_dies_or_a_job_that_cannot_be_sent_leaves_the_drawing_to_th
         assert plotter.run(_answer_here_only, os.getpid()) == "drawn by the parent"
     with forked.started() as plotter:
         assert plotter.run(lambda k: 2 * k, 21) == 42  # a lambda does not pickle: run here
+
+
+def test_no_child_without_a_free_cpu(monkeypatch):
+    monkeypatch.setattr(forked, "_cpus", lambda: 2)
+    for load, free in ((0.2, True), (1.4, True), (1.5, False), (2.4, False)):  # 2 CPUs: one idle below 1.5
+        monkeypatch.setattr(os, "getloadavg", lambda load=load: (load, load, load))
+        assert FREE_CPU() is free
+    monkeypatch.setattr(os, "getloadavg", lambda: (0.0, 0.0, 0.0))
+    monkeypatch.setattr(forked, "_cpus", lambda: 1)
+    assert FREE_CPU() is False
+    monkeypatch.setattr(forked, "free_cpu", FREE_CPU)
+    assert forked.Forked.start() is None  # one CPU: the parent does the work
 
 
 def test_solve_writes_the_figures_the_solving_process_draws(tmp_path):
