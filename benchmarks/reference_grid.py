@@ -177,7 +177,8 @@ def battery_electric(accuracies: Sequence[float] = (1e-6, 1e-3), repeats: int = 
     pv = parameter_values(problem.params, problem.payload)
     grid_b, grid_n = np.linspace(200, 4000, 20) * units.LB, np.linspace(0.2, 1.0, 9)
 
-    def nlp():  # build included: the reference needs none, so the NLP pays its own
+    def nlp():  # build included: the reference needs none, so the NLP pays its own (and its start, not cached)
+        be._guess_of.cache_clear()
         solver = be.build(branch, be.Options("range"), problem.params, guess=problem.initial(branch))
         s = be.start_point(branch, problem.initial(branch), problem.payload, problem.params)
         return solver.solve(pv, x0={k: v for k, v in s.items() if k in solver.nlp.variables})

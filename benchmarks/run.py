@@ -69,18 +69,34 @@ def _built(problem, branch, guess, opts=None):
     return solver
 
 
+def _no_cached_starts() -> None:
+    """Forget the architectures' cached numeric starts (each timed build or start computes its own)."""
+    from hybridopt.architectures import battery_electric as bem
+    from hybridopt.architectures.ic_engine import numeric as icn
+    from hybridopt.architectures.series_hybrid import numeric as shn
+
+    for cached in (bem._guess_of, icn._guess_of, shn._guess_of):
+        cached.cache_clear()
+
+
 def bench_architecture(name: str, repeats: int) -> dict[str, object]:
     problem = load_problem(ROOT / "problems" / PROBLEMS[name])
     arch = problem.arch
     branch = problem.branches()[0]
     guess = problem.initial(branch)
-    build_s, solver = median_time(lambda: _built(problem, branch, guess), repeats)
+
+    def build():
+        _no_cached_starts()
+        return _built(problem, branch, guess)
+
+    build_s, solver = median_time(build, repeats)
     pv = parameter_values(problem.params, problem.payload)
     bounds = {k: v for k, v in problem.bounds(branch).items() if k in solver.nlp.variables}
     start = {k: v for k, v in arch.start_point(branch, guess, problem.payload, problem.params,
                                                problem.options()).items() if k in solver.nlp.variables}
     # cold: from the closed-form hover-sizing start (the start point itself is part of the cost)
     def cold():
+        _no_cached_starts()
         s = {k: v for k, v in arch.start_point(branch, guess, problem.payload, problem.params,
                                                problem.options()).items() if k in solver.nlp.variables}
         return solver.solve(pv, bounds=bounds, x0=s)
@@ -233,7 +249,10 @@ def bench_peer(repeats: int) -> dict[str, object]:
     guess, opts = problem.initial(branch), problem.options()
     holder: dict[str, object] = {}
 
+    from hybridopt.architectures import battery_electric as bem
+
     def build_h() -> None:
+        bem._guess_of.cache_clear()  # each with its own start computed (no cached start)
         holder["s"] = arch.build(branch, opts, problem.params, guess=guess)
 
     def build_a() -> None:
@@ -245,6 +264,7 @@ def bench_peer(repeats: int) -> dict[str, object]:
     bounds = {k: v for k, v in problem.bounds(branch).items() if k in solver.nlp.variables}
 
     def cold_h() -> None:
+        bem._guess_of.cache_clear()  # the start point computed, not read from the build's
         start = arch.start_point(branch, guess, problem.payload, problem.params, opts)
         holder["sol"] = solving.attempt(solver, pv, bounds, start)
 
@@ -283,9 +303,12 @@ def bench_start(name: str, repeats: int) -> dict[str, object]:
     problem = load_problem(ROOT / "problems" / PROBLEMS[name])
     branch = problem.branches()[0]
 
+    from hybridopt.architectures import battery_electric as bem
+
     def run():
         shn._guess_of.cache_clear()
         icn._guess_of.cache_clear()
+        bem._guess_of.cache_clear()
         problem.arch.start_point(branch, problem.initial(branch), problem.payload, problem.params, problem.options())
 
     t, _ = median_time(run, 3 * repeats)

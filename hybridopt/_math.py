@@ -12,6 +12,10 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from hybridopt import sx_ops
+
+sx_ops.install()  # SX arithmetic without SWIG's overload resolution (the same nodes; see hybridopt.sx_ops)
+
 Scalar = Any  # float | np.ndarray | ca.SX | ca.MX | ca.DM
 
 _CASADI_TYPES = (ca.SX, ca.MX, ca.DM)
@@ -31,18 +35,21 @@ def _dispatch(np_fun, ca_fun):
     return f
 
 
-sqrt = _dispatch(np.sqrt, ca.sqrt)
-sin = _dispatch(np.sin, ca.sin)
-cos = _dispatch(np.cos, ca.cos)
-tan = _dispatch(np.tan, ca.tan)
-arctan = _dispatch(np.arctan, ca.atan)
-log = _dispatch(np.log, ca.log)
-exp = _dispatch(np.exp, ca.exp)
+sqrt = _dispatch(np.sqrt, sx_ops.unary(ca.OP_SQRT, ca.sqrt))
+sin = _dispatch(np.sin, sx_ops.unary(ca.OP_SIN, ca.sin))
+cos = _dispatch(np.cos, sx_ops.unary(ca.OP_COS, ca.cos))
+tan = _dispatch(np.tan, sx_ops.unary(ca.OP_TAN, ca.tan))
+arctan = _dispatch(np.arctan, sx_ops.unary(ca.OP_ATAN, ca.atan))
+log = _dispatch(np.log, sx_ops.unary(ca.OP_LOG, ca.log))
+exp = _dispatch(np.exp, sx_ops.unary(ca.OP_EXP, ca.exp))
+_atan2 = sx_ops.binary(ca.OP_ATAN2, ca.atan2)
+_fmax = sx_ops.binary(ca.OP_FMAX, ca.fmax)
+_fmin = sx_ops.binary(ca.OP_FMIN, ca.fmin)
 
 
 def arctan2(y: Scalar, x: Scalar) -> Scalar:
     """Four-quadrant arctangent for floats, arrays and CasADi objects."""
-    return ca.atan2(y, x) if is_symbolic(y, x) else np.arctan2(y, x)
+    return _atan2(y, x) if is_symbolic(y, x) else np.arctan2(y, x)
 
 
 def power(x: Scalar, p: float) -> Scalar:
@@ -52,12 +59,12 @@ def power(x: Scalar, p: float) -> Scalar:
 
 def fmax(a: Scalar, b: Scalar) -> Scalar:
     """Elementwise maximum (non-smooth; for post-processing, not inside NLP equalities)."""
-    return ca.fmax(a, b) if is_symbolic(a, b) else np.maximum(a, b)
+    return _fmax(a, b) if is_symbolic(a, b) else np.maximum(a, b)
 
 
 def fmin(a: Scalar, b: Scalar) -> Scalar:
     """Elementwise minimum (non-smooth; for post-processing, not inside NLP equalities)."""
-    return ca.fmin(a, b) if is_symbolic(a, b) else np.minimum(a, b)
+    return _fmin(a, b) if is_symbolic(a, b) else np.minimum(a, b)
 
 
 def where(cond: Scalar, a: Scalar, b: Scalar) -> Scalar:

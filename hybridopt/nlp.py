@@ -204,19 +204,10 @@ class Solver(SolutionAssembly):
         self._out_names = names
         out = ca.vertcat(*[o if isinstance(o, ca.SX) else ca.SX(o) for o in (nlp.outputs[n][0] for n in names)])
         lam = ca.SX.sym("lam_g", g.shape[0])
-        lag = f + ca.dot(lam, g)
-        gx = ca.gradient(lag, x)
-        # an IPOPT instance's expressions: the NLP and what it adds to IPOPT's answer (nlp_ipopt.Instance)
-        self._exprs = {**self._problem, "lam": lam, "gx": gx}
-        # what a Solution needs at the optimum, in two buffered calls (a CasADi call from Python with array
-        # conversions costs ~60 us, a buffered one a few): at once the rows, the objective and d(Lagrangian)/dx
-        # (the multipliers of fixed unknowns); on first read the outputs and d(Lagrangian)/dp (sensitivities)
-        # dense: a buffer reads the nonzeros only (an output that is structurally 0, a gradient entry of a
-        # parameter the problem does not use, would shift the values after it)
-        self._at_optimum = Buffered(ca.Function("at_optimum", [x, p, lam], [
-            ca.densify(g), ca.densify(ca.SX(nlp.objective)), ca.densify(gx)]))
-        self._on_read = Buffered(ca.Function("on_read", [x, p, lam], [ca.densify(out),
-                                                                      ca.densify(ca.gradient(lag, p))]))
+        # the Lagrangian's derivatives and the evaluation functions built from them are made on first use (a
+        # build that is solved once and read for its objective, the reference benchmark's, needs none of them)
+        self._lag = (lam, f + ca.dot(lam, g), out, ca.SX(nlp.objective))
+        self._lazy: dict[str, Any] = {}
         self._kinds = {n: o[1] for n, o in nlp.outputs.items()}
         self._out_index = {n: i for i, n in enumerate(names)}
         self._sens_names: dict[bytes, dict[str, int]] = {}
@@ -253,6 +244,35 @@ class Solver(SolutionAssembly):
             self._rows_of[rows, cols] = True
         self._parameter_side(nlp, p)
         self.build_time = time.perf_counter() - t0
+
+    def _made(self, name: str) -> Any:
+        """The lazily made evaluation pieces: ``gx`` = d(f + lam' g)/dx; ``at_optimum`` (rows, objective SI,
+        gx; for :meth:`evaluate` and :meth:`residuals`); ``on_read`` (outputs SI, d(Lagrangian)/dp: a
+        Solution's values and sensitivities, on their first read). Buffered calls: a CasADi call from Python
+        with array conversions costs ~60 us, a buffered one a few; dense, as a buffer reads the nonzeros only
+        (an output that is structurally 0 would shift the values after it)."""
+        made = self._lazy.get(name)
+        if made is not None:
+            return made
+        x, p, g = self._problem["x"], self._problem["p"], self._problem["g"]
+        lam, lag, out, obj = self._lag
+        if name == "gx":
+            made = ca.gradient(lag, x)
+        elif name == "at_optimum":
+            made = Buffered(ca.Function("at_optimum", [x, p, lam], [ca.densify(g), ca.densify(obj),
+                                                                    ca.densify(self._made("gx"))]))
+        else:
+            made = Buffered(ca.Function("on_read", [x, p, lam], [ca.densify(out), ca.densify(ca.gradient(lag, p))]))
+        self._lazy[name] = made
+        return made
+
+    @property
+    def _at_optimum(self) -> Buffered:
+        return self._made("at_optimum")
+
+    @property
+    def _on_read(self) -> Buffered:
+        return self._made("on_read")
 
     def _parameter_side(self, nlp: NLP, p: Any) -> None:
         """What depends on the parameters only: defaults, bounds that are parameter expressions, checks."""
@@ -373,8 +393,8 @@ class Solver(SolutionAssembly):
         key = fixed.tobytes() + zero.tobytes()
         inst = self._instances.get(key)
         if inst is None:
-            inst = self._instances[key] = Instance(self._exprs, fixed, zero, self._rows_of, self._opts,
-                                                   self._fname)
+            inst = self._instances[key] = Instance(self._problem, fixed, zero, self._rows_of, self._opts,
+                                                   self._fname, lambda: (self._lag[0], self._made("gx")))
         return inst
 
     # solve ------------------------------------------------------------------------------------------
@@ -411,6 +431,11 @@ class Solver(SolutionAssembly):
         if st.conflicts:  # a value fixed or bounded outside the model's own limits: the answer is "infeasible"
             sol.violated = st.conflicts + sol.violated
             sol.status, sol.success = "infeasible", False
+        return sol
+
+    def explain(self, sol: Solution, bounds: Mapping[str, tuple[float, float]] | None = None) -> Solution:
+        """A failed or infeasible solve with what this solver can say about it beyond IPOPT's residuals (an
+        architecture's numeric check of the design, as in :meth:`solve` with ``diagnose``); here nothing."""
         return sol
 
     def _setup(self, p: np.ndarray, side: tuple[Any, ...], bounds: Mapping[str, tuple[float, float]]) -> Setup:

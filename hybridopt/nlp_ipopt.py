@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import casadi as ca
@@ -98,8 +98,7 @@ class Instance:
     Parameters
     ----------
     problem : dict
-        ``{"x", "p", "f", "g", "lam", "gx"}``: the solver's SX problem (x scaled unknowns, p parameters), the
-        constraint multipliers' symbol and the Lagrangian's gradient d(f + lam' g)/dx.
+        ``{"x", "p", "f", "g"}``: the solver's SX problem (x scaled unknowns, p parameters).
     fixed : numpy.ndarray of bool
         Which unknowns the solves of this instance fix (equal scaled bounds).
     zero : numpy.ndarray of bool
@@ -112,10 +111,13 @@ class Instance:
         nlpsol options of the cold solve (the warm one adds :data:`WARM_OPTIONS`).
     name : str
         The solver's function name.
+    gradient : callable
+        ``() -> (lam, gx)``: the constraint multipliers' symbol and the Lagrangian's gradient d(f + lam' g)/dx
+        (asked for only if this pattern eliminates unknowns: their multipliers).
     """
 
     def __init__(self, problem: Mapping[str, Any], fixed: np.ndarray, zero: np.ndarray, depends: np.ndarray,
-                 options: Mapping[str, Any], name: str) -> None:
+                 options: Mapping[str, Any], name: str, gradient: Callable[[], tuple[Any, Any]]) -> None:
         x, p, f, g = problem["x"], problem["p"], problem["f"], problem["g"]
         # every unknown fixed: IPOPT keeps them (an empty x is not an NLP) and finds no freedom itself
         eliminated = fixed & ~fixed.all()
@@ -142,8 +144,11 @@ class Instance:
         # zero substitution)
         self._unposed_g = Buffered(ca.Function("unposed_g", [x, p], [ca.densify(problem["g"][unposed.tolist()])])) \
             if unposed.size else None
-        self._elim_gx = Buffered(ca.Function("eliminated_gx", [x, p, problem["lam"]], [
-            ca.densify(problem["gx"][self.eliminated.tolist()])])) if self.eliminated.size else None
+        self._elim_gx = None
+        if self.eliminated.size:
+            lam, gx = gradient()
+            self._elim_gx = Buffered(ca.Function("eliminated_gx", [x, p, lam],
+                                                 [ca.densify(gx[self.eliminated.tolist()])]))
         self.n_x, self.n_g, self.n_p = x.shape[0], g.shape[0], p.shape[0]
         self._problem = {"x": ca.vertcat(*[x[int(i)] for i in self.free]),
                          "p": ca.vertcat(p, *[x[int(i)] for i in self.fixed]),

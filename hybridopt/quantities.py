@@ -12,6 +12,7 @@ their units from here; there is no other table of kinds or units.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from dataclasses import dataclass
@@ -299,6 +300,8 @@ def dimensions_of(names: list[str] | tuple[str, ...]) -> dict[str, str]:
     return {n: KINDS[kind_of(n)].dimension for n in names}
 
 
+@functools.lru_cache(maxsize=512)  # a pure function of the text, asked per parameter of every build (a unit
+# it cannot parse, e.g. ``1/(J s)``, would otherwise build its "did you mean" message each time)
 def kind_of_unit(unit: str) -> str:
     """The kind of a quantity given in ``unit`` (an SI or user unit symbol of :mod:`hybridopt.units`): an angle
     for ``rad``/``deg``, else the first kind of :data:`KINDS` (declaration order: ``speed`` before ``tip_speed``,

@@ -115,10 +115,13 @@ def solve_robust(solver: Solver, params: Mapping[str, float], bounds: Mapping[st
     Returns the best success (by its objective and sense) or the most informative failure, with
     ``extra["starts"]`` (starts tried), ``extra["solves"]`` (IPOPT runs) and ``extra["reason"]`` (non-success).
     """
-    sols = [attempt(solver, params, bounds, s) for s in starts]
+    # a start's failure is explained (the series hybrid's numeric check of the design, ~0.3 s) only if no start
+    # succeeds: a failed start beside a successful one is not the answer
+    sols = [attempt(solver, params, bounds, s, diagnose=False) for s in starts]
     best = best_of(sols)
     tried = len(sols)
     if best is None:
+        sols = [solver.explain(s, bounds) for s in sols]
         last = sols[-1] if sols else None
         if last is not None and last.extra.get("ipopt_status") == "Maximum_Iterations_Exceeded":
             fallbacks = [last, *fallbacks]  # an iteration limit is often a slow, not a failed, solve: go on

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import yaml
 
-from hybridopt import units
+from hybridopt import solving, units
 from hybridopt.api import get_solver, parameter_values
 from hybridopt.architectures import matching
 from hybridopt.architectures import series_hybrid as sh
@@ -295,6 +295,40 @@ def test_a_failure_without_diagnosis_keeps_the_verdict_and_skips_the_numeric_che
     assert "diagnosis" in full.extra and "diagnosis" not in bare.extra
     ipopt_only = [v for v in full.violated if "numeric check" not in v[0]]
     assert bare.violated == ipopt_only
+
+
+def test_a_failed_start_beside_a_success_is_not_diagnosed_and_an_all_failed_one_is():
+    """solve_robust explains a start's failure only when no start succeeds. The full design free (fuel, both
+    stage ratios, gamma; Fig 47 rule): the redrawn start of the default multi-start ends infeasible and the
+    hover-sizing start succeeds, so no numeric check runs; the redrawn start alone is explained as before
+    (the numeric check first in ``violated``, then IPOPT's residuals)."""
+    from hybridopt import api
+    from hybridopt.problem import problem_from_dict
+
+    problem = problem_from_dict({
+        "architecture": "series_hybrid", "payload": "400 lb", "objective": "range",
+        "design": {"fuel_mass": "free", "gear_ratio_I": "free", "gear_ratio_II": "free",
+                   "battery_power_fraction": "free"},
+        "branches": {"n_rotors": 4, "stage_I": "geared", "stage_II": "geared"},
+        "variants": {"generator_speed_rule": "min_egg"}})
+    branch = problem.branches()[0]
+    s = api.problem_solver(problem, branch)
+    pv, bounds = api.problem_parameters(problem), api._bounds(problem, branch, s)
+    good, poor = (api._start(problem, branch, d) for d in api._starts(problem, branch))
+    assert not solving.attempt(s, pv, bounds, poor, diagnose=False).success  # this start alone fails
+    calls = []
+    real = sh.nlp.diagnose
+    try:
+        sh.nlp.diagnose = lambda *a, **k: calls.append(1) or real(*a, **k)
+        both = solving.solve_robust(s, pv, bounds, [poor, good])
+        assert both.success and not calls and "diagnosis" not in both.extra
+        assert both.objective == pytest.approx(solving.attempt(s, pv, bounds, good).objective, rel=1e-9)
+        alone = solving.solve_robust(s, pv, bounds, [poor], fallbacks=())
+        assert not alone.success and calls == [1] and "diagnosis" in alone.extra
+        assert [v for v in alone.violated if "numeric check" not in v[0]] == \
+            solving.attempt(s, pv, bounds, poor, diagnose=False).violated
+    finally:
+        sh.nlp.diagnose = real
 
 
 def test_joint_nlp_oversizes_the_engine_instead():

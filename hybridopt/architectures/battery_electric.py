@@ -13,6 +13,7 @@ rotor count N_r.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -189,7 +190,16 @@ def cruise_numeric(design: Mapping[str, Any], speed: float, ratio: float, branch
 # the NLP --------------------------------------------------------------------------------------------------
 def initial_guess(battery_mass: float, payload_mass: float, ratio: float, speed: float, branch: Branch,
            P: Parameters, options: Options | None = None) -> dict[str, float]:
-    """Starting values of every NLP unknown from the closed-form hover sizing and the numeric cruise trim."""
+    """Starting values of every NLP unknown from the closed-form hover sizing and the numeric cruise trim
+    (worked out once per design values, branch, parameters and options: the build and the first solve of a
+    problem ask for the same start)."""
+    return dict(_guess_of(float(battery_mass), float(payload_mass), float(ratio), float(speed), branch, P,
+                          options or Options()))
+
+
+@functools.lru_cache(maxsize=256)
+def _guess_of(battery_mass: float, payload_mass: float, ratio: float, speed: float, branch: Branch,
+              P: Parameters, options: Options) -> dict[str, float]:
     d = close_design(battery_mass, payload_mass, ratio, branch, P)
     if not d["converged"]:
         d = design_point(3.0 * (battery_mass + payload_mass) + 20.0, battery_mass, payload_mass, ratio, branch, P)
@@ -200,7 +210,7 @@ def initial_guess(battery_mass: float, payload_mass: float, ratio: float, speed:
         "hover.cell_current": float(battery.cell_current(min(p_h * P.cell_mass / battery_mass, 500.0))),
         "motor_torque_max": float(d["motor_torque_max"]),
     }
-    o = options or Options()
+    o = options
     c = cruise_numeric(d, speed, ratio, branch, P, battery_mass=battery_mass,
                        induced_equation=o.induced_velocity_equation, drag_in_lb=(o.drag_area_mass_unit == "lb"))
     thrust = d["gross_mass"] * P.g / branch.n_rotors

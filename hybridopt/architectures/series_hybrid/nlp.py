@@ -41,11 +41,12 @@ class HybridSolver(Solver):
         super().__init__(nlp, verbose=verbose)
         self.branch, self.options = branch, options
 
-    def solve(self, params: Mapping[str, float] | None = None, **kwargs: Any) -> Any:
-        sol = super().solve(params, **kwargs)
-        if sol.success or not kwargs.get("diagnose", True):
+    def explain(self, sol: Any, bounds: Mapping[str, tuple[float, float]] | None = None) -> Any:
+        """``sol`` (a failed or infeasible solve of this solver with ``bounds``) with the numeric diagnosis of
+        its design put first in ``violated`` and in ``extra["diagnosis"]``; a success is returned as it is."""
+        if sol.success or "diagnosis" in sol.extra:
             return sol
-        bounds = kwargs.get("bounds") or {}
+        bounds = bounds or {}
         design = {}
         for name in DESIGN_VARIABLES:
             if name in bounds and bounds[name][0] == bounds[name][1]:
@@ -60,6 +61,12 @@ class HybridSolver(Solver):
         sol.extra["diagnosis"] = [{"constraint": n, "amount": a} for n, a in diag]
         sol.violated = [(f"{n} (numeric check of the design)", a) for n, a in diag] + sol.violated
         return sol
+
+    def solve(self, params: Mapping[str, float] | None = None, **kwargs: Any) -> Any:
+        sol = super().solve(params, **kwargs)
+        if sol.success or not kwargs.get("diagnose", True):
+            return sol
+        return self.explain(sol, kwargs.get("bounds"))
 
 
 def _node_guess(gs: Mapping[str, float], tag: str) -> dict[str, float]:
