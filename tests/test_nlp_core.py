@@ -165,3 +165,52 @@ def test_structurally_zero_outputs_and_unused_parameters_keep_their_names():
     assert sol.success
     assert sol["zero"] == 0.0 and sol["unused_twice"] == 6.0 and sol["x_twice"] == pytest.approx(5.0, rel=1e-9)
     assert sol.sensitivities["unused"] == 0.0 and sol.sensitivities["a"] == pytest.approx(0.0, abs=1e-8)
+
+
+def test_set_up_bounds_follow_new_bound_values_and_parameter_expression_bounds():
+    """The bounds a solve hands IPOPT are set up once per (bounds, parameter-expression bound values) and
+    reused; a new value of either is a new set-up: z <= b (a parameter-expression bound) and y's bound follow
+    every change, in any order, and each answer equals a fresh solver's."""
+    nlp = NLP("setup")
+    b = nlp.parameter("b", 5.0)
+    x = nlp.variable("x", 1.0)
+    y = nlp.variable("y", 1.0)
+    z = nlp.variable("z", 1.0, lb=-10.0, ub=b)
+    nlp.equal("sum", x + y + z - 3.0)
+    nlp.set_objective((x - 1) ** 2 + (y - 1) ** 2 - 4 * z, sense="min", name="f")
+    solver = nlp.build()
+
+    def closed(bv: float, y0: float) -> float:  # z at its bound b (-4 z pulls it up), x = 3 - y0 - b
+        return (3 - y0 - bv - 1) ** 2 + (y0 - 1) ** 2 - 4 * bv
+
+    cases = [(1.0, 0.5), (2.0, 0.5), (1.0, 0.5), (1.0, 1.5), (2.0, 1.5), (1.0, 0.5)]
+    for bv, y0 in cases:
+        sol = solver.solve({"b": bv}, bounds={"y": (y0, y0)})
+        assert sol.success and sol["z"] == pytest.approx(bv, abs=1e-7)
+        assert sol.objective == pytest.approx(closed(bv, y0), abs=1e-7)
+        fresh = nlp.build().solve({"b": bv}, bounds={"y": (y0, y0)})
+        assert sol.objective == pytest.approx(fresh.objective, abs=1e-12)
+    assert len(solver._setups) == 4  # one per distinct (bounds, bound values)
+
+
+def test_eliminated_multipliers_are_worked_out_on_first_read_and_before_pickling():
+    """lam_x of an eliminated unknown is -d(Lagrangian)/dx, worked out when lam_x is first read (a warm start
+    that keeps the unknown fixed does not read it) and before a pickle; the warm start gives the same answer."""
+    solver = _problem()
+    sol = solver.solve({"a": 0.5, "c": 5.0}, bounds={"y": (1.5, 1.5)})
+    assert sol.__dict__["_lam_x_pending"] is not None  # not yet worked out
+    warm = solver.solve({"a": 0.6, "c": 5.0}, bounds={"y": (1.5, 1.5)}, x0=sol, warm=sol)
+    assert sol.__dict__["_lam_x_pending"] is not None  # the warm start kept y fixed: not needed
+    z, _, dfdy = _closed_form(0.6, 5.0, 1.5)
+    assert warm.success and warm["z"] == pytest.approx(z, abs=1e-8)
+    back = pickle.loads(pickle.dumps(sol))
+    assert back.__dict__.get("_lam_x_pending") is None
+    # lam_x (scaled) of y is -d(Lagrangian)/dy_scaled = -scale * df*/dy0
+    _, _, dfdy0 = _closed_form(0.5, 5.0, 1.5)
+    assert back.lam_x[1] == pytest.approx(-0.5 * dfdy0, rel=1e-6) and sol.lam_x[1] == back.lam_x[1]
+    again = solver.solve({"a": 0.5, "c": 5.0}, bounds={"y": (1.5, 1.5)})
+    assert again.__dict__["_lam_x_pending"] is not None
+    freed = solver.solve({"a": 0.5, "c": 5.0}, x0=again, warm=again)  # y free: its multiplier is read
+    assert again.__dict__["_lam_x_pending"] is None and again.lam_x[1] == pytest.approx(sol.lam_x[1], rel=1e-9)
+    assert freed.success and freed.objective < again.objective  # freeing y can only lower f
+    assert dfdy != 0.0
