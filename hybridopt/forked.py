@@ -25,8 +25,12 @@ import os
 import pickle
 import signal
 import sys
+import time
 from collections.abc import Callable, Iterator
 from typing import Any
+
+#: this process's ends of its live children's pipes (a later child closes its copies)
+_PARENT_FDS: set[int] = set()
 
 
 def _cpus() -> int:
@@ -69,29 +73,45 @@ class Forked:
 
     def __init__(self, pid: int, jobs: int, replies: int) -> None:
         self.pid, self._jobs, self._replies = pid, jobs, replies
+        self._state = "idle"  # "sent": a job is running; "answered": its reply is read, the child exits
 
     @classmethod
     def start(cls, imports: tuple[str, ...] = ("hybridopt.plots", "hybridopt.plots_compare")) -> Forked | None:
         """Fork the child (it starts importing ``imports`` at once); None without ``fork`` or a free CPU."""
-        if not hasattr(os, "fork") or not free_cpu():
+        # Linux only: where fork is Python's own default for worker processes (macOS's frameworks are not
+        # fork-safe, and a child that hangs would hang the command)
+        if not hasattr(os, "fork") or not sys.platform.startswith("linux") or not free_cpu():
             return None
         jobs_r, jobs_w = os.pipe()
         replies_r, replies_w = os.pipe()
         for stream in (sys.stdout, sys.stderr):  # nothing buffered may be written twice
             with contextlib.suppress(Exception):
                 stream.flush()
+        # SIGINT held over the fork: a Ctrl-C at that instant reaches the child once its handler is installed
+        mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
         try:
             pid = os.fork()
         except OSError:
+            signal.pthread_sigmask(signal.SIG_SETMASK, mask)
             for fd in (jobs_r, jobs_w, replies_r, replies_w):
                 os.close(fd)
             return None
         if pid == 0:  # pragma: no cover (runs in the child; its effects are tested)
+            signal.signal(signal.SIGINT, signal.default_int_handler)  # Ctrl-C: the atomic writes clean up
+            signal.pthread_sigmask(signal.SIG_SETMASK, mask)
+            for fd in _PARENT_FDS:  # another child's pipe ends: its EOF must not wait for this process
+                with contextlib.suppress(OSError):
+                    os.close(fd)
             os.close(jobs_w)
             os.close(replies_r)
-            _child(jobs_r, replies_w, imports)
+            try:
+                _child(jobs_r, replies_w, imports)
+            finally:  # the child never returns into the parent's code
+                os._exit(1)
+        signal.pthread_sigmask(signal.SIG_SETMASK, mask)
         os.close(jobs_r)
         os.close(replies_w)
+        _PARENT_FDS.update((jobs_w, replies_r))
         return cls(pid, jobs_w, replies_r)
 
     def send(self, fn: Callable[..., Any], *args: Any) -> bool:
@@ -103,13 +123,16 @@ class Forked:
             self.close()
             return False
         os.close(self._jobs)
+        _PARENT_FDS.discard(self._jobs)
         self._jobs = -1
+        self._state = "sent"
         return True
 
     def receive(self, fn: Callable[..., Any], *args: Any) -> Any:
         """The sent job's result, or its exception raised here; ``fn(*args)`` in this process where the child
         gives no answer (it died: killed, out of memory)."""
         reply = _read_all(self._replies)
+        self._state = "answered"  # the reply pipe is closed: the child is exiting
         self.close()
         try:
             kind, value = pickle.loads(reply)
@@ -124,23 +147,29 @@ class Forked:
         return self.receive(fn, *args) if self.send(fn, *args) else fn(*args)
 
     def close(self) -> None:
-        """End the child (it exits on the closed job pipe; a child still drawing is interrupted) and reap it."""
-        if self._jobs >= 0:
-            os.close(self._jobs)
-            self._jobs = -1
-        if self._replies >= 0:
-            os.close(self._replies)
-            self._replies = -1
-        if self.pid:
-            try:
-                pid, _ = os.waitpid(self.pid, os.WNOHANG)
-                if pid == 0:  # still running: only after an interrupt of this process
-                    with contextlib.suppress(OSError):
-                        os.kill(self.pid, signal.SIGINT)
-                    os.waitpid(self.pid, 0)
-            except ChildProcessError:
-                pass
-            self.pid = 0
+        """End the child and reap it: one without a job is terminated (it holds nothing), one still working
+        (this process was interrupted) gets SIGINT, so that its atomic writes clean up, and SIGKILL after 5 s."""
+        for fd in (self._jobs, self._replies):
+            if fd >= 0:
+                os.close(fd)
+                _PARENT_FDS.discard(fd)
+        self._jobs = self._replies = -1
+        if not self.pid:
+            return
+        pid, self.pid = self.pid, 0
+        try:
+            if self._state == "idle":
+                os.kill(pid, signal.SIGTERM)
+            elif self._state == "sent":
+                os.kill(pid, signal.SIGINT)
+                for _ in range(100):
+                    if os.waitpid(pid, os.WNOHANG)[0]:
+                        return
+                    time.sleep(0.05)
+                os.kill(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+        except (ChildProcessError, ProcessLookupError):
+            pass
 
     def __enter__(self) -> Forked:
         return self
@@ -164,7 +193,6 @@ def _child(jobs: int, replies: int, imports: tuple[str, ...]) -> None:  # pragma
     """Import ``imports``, wait for one job, run it, send back its result or exception, exit."""
     code = 0
     try:
-        signal.signal(signal.SIGINT, signal.default_int_handler)  # Ctrl-C: the atomic writes clean up
         for name in imports:  # what this process exists for: imported while the parent works
             importlib.import_module(name)
 
@@ -178,7 +206,7 @@ def _child(jobs: int, replies: int, imports: tuple[str, ...]) -> None:  # pragma
             try:
                 payload = pickle.dumps(reply)
             except Exception:
-                payload = pickle.dumps(("error", RuntimeError(f"plotting failed: {reply[1]!r}")))
+                payload = pickle.dumps(("error", RuntimeError(f"the child's job failed: {reply[1]!r}")))
             _write_all(replies, payload)
     except BaseException:  # an interrupt or a broken pipe: the parent reports it
         code = 1

@@ -33,8 +33,10 @@ def _git_queries() -> tuple[subprocess.Popen[str], ...] | None:
     queries: list[subprocess.Popen[str]] = []
     try:
         for args in (("rev-parse", "HEAD"), ("status", "--porcelain", "--untracked-files=no")):
+            # a session of its own: a Ctrl-C of the solve running meanwhile is not git's to handle
             queries.append(subprocess.Popen(["git", "-C", str(root), *args], stdin=subprocess.DEVNULL,
-                                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True))
+                                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                            start_new_session=True))
     except OSError:
         for q in queries:
             q.kill()

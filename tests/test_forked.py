@@ -8,6 +8,7 @@ import errno
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -37,6 +38,10 @@ def _refuse(path: str) -> None:
     raise OutputError(errno.EACCES, f"cannot write {path}: permission denied")
 
 
+def _sleep(seconds: float) -> None:
+    time.sleep(seconds)
+
+
 def _answer_here_only(parent: int) -> str:
     if os.getpid() != parent:
         os._exit(3)  # the child dies without a reply
@@ -63,6 +68,20 @@ def test_a_child_that_dies_or_a_job_that_cannot_be_sent_leaves_the_drawing_to_th
         assert plotter.run(_answer_here_only, os.getpid()) == "drawn by the parent"
     with forked.started() as plotter:
         assert plotter.run(lambda k: 2 * k, 21) == 42  # a lambda does not pickle: run here
+
+
+def test_an_idle_or_interrupted_child_is_ended_and_reaped_at_once():
+    for job in (None, 30.0):  # no job sent (an infeasible solve: no plots); a job still running (Ctrl-C here)
+        child = forked.Forked.start(imports=())
+        pid = child.pid
+        if job is not None:
+            assert child.send(_sleep, job)
+        t0 = time.perf_counter()
+        child.close()
+        assert time.perf_counter() - t0 < 3.0  # SIGTERM / SIGINT, not the 30 s job
+        with pytest.raises(ChildProcessError):
+            os.waitpid(pid, 0)  # reaped
+        assert not forked._PARENT_FDS
 
 
 def test_no_child_without_a_free_cpu(monkeypatch):

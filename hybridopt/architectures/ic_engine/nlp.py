@@ -24,7 +24,7 @@ from hybridopt.architectures.ic_engine.model import (
 )
 from hybridopt.architectures.ic_engine.numeric import default_guess, initial_guess
 from hybridopt.components import engine, transmission
-from hybridopt.flight import NodeTemplates, fly_on_fuel
+from hybridopt.flight import fly_on_fuel
 from hybridopt.nlp import NLP, Solver
 from hybridopt.parameters import DeSmidt2020, Parameters
 
@@ -159,8 +159,7 @@ def _cruise_block(nlp: NLP, d: Mapping[str, Any], branch: Branch, options: Optio
                 "thrust": gs[f"cruise.{k}.thrust"], "throttle": gs[f"cruise.{k}.throttle"],
                 "torque_scale": gs["hover.engine_torque"]} for k in range(K)]
     seg = fly_on_fuel(nlp, architectures.get(NAME), "cruise", d, d["gross_mass"], m_f, speeds, "cruise", branch,
-                      options, P, guesses,
-                      point=NodeTemplates().point)
+                      options, P, guesses)
     nodes = seg.points
     for k, (node, vk) in enumerate(zip(nodes, speeds, strict=True)):
         tag = f"cruise.{k}"

@@ -25,7 +25,7 @@ from hybridopt.architectures.series_hybrid.model import (
     stage_efficiencies,
 )
 from hybridopt.architectures.series_hybrid.numeric import default_guess, diagnose, initial_guess
-from hybridopt.flight import NodeTemplates, fly_on_fuel
+from hybridopt.flight import fly_on_fuel
 from hybridopt.nlp import NLP, Solver
 from hybridopt.parameters import DeSmidt2020, Parameters
 
@@ -250,8 +250,7 @@ def _cruise_block(nlp: NLP, d: Mapping[str, Any], branch: Branch, options: Optio
               for k in range(K)]
     # the canned mission of the report's range problem: one cruise on the fuel the design hover leaves (D11)
     seg = fly_on_fuel(nlp, architectures.get(NAME), "cruise", d, m - m_fh, m_f0 - m_fh, speeds, "cruise", branch,
-                      options, P, [_node_guess(gs, f"cruise.{k}") for k in range(K)],
-                      point=NodeTemplates().point)
+                      options, P, [_node_guess(gs, f"cruise.{k}") for k in range(K)])
     for k, (node, vk) in enumerate(zip(seg.points, speeds, strict=True)):
         tag = f"cruise.{k}"
         vals = {**node, "battery_power": 0.0 * m, "cruise_speed": vk}
