@@ -23,6 +23,7 @@ from typing import Any
 import casadi as ca
 
 from hybridopt.architectures import blocks
+from hybridopt.components import battery
 
 
 def node_masses(start_mass: Any, burned: Any, nodes: int) -> list[Any]:
@@ -220,3 +221,37 @@ def _replay(nlp: Any, tpl: _Template, tag: str, mass: Any, speed: Any) -> dict[s
     for meth, name, i, kw in tpl.rows:
         getattr(nlp, meth)(_renamed(name, tag), value(i), **kw)
     return {k: value(i) for k, i in tpl.point.items()}
+
+
+def cell_current_closed(nlp: Any, tag: str, power: Any, battery_mass: Any, P: Any, max_cell_power: float) -> Any:
+    """Per-cell current [A] of a point's battery share, in closed form: the lower root of Eq 41 per cell
+    (:func:`hybridopt.components.battery.cell_current`, E11) at the power per cell ``power`` [W] m_c /
+    ``battery_mass`` [kg], with the bounds ``{tag}.battery.battery_root`` (power per cell <= U_c^2/(4 R_c),
+    Eq 42; scaled by ``max_cell_power`` [W], the numeric parameter set's U_c^2/(4 R_c)) and
+    ``{tag}.battery.c_rate`` (3600 i_c/Q_c <= C_rate,max, Eqs 47-48); output ``{tag}.battery.cell_current``.
+
+    The same point as :func:`hybridopt.architectures.blocks.battery_block` without its unknown and equality:
+    a mission node whose battery share is exactly 0 (a series hybrid with gamma_bpf = 0) then has no
+    degenerate row (i_c = 0 on its bound i_c >= 0 with the equality's gradient parallel to it: unbounded
+    multipliers, which loosen IPOPT's scaled convergence test and stall a warm start).
+    """
+    p_cell = power * P.cell_mass / battery_mass
+    nlp.bound(f"{tag}.battery.battery_root", P.cell_voltage**2 / (4 * P.cell_resistance) - p_cell, lb=0.0,
+              scale=max_cell_power, doc="power per cell below U^2/(4R) (Eq 42): the lower current root (E11)")
+    i_c = battery.cell_current(p_cell, cell_voltage=P.cell_voltage, cell_resistance=P.cell_resistance)
+    nlp.bound(f"{tag}.battery.c_rate", P.c_rate_max - 3600.0 * i_c / P.cell_capacity, lb=0.0, scale=10.0,
+              doc="C-rate <= 10 (Eqs 47-48, E4)")
+    return nlp.output(f"{tag}.battery.cell_current", i_c, "current", "current of one cell")
+
+
+def cell_current_unknown(nlp: Any, tag: str, power: Any, d: Mapping[str, Any], P: Any,
+                         pg: Mapping[str, float], cell_mass: float) -> Any:
+    """Per-cell current of the battery at one point (Eq 41 per cell), with the C-rate limit (Eq 48);
+    ``cell_mass`` [kg]: the numeric parameter set's, for the starting value only."""
+    guess_pc = max(pg.get("battery_power", 0.0), 1.0) * cell_mass / max(pg.get("battery_mass", 100.0), 1e-3)
+    i0 = float(battery.cell_current(min(guess_pc, 500.0)))
+    # a tiny mass floor keeps 0/0 finite where a hybrid carries no battery (its battery power is then 0, and
+    # so is its cell current: the bound is i_c >= 0, the C-rate linear in i_c, finite there)
+    b = blocks.battery_block(nlp, f"{tag}.battery", power, d["battery_mass"] + 1e-9, P, max(i0, 1e-3),
+                             min_current=0.0)
+    return b["cell_current"]

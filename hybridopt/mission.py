@@ -23,7 +23,7 @@ from typing import Any
 
 from hybridopt import architectures
 from hybridopt.architectures import blocks
-from hybridopt.flight import PointTemplates, fly_on_fuel
+from hybridopt.flight import PointTemplates, cell_current_closed, cell_current_unknown, fly_on_fuel
 from hybridopt.nlp import NLP, Solver
 from hybridopt.quantities import kind_of
 
@@ -139,6 +139,9 @@ class _Flight:
     #: every node of one kind declared once (flight.PointTemplates); the flight conditions and the numeric
     #: starting values of the points, computed once per distinct condition / start (segments repeat them)
     templates: PointTemplates = field(default_factory=PointTemplates)
+    #: fuel segments start from a mass unknown, and a battery share's cell current is in closed form (False:
+    #: node masses as the running sum of the burns, the current an unknown with Eq 41 as its row)
+    staged: bool = True
     _conditions: dict[tuple[Any, ...], tuple[Any, Any]] = field(default_factory=dict)
     _guesses: dict[tuple[Any, ...], dict[str, float]] = field(default_factory=dict)
 
@@ -181,6 +184,14 @@ class _Flight:
             return self._fly_on_fuel(tag, speed, mode, length, duration, pg, P, headwind, time_num)
         return self._fly_on_battery(tag, speed, mode, length, duration, pg, P, headwind)
 
+    def cell_current(self, tag: str, power: Any, P: Any, pg: Mapping[str, float]) -> Any:
+        """Per-cell current [A] of a point's battery share: closed form where staged (no degenerate row at a share
+        of exactly 0, :func:`hybridopt.flight.cell_current_closed`), else an unknown (``cell_current_unknown``)."""
+        if self.staged:
+            return cell_current_closed(self.nlp, tag, power, self.d["battery_mass"] + 1e-9, P,
+                                       self.params.cell_voltage**2 / (4 * self.params.cell_resistance))
+        return cell_current_unknown(self.nlp, tag, power, self.d, P, pg, self.params.cell_mass)
+
     def point_guess(self, speed_num: float, num: Any) -> dict[str, float]:
         """The architecture's numeric point start at the current numeric mass (once per mass, speed, condition)."""
         key = (self.mass_num, speed_num, id(num))
@@ -202,9 +213,18 @@ class _Flight:
                             doc="fuel burned in the segment")
 
         def current(node: str, pt: dict[str, Any]) -> Any:
-            return _cell_current(nlp, node, pt["battery_power"], self.d, P, pg, self.params.cell_mass)
+            return self.cell_current(node, pt["battery_power"], P, pg)
 
-        seg = fly_on_fuel(nlp, self.A, tag, self.d, self.mass, burn, [speed] * K, mode, self.branch, self.options,
+        start = self.mass
+        if self.staged and not isinstance(self.fuel_used, float):
+            # the mass after the fuel burned before: an unknown and one balance row, so that a node depends on
+            # its own segment's burn only, not on every burn before it (a sparser Hessian, fewer iterations)
+            m0 = self.mass_num - (self.fuel_num - self.fuel_left_num - burn_guess)
+            start = nlp.variable(f"{tag}.start_mass", m0, scale=max(self.fuel_num, 1.0), lb=0.0, kind="mass",
+                                 doc="vehicle mass at the segment's start")
+            nlp.equal(f"{tag}.start_mass", start - self.mass, scale=max(self.fuel_num, 1.0),
+                      doc="start mass = the mass the segments before leave")
+        seg = fly_on_fuel(nlp, self.A, tag, self.d, start, burn, [speed] * K, mode, self.branch, self.options,
                           P, [pg] * K, current if self.has_battery else None, point=self.templates.point)
         _register(nlp, tag, seg.points[0], self.A)
         if seg.charge is not None:
@@ -214,7 +234,7 @@ class _Flight:
         goal, achieved = (length, ground) if length is not None else (duration, seg.time)
         nlp.equal(f"{tag}.goal", achieved - goal, scale=1e3 if length is not None else 100.0,
                   doc="segment distance / duration reached")
-        self.mass = self.mass - burn
+        self.mass = start - burn
         return burn, seg.time
 
     def _fly_on_battery(self, tag: str, speed: Any, mode: str, length: Any | None, duration: Any | None,
@@ -225,7 +245,7 @@ class _Flight:
         _register(self.nlp, tag, pt, self.A)
         if pt.get("battery_power") is None:
             raise ValueError(f"{self.A.NAME}: segment {tag} has neither fuel nor battery power")
-        i_c = _cell_current(self.nlp, tag, pt["battery_power"], self.d, P, pg, self.params.cell_mass)
+        i_c = cell_current_unknown(self.nlp, tag, pt["battery_power"], self.d, P, pg, self.params.cell_mass)
         t = length / (speed - headwind) if length is not None else duration
         self.charge = self.charge + i_c * t
         return 0.0, t
@@ -329,7 +349,7 @@ class _Flight:
                                   self.options, P, pg)
         _register(self.nlp, tag, pt, self.A)
         if self.has_battery and pt.get("battery_power") is not None:
-            _cell_current(self.nlp, tag, pt["battery_power"], self.d, P, pg, self.params.cell_mass)
+            self.cell_current(tag, pt["battery_power"], P, pg)
 
     # after the last segment ------------------------------------------------------------------------------
     def close(self, fuel_loaded: Any) -> None:
@@ -385,20 +405,22 @@ def _takeoff(nlp: NLP, A: Any, branch: Any, options: Any, params: Any, g0: Mappi
 
 def build(architecture: str, branch: Any, options: Any, mission: Mission, params: Any, *,
           guess: Mapping[str, float] | None = None, objective: str = "range", sense: str | None = None,
-          verbose: bool = False, shared_points: bool = True) -> Solver:
+          verbose: bool = False, shared_points: bool = True, staged: bool = True) -> Solver:
     """Build the NLP of ``mission`` flown by the ``architecture``'s vehicle (design block + segments), once.
 
     Parameters besides the model's: ``payload_mass`` (design payload), ``mission.payload`` (payload at
     takeoff) and ``mission.fuel_fraction`` (fuel loaded / capacity). ``objective`` is one of
     :data:`MISSION_OBJECTIVES` or any output name; ``options.constraints`` apply to mission outputs too.
     ``shared_points`` False declares every node's operating point by itself instead of replaying one template
-    per kind of point (:class:`hybridopt.flight.PointTemplates`): the same NLP, built slower.
+    per kind of point (:class:`hybridopt.flight.PointTemplates`): the same NLP, built slower. ``staged`` False
+    poses the fuel segments without their start-mass unknowns and a battery share's cell current as an unknown
+    (the formulation before, with the same optimum: :attr:`_Flight.staged`).
     """
     A = architectures.get(architecture)
     g0 = {**A.default_guess(branch), **(guess or {})}
     nlp = NLP(f"{A.NAME} mission [{branch.name}]")
     flight, fuel_loaded = _takeoff(nlp, A, branch, options, params, g0, mission.nodes)
-    flight.templates.share = shared_points
+    flight.templates.share, flight.staged = shared_points, staged
     declare = {"hover": flight.hover, "cruise": flight.cruise, "climb": flight.climb, "descend": flight.descend,
                "payload_change": flight.payload_change, "reserve": flight.reserve}
     if "takeoff" in mission.vertical:
@@ -426,21 +448,6 @@ def _with_objective(options: Any, objective: str, sense: str) -> Any:
     from dataclasses import replace
 
     return replace(options, objective=(objective, sense))
-
-
-def _cell_current(nlp: NLP, tag: str, power: Any, d: Mapping[str, Any], P: Any, pg: Mapping[str, float],
-                  cell_mass: float) -> Any:
-    """Per-cell current of the battery at one point (Eq 41 per cell), with the C-rate limit (Eq 48);
-    ``cell_mass`` [kg]: the numeric parameter set's, for the starting value only."""
-    guess_pc = max(pg.get("battery_power", 0.0), 1.0) * cell_mass / max(pg.get("battery_mass", 100.0), 1e-3)
-    from hybridopt.components import battery
-
-    i0 = float(battery.cell_current(min(guess_pc, 500.0)))
-    # a tiny mass floor keeps 0/0 finite where a hybrid carries no battery (its battery power is then 0, and
-    # so is its cell current: the bound is i_c >= 0, the C-rate linear in i_c, finite there)
-    b = blocks.battery_block(nlp, f"{tag}.battery", power, d["battery_mass"] + 1e-9, P, max(i0, 1e-3),
-                             min_current=0.0)
-    return b["cell_current"]
 
 
 def _register(nlp: NLP, tag: str, pt: Mapping[str, Any], A: Any) -> None:

@@ -189,6 +189,7 @@ class Solver(SolutionAssembly):
         # lam_p: the sensitivities are computed from the Lagrangian here (at_optimum); CasADi's own would cost
         # a solve of a linear system per call and warn after every failed solve
         opts["calc_lam_p"] = False
+        opts["no_nlp_grad"] = True  # nor is CasADi's d(Lagrangian)/d(x, p) used: not generated (~20 ms an instance)
         opts.update({"ipopt.tol": 1e-10, "ipopt.acceptable_tol": 1e-7, "ipopt.max_iter": 500,
                      "ipopt.mu_strategy": "adaptive", "ipopt.bound_relax_factor": 0.0,
                      "ipopt.honor_original_bounds": "yes"})
