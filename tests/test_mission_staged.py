@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from test_mission_points import DESIGN, GEARED, GUESS, LB, twelve_segments
 
 from hybridopt import mission as M
 from hybridopt.api import parameter_values
@@ -15,7 +16,6 @@ from hybridopt.architectures import ic_engine as ic
 from hybridopt.architectures import series_hybrid as sh
 from hybridopt.components import battery
 from hybridopt.parameters import DeSmidt2020 as P
-from test_mission_points import DESIGN, GEARED, GUESS, LB, twelve_segments
 
 
 def both(mission: M.Mission, arch: str = "series_hybrid", branch=GEARED, options=None, guess=GUESS, **kw):
