@@ -639,9 +639,13 @@ def main() -> None:
                  f"{studies.PARALLEL_FROM}) | {f'{cross} points' if cross else 'none of the measured sizes'} | - | - |")
     row(f"refusal of a YAML resource attack, slowest of {refusal['refuse_cases']} ({refusal['refuse_worst']})",
         refusal["refuse_s"], "s", TARGETS["refuse_s"])
-    for label in ("serial", "parallel"):
-        row(f"{amap['map_cells']}-cell architecture map of 3 architectures, {label} ({amap['map_points']} solves, "
-            f"{amap[f'map_{label}_pps']:.1f} points/s)", amap[f"map_{label}_s"], "s", TARGETS["map_s"])
+    # issue 16's target is the map "on this 2-core machine": the run on both cores; serial is for comparison
+    lines.append(f"| {amap['map_cells']}-cell architecture map of 3 architectures, serial ({amap['map_points']} "
+                 f"solves, {amap['map_serial_pps']:.1f} points/s; for comparison) | {amap['map_serial_s']:.3g} s "
+                 f"| - | - |")
+    row(f"{amap['map_cells']}-cell architecture map of 3 architectures on the machine's 2 cores "
+        f"({amap['map_points']} solves, {amap['map_parallel_pps']:.1f} points/s)", amap["map_parallel_s"], "s",
+        TARGETS["map_s"])
     lines.append("")
     Path(args.output).write_text("\n".join(lines))
     print(f"wrote {args.output}")
