@@ -196,9 +196,9 @@ def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:
 
 def _solve_branches(problem: Problem, branches: Sequence[Any], processes: int) -> list[Solution]:
     """The branches' solutions; with ``processes`` 2, the second half solved by a forked child meanwhile
-    (:class:`hybridopt.forked.Forked`): the same builds from the same starts, so the same solutions,
-    in half the wall time on two free CPUs. Serial where a child cannot help (one branch, IPOPT output asked
-    for, no fork, one CPU) or cannot answer."""
+    (:class:`hybridopt.forked.Forked`): the same builds from the same starts, so the same solutions, the
+    branches' wall time about halved on two free CPUs. Serial where a child cannot help (one branch, IPOPT
+    output asked for, no fork, no free CPU) or cannot answer."""
     if processes < 2 or len(branches) < 2 or problem.verbose:
         return solve_branches(problem, branches)
     from hybridopt.forked import Forked
