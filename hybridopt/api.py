@@ -197,14 +197,15 @@ def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:
 def _solve_branches(problem: Problem, branches: Sequence[Any], processes: int) -> list[Solution]:
     """The branches' solutions; with ``processes`` 2, the second half solved by a forked child meanwhile
     (:class:`hybridopt.forked.Forked`): the same builds from the same starts, so the same solutions, the
-    branches' wall time about halved on two free CPUs. Serial where a child cannot help (one branch, IPOPT
-    output asked for, no fork, no free CPU) or cannot answer."""
+    branches' wall time about halved on two free CPUs (the caller decides whether one is: ``hybridopt solve`` by
+    :func:`hybridopt.forked.free_cpu`). Serial where a child cannot help (one branch, IPOPT output asked for,
+    off Linux) or cannot answer."""
     if processes < 2 or len(branches) < 2 or problem.verbose:
         return solve_branches(problem, branches)
     from hybridopt.forked import Forked
 
     mine, theirs = branches[:(len(branches) + 1) // 2], branches[(len(branches) + 1) // 2:]
-    child = Forked.start(imports=())
+    child = Forked.start(imports=(), check=False)  # the caller asked for it (hybridopt solve: on a free CPU)
     if child is None or not child.send(solve_branches, problem, theirs):
         return solve_branches(problem, branches)
     try:

@@ -248,9 +248,9 @@ def _solve(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> 
 
     con, folder = Console(args), folder_for(args, problem, "solve")
     outputs.check_output_folder(folder)
-    with forked.started(not args.no_plots) as plotter:  # a child imports matplotlib while this solves
+    with forked.started((free := forked.free_cpu()) and not args.no_plots) as plotter:  # free: before any child
         provenance.start_git_commit()  # after the fork: the child holds none of git's pipes
-        result = solve(problem, processes=2)  # half the branches solved by a forked child meanwhile
+        result = solve(problem, processes=2 if free and plotter is None else 1)  # the plot child or a branch one
         con.say(report.summary(result, args.units))
         notice_overwrite(con, folder)
         written = report.write_result(result, folder, plots=not args.no_plots, system=args.units, plotter=plotter)

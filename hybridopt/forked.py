@@ -12,7 +12,7 @@ Two jobs are cut out of the command's critical path this way:
   (pickled as plain values): the same builds from the same starts, so the same solutions.
 
 Where a child cannot help, the parent does the work itself, exactly as before: a platform without ``fork``,
-no free CPU (one CPU, or a load average that leaves none idle: :func:`free_cpu`), a job that does not pickle,
+no free CPU (one CPU, or as many runnable tasks as CPUs: :func:`free_cpu`), a job that does not pickle,
 a child that died (its reply missing). Ctrl-C reaches both processes
 (one process group): the child's atomic writes clean up their temporary files and the parent reaps it.
 """
@@ -38,16 +38,29 @@ def _cpus() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
-def free_cpu() -> bool:
-    """Whether a second CPU is likely free for a child: two or more CPUs and a load average over the last
-    minute below CPUs - 0.5 (a load of 1 on two CPUs, e.g. commands run one after another, leaves one idle). On
-    a busy machine the child would wait for a CPU while the parent waits for the child."""
-    cpus = _cpus()
+def _runnable() -> int | None:
+    """Tasks runnable on the machine now, this process included (``/proc/loadavg``); None where unknown."""
     try:
-        load = os.getloadavg()[0]
-    except (AttributeError, OSError):  # no load average on this platform: the CPU count decides
-        load = 0.0
-    return cpus >= 2 and load < cpus - 0.5
+        with open("/proc/loadavg") as f:
+            return int(f.read().split()[3].split("/")[0])
+    except (OSError, ValueError, IndexError):
+        return None
+
+
+def free_cpu() -> bool:
+    """Whether a second CPU is likely free for a child: two or more CPUs and, at this instant, fewer runnable
+    tasks than CPUs (this process one of them; else a load average over the last minute below CPUs - 0.5).
+    On a busy machine the child would wait for a CPU while the parent waits for the child."""
+    cpus = _cpus()
+    if cpus < 2:
+        return False
+    running = _runnable()
+    if running is not None:
+        return running < cpus
+    try:
+        return os.getloadavg()[0] < cpus - 0.5
+    except (AttributeError, OSError):  # no load figure at all: the CPU count decides
+        return True
 
 
 def _read_all(fd: int) -> bytes:
@@ -76,11 +89,13 @@ class Forked:
         self._state = "idle"  # "sent": a job is running; "answered": its reply is read, the child exits
 
     @classmethod
-    def start(cls, imports: tuple[str, ...] = ("hybridopt.plots", "hybridopt.plots_compare")) -> Forked | None:
-        """Fork the child (it starts importing ``imports`` at once); None without ``fork`` or a free CPU."""
+    def start(cls, imports: tuple[str, ...] = ("hybridopt.plots", "hybridopt.plots_compare"), *,
+              check: bool = True) -> Forked | None:
+        """Fork the child (it starts importing ``imports`` at once); None off Linux or, with ``check``, without
+        a free CPU (:func:`free_cpu`; ``check=False``: the caller has decided)."""
         # Linux only: where fork is Python's own default for worker processes (macOS's frameworks are not
         # fork-safe, and a child that hangs would hang the command)
-        if not hasattr(os, "fork") or not sys.platform.startswith("linux") or not free_cpu():
+        if not hasattr(os, "fork") or not sys.platform.startswith("linux") or (check and not free_cpu()):
             return None
         jobs_r, jobs_w = os.pipe()
         replies_r, replies_w = os.pipe()
@@ -180,8 +195,9 @@ class Forked:
 
 @contextlib.contextmanager
 def started(enabled: bool = True) -> Iterator[Forked | None]:
-    """A :class:`Forked` for the block (None where disabled or unavailable), ended and reaped after it."""
-    plotter = Forked.start() if enabled else None
+    """A :class:`Forked` plot child for the block (None where not ``enabled``, the caller's decision, e.g. by
+    :func:`free_cpu`, or off Linux), ended and reaped after it."""
+    plotter = Forked.start(check=False) if enabled else None
     try:
         yield plotter
     finally:

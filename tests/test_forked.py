@@ -86,14 +86,19 @@ def test_an_idle_or_interrupted_child_is_ended_and_reaped_at_once():
 
 def test_no_child_without_a_free_cpu(monkeypatch):
     monkeypatch.setattr(forked, "_cpus", lambda: 2)
-    for load, free in ((0.2, True), (1.4, True), (1.5, False), (2.4, False)):  # 2 CPUs: one idle below 1.5
+    for running, free in ((1, True), (2, False), (5, False)):  # 2 CPUs: free while this process runs alone
+        monkeypatch.setattr(forked, "_runnable", lambda running=running: running)
+        assert FREE_CPU() is free
+    monkeypatch.setattr(forked, "_runnable", lambda: None)  # no run queue figure: the last minute's load
+    for load, free in ((0.2, True), (1.4, True), (1.5, False), (2.4, False)):
         monkeypatch.setattr(os, "getloadavg", lambda load=load: (load, load, load))
         assert FREE_CPU() is free
-    monkeypatch.setattr(os, "getloadavg", lambda: (0.0, 0.0, 0.0))
     monkeypatch.setattr(forked, "_cpus", lambda: 1)
     assert FREE_CPU() is False
     monkeypatch.setattr(forked, "free_cpu", FREE_CPU)
     assert forked.Forked.start() is None  # one CPU: the parent does the work
+    r = forked._runnable()
+    assert r is None or r >= 1  # this process is running while it reads the figure
 
 
 def test_solve_writes_the_figures_the_solving_process_draws(tmp_path):
