@@ -453,8 +453,8 @@ class Solver(SolutionAssembly):
             inst = self._instance(lbx, ubx)
             st = Setup(lbx, ubx, conflicts, inst, self._lbg, self._ubg, self._sens_index(lbx == ubx))
             if key is not None:
-                if len(self._setups) >= 64:  # a speed sweep's moving bounds: the oldest go
-                    self._setups.pop(next(iter(self._setups)))
+                if len(self._setups) >= 64:  # a speed sweep's moving bounds: start afresh (one C call: safe
+                    self._setups.clear()   # with a Dask worker's threads sharing this solver)
                 self._setups[key] = st
         return st
 
