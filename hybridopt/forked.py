@@ -11,10 +11,10 @@ Two jobs are cut out of the command's critical path this way:
   solves the second half of the branches while the parent solves the first, and returns their solutions
   (pickled as plain values): the same builds from the same starts, so the same solutions.
 
-Where a child cannot help, the parent does the work itself, exactly as before: a platform without ``fork``,
-no free CPU (one CPU, or as many runnable tasks as CPUs: :func:`free_cpu`), a job that does not pickle,
-a child that died (its reply missing). Ctrl-C reaches both processes
-(one process group): the child's atomic writes clean up their temporary files and the parent reaps it.
+Where a child cannot help, the parent does the work itself, exactly as before: off Linux, no free CPU (one
+CPU, or other processes' tasks runnable on every other CPU: :func:`free_cpu`), a job that does not pickle, a
+child that died (its reply missing). Ctrl-C reaches both processes (one process group): the child's atomic
+writes clean up their temporary files and the parent reaps it.
 """
 
 from __future__ import annotations
@@ -39,24 +39,30 @@ def _cpus() -> int:
 
 
 def _runnable() -> int | None:
-    """Tasks runnable on the machine now, this process included (``/proc/loadavg``); None where unknown."""
+    """Tasks of other processes runnable on the machine now (``/proc/loadavg`` less this process's own running
+    threads, e.g. a BLAS worker still spinning after the imports); None where unknown."""
     try:
         with open("/proc/loadavg") as f:
-            return int(f.read().split()[3].split("/")[0])
+            running = int(f.read().split()[3].split("/")[0])
+        own = 0
+        for task in os.listdir("/proc/self/task"):
+            with contextlib.suppress(OSError), open(f"/proc/self/task/{task}/stat") as f:
+                own += f.read().rsplit(")", 1)[1].split()[0] == "R"
+        return max(running - max(own, 1), 0)
     except (OSError, ValueError, IndexError):
         return None
 
 
 def free_cpu() -> bool:
-    """Whether a second CPU is likely free for a child: two or more CPUs and, at this instant, fewer runnable
-    tasks than CPUs (this process one of them; else a load average over the last minute below CPUs - 0.5).
-    On a busy machine the child would wait for a CPU while the parent waits for the child."""
+    """Whether a second CPU is likely free for a child: two or more CPUs and, at this instant, fewer tasks of
+    other processes runnable than CPUs less this one's (else a load average over the last minute below CPUs -
+    0.5). On a busy machine the child would wait for a CPU while the parent waits for the child."""
     cpus = _cpus()
     if cpus < 2:
         return False
-    running = _runnable()
-    if running is not None:
-        return running < cpus
+    others = _runnable()
+    if others is not None:
+        return others < cpus - 1
     try:
         return os.getloadavg()[0] < cpus - 0.5
     except (AttributeError, OSError):  # no load figure at all: the CPU count decides

@@ -86,8 +86,8 @@ def test_an_idle_or_interrupted_child_is_ended_and_reaped_at_once():
 
 def test_no_child_without_a_free_cpu(monkeypatch):
     monkeypatch.setattr(forked, "_cpus", lambda: 2)
-    for running, free in ((1, True), (2, False), (5, False)):  # 2 CPUs: free while this process runs alone
-        monkeypatch.setattr(forked, "_runnable", lambda running=running: running)
+    for others, free in ((0, True), (1, False), (5, False)):  # 2 CPUs: free while no other process runs
+        monkeypatch.setattr(forked, "_runnable", lambda others=others: others)
         assert FREE_CPU() is free
     monkeypatch.setattr(forked, "_runnable", lambda: None)  # no run queue figure: the last minute's load
     for load, free in ((0.2, True), (1.4, True), (1.5, False), (2.4, False)):
@@ -97,8 +97,14 @@ def test_no_child_without_a_free_cpu(monkeypatch):
     assert FREE_CPU() is False
     monkeypatch.setattr(forked, "free_cpu", FREE_CPU)
     assert forked.Forked.start() is None  # one CPU: the parent does the work
-    r = forked._runnable()
-    assert r is None or r >= 1  # this process is running while it reads the figure
+    busy = subprocess.Popen([sys.executable, "-c", "while True: pass"])  # another process, always runnable
+    try:
+        time.sleep(0.3)
+        counts = [forked._runnable() for _ in range(5)]
+    finally:
+        busy.kill()
+        busy.wait()
+    assert all(c is None for c in counts) or max(c for c in counts if c is not None) >= 1
 
 
 def test_solve_writes_the_figures_the_solving_process_draws(tmp_path):
