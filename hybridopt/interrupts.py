@@ -85,9 +85,24 @@ class translated:  # noqa: N801 (used as a function: ``with translated():``)
         return None
 
     def __exit__(self, kind: Any, e: BaseException | None, tb: Any) -> None:
-        if isinstance(e, SystemError) and (isinstance(e.__cause__, KeyboardInterrupt)
-                                           or isinstance(e.__context__, KeyboardInterrupt)):
-            raise KeyboardInterrupt from None
+        _interrupt_of(e)
+
+
+def _interrupt_of(e: BaseException | None) -> None:
+    """Raise :class:`KeyboardInterrupt` for a :class:`SystemError` that a Ctrl-C caused (see :class:`translated`)."""
+    if isinstance(e, SystemError) and (isinstance(e.__cause__, KeyboardInterrupt)
+                                       or isinstance(e.__context__, KeyboardInterrupt)):
+        raise KeyboardInterrupt from None
+
+
+class solving(guard):  # noqa: N801 (used as a function: ``with solving() as hit``)
+    """:class:`guard` and :class:`translated` in one (around an IPOPT call: one context instead of two)."""
+
+    __slots__ = ()
+
+    def __exit__(self, kind: Any, e: BaseException | None, tb: Any) -> None:
+        super().__exit__(kind, e, tb)
+        _interrupt_of(e)
 
 
 def ignore_in_worker(*_: Any) -> None:

@@ -198,6 +198,10 @@ class Solver(SolutionAssembly):
         fname = "nlp_" + "_".join(re.findall(r"[A-Za-z0-9]+", nlp.name))
         self._problem = {"x": x, "p": p, "f": f, "g": g}
         self._fname, self._opts = fname, opts
+        # no relaxed bounds and the answer projected onto them: IPOPT's x is within its bounds (a fixed unknown is
+        # its bound), so the verdict need not check them
+        self._bounds_exact = opts.get("ipopt.bound_relax_factor") == 0.0 and \
+            opts.get("ipopt.honor_original_bounds") == "yes"
         # one IPOPT instance per pattern of fixed unknowns (nlp_ipopt), compiled on first use or by prepare()
         self._instances: dict[bytes, Instance] = {}
         self.last_call_s = 0.0
@@ -421,7 +425,7 @@ class Solver(SolutionAssembly):
         t0 = time.perf_counter()
         # a Ctrl-C inside IPOPT: CasADi either turns it into a failed solve (hit) or, in a buffered call,
         # surfaces it as SystemError (translated)
-        with interrupts.guard() as hit, interrupts.translated():
+        with interrupts.solving() as hit:
             xopt, lam_g, lam_x, f, gv, stats = inst.solve(xs, p, st, *lam)
         if hit:  # CasADi turned a Ctrl-C into a failed solve: stop the caller (a study) too
             raise KeyboardInterrupt

@@ -42,6 +42,7 @@ class SolutionAssembly:
     _pb_rows: np.ndarray
     _pb_upper: np.ndarray
     _check_lim: list[tuple[str, float, float]]
+    _bounds_exact: bool
     nlp: Any
 
     def _group_max(self, values: np.ndarray) -> np.ndarray:
@@ -76,10 +77,11 @@ class SolutionAssembly:
             bad = np.flatnonzero(rel > feas_tol)
             violated = [(self._group_names[i], float(resid[i]))
                         for i in bad[np.argsort(-rel[bad], kind="stable")].tolist()]
-        xb_viol = np.maximum(lbx - xopt, xopt - ubx)
-        if xb_viol.size and xb_viol.max() > feas_tol:
-            violated += [(f"bounds of {self._var_names[i]}", float(xb_viol[i] * self._scales[i]))
-                         for i in np.flatnonzero(xb_viol > feas_tol).tolist()]
+        if not self._bounds_exact:  # IPOPT options that let it end outside the bounds (a caller's)
+            xb_viol = np.maximum(lbx - xopt, xopt - ubx)
+            if xb_viol.size and xb_viol.max() > feas_tol:
+                violated += [(f"bounds of {self._var_names[i]}", float(xb_viol[i] * self._scales[i]))
+                             for i in np.flatnonzero(xb_viol > feas_tol).tolist()]
         pb, jac, chk = side
         if chk.size:
             for (name, lo, hi), v in zip(self._check_lim, chk.tolist(), strict=True):

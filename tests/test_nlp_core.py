@@ -214,3 +214,23 @@ def test_eliminated_multipliers_are_worked_out_on_first_read_and_before_pickling
     assert again.__dict__["_lam_x_pending"] is None and again.lam_x[1] == pytest.approx(sol.lam_x[1], rel=1e-9)
     assert freed.success and freed.objective < again.objective  # freeing y can only lower f
     assert dfdy != 0.0
+
+
+def test_bound_check_is_skipped_only_where_ipopt_keeps_the_bounds_exactly():
+    """With the solver's own options (no bound relaxation, the answer projected onto the bounds) the verdict
+    does not re-check the unknowns' bounds; a caller's options that relax them bring the check back. Both give
+    the closed form with z on its bound 0.5 (a = 0.5, c = 1.5, y fixed at 1: z = (1.5 - 1 - 0.5)/2 = 0 < 0.5)."""
+    exact = _problem()
+    assert exact._bounds_exact
+    nlp = NLP("core")
+    a, c = nlp.parameter("a", 1.0), nlp.parameter("c", 4.0)
+    x = nlp.variable("x", 1.0, scale=2.0)
+    y = nlp.variable("y", 1.0, scale=0.5)
+    z = nlp.variable("z", 1.0, scale=1.0, lb=0.5)
+    nlp.equal("sum", x + y + z - c)
+    nlp.set_objective((x - a) ** 2 + 2 * (y - 1) ** 2 + z**2, sense="min", name="f")
+    relaxed = nlp.build(ipopt_options={"bound_relax_factor": 1e-8})
+    assert not relaxed._bounds_exact
+    sol = relaxed.solve({"a": 0.5, "c": 1.5}, bounds={"y": (1.0, 1.0)})
+    assert sol.success and sol["z"] == pytest.approx(0.5, abs=1e-6)
+    assert sol.objective == pytest.approx((1.5 - 1.0 - 0.5 - 0.5) ** 2 + 0.25, abs=1e-6)  # x = 0, z = 0.5
