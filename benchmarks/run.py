@@ -328,11 +328,15 @@ def bench_cli(repeats: int) -> dict[str, object]:
     with tempfile.TemporaryDirectory() as tmp:
         for key, args in (("cli_solve_s", ["solve", str(ROOT / "problems" / "hybrid_400lb.yaml"), "--no-plots"]),
                           ("cli_quickstart_s", ["solve", str(ROOT / "problems" / "quickstart.yaml")])):
-            def run(args: list[str] = args) -> None:
-                subprocess.run([*exe, *args, "--output", tmp], capture_output=True, check=True, cwd=tmp, env=env)
+            def run(args: list[str] = args, serial: bool = False) -> None:
+                # serial: HYBRIDOPT_FORK=0, no child on the second core (hybridopt.forked): the figure beside
+                # the default's, which uses the second core when one is free; the two interleaved
+                e = {**env, "HYBRIDOPT_FORK": "0"} if serial else env
+                subprocess.run([*exe, *args, "--output", tmp], capture_output=True, check=True, cwd=tmp, env=e)
 
             run()
-            out[key], _ = median_time(run, max(3, repeats // 2))
+            out[key], out[f"{key}_serial"], _ = _interleaved(run, lambda args=args: run(args, True),
+                                                             max(3, repeats // 2))
     return out
 
 
@@ -614,10 +618,15 @@ def main() -> None:
     for st in starts:
         lines.append(f"| numeric start point computed afresh (new design values), {st['architecture']} | "
                      f"{st['start_ms']:.1f} ms | - | - |")
+    def one_cpu(key: str) -> str:
+        return f"; serial, HYBRIDOPT_FORK=0: {cli[f'{key}_serial']:.2f} s"
+
     row("`hybridopt solve problems/hybrid_400lb.yaml --no-plots` (4 branches, speed sweep; fresh process, "
-        "bytecode cached)", cli["cli_solve_s"], "s", TARGETS["cli_solve_s"])
-    row("`hybridopt solve problems/quickstart.yaml` with plots (fresh process, bytecode cached)",
-        cli["cli_quickstart_s"], "s", TARGETS["cli_quickstart_s"])
+        f"bytecode cached; half the branches by a child on the second core{one_cpu('cli_solve_s')})",
+        cli["cli_solve_s"], "s", TARGETS["cli_solve_s"])
+    row("`hybridopt solve problems/quickstart.yaml` with plots (fresh process, bytecode cached; the plots by a "
+        f"child on the second core{one_cpu('cli_quickstart_s')})", cli["cli_quickstart_s"], "s",
+        TARGETS["cli_quickstart_s"])
     lines.append(f"| 1-segment series-hybrid mission: build / warm solve ({missions['mission1_unknowns']} unknowns, "
                  f"{missions['mission1_status']}) | {missions['mission1_build_s']:.3f} s / "
                  f"{missions['mission1_warm_ms']:.1f} ms | - | - |")

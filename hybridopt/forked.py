@@ -56,7 +56,10 @@ def _runnable() -> int | None:
 def free_cpu() -> bool:
     """Whether a second CPU is likely free for a child: two or more CPUs and, at this instant, fewer tasks of
     other processes runnable than CPUs less this one's (else a load average over the last minute below CPUs -
-    0.5). On a busy machine the child would wait for a CPU while the parent waits for the child."""
+    0.5). On a busy machine the child would wait for a CPU while the parent waits for the child.
+    ``HYBRIDOPT_FORK=0`` in the environment: never (a sandbox that forbids ``fork``, a serial timing)."""
+    if os.environ.get("HYBRIDOPT_FORK", "1").strip() == "0":
+        return False
     cpus = _cpus()
     if cpus < 2:
         return False

@@ -93,6 +93,13 @@ def test_no_child_without_a_free_cpu(monkeypatch):
     for load, free in ((0.2, True), (1.4, True), (1.5, False), (2.4, False)):
         monkeypatch.setattr(os, "getloadavg", lambda load=load: (load, load, load))
         assert FREE_CPU() is free
+    runnable = forked._runnable
+    monkeypatch.setattr(forked, "_runnable", lambda: 0)
+    monkeypatch.setenv("HYBRIDOPT_FORK", "0")  # the user's switch: never a child
+    assert FREE_CPU() is False
+    monkeypatch.delenv("HYBRIDOPT_FORK")
+    assert FREE_CPU() is True
+    monkeypatch.setattr(forked, "_runnable", runnable)
     monkeypatch.setattr(forked, "_cpus", lambda: 1)
     assert FREE_CPU() is False
     monkeypatch.setattr(forked, "free_cpu", FREE_CPU)
