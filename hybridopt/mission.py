@@ -141,7 +141,7 @@ class _Flight:
     templates: PointTemplates = field(default_factory=PointTemplates)
     #: fuel segments start from a mass unknown, and a battery share's cell current is in closed form (False:
     #: node masses as the running sum of the burns, the current an unknown with Eq 41 as its row)
-    staged: bool = True
+    staged: bool = False
     _conditions: dict[tuple[Any, ...], tuple[Any, Any]] = field(default_factory=dict)
     _guesses: dict[tuple[Any, ...], dict[str, float]] = field(default_factory=dict)
 
@@ -405,16 +405,19 @@ def _takeoff(nlp: NLP, A: Any, branch: Any, options: Any, params: Any, g0: Mappi
 
 def build(architecture: str, branch: Any, options: Any, mission: Mission, params: Any, *,
           guess: Mapping[str, float] | None = None, objective: str = "range", sense: str | None = None,
-          verbose: bool = False, shared_points: bool = True, staged: bool = True) -> Solver:
+          verbose: bool = False, shared_points: bool = True, staged: bool = False) -> Solver:
     """Build the NLP of ``mission`` flown by the ``architecture``'s vehicle (design block + segments), once.
 
     Parameters besides the model's: ``payload_mass`` (design payload), ``mission.payload`` (payload at
     takeoff) and ``mission.fuel_fraction`` (fuel loaded / capacity). ``objective`` is one of
     :data:`MISSION_OBJECTIVES` or any output name; ``options.constraints`` apply to mission outputs too.
     ``shared_points`` False declares every node's operating point by itself instead of replaying one template
-    per kind of point (:class:`hybridopt.flight.PointTemplates`): the same NLP, built slower. ``staged`` False
-    poses the fuel segments without their start-mass unknowns and a battery share's cell current as an unknown
-    (the formulation before, with the same optimum: :attr:`_Flight.staged`).
+    per kind of point (:class:`hybridopt.flight.PointTemplates`): the same NLP, built slower. ``staged`` True
+    poses each fuel segment after the first burn from a start-mass unknown and a battery share's cell current in
+    closed form (:attr:`_Flight.staged`): the same optimum, and a warm restart in 5 instead of 11 iterations
+    (12 segments), but from the default multi-start's starts it reaches a series-hybrid mission's best optimum
+    less often (125 of 168 starts against 139 over the hybrid missions of the reliability campaign's seed 1;
+    2 of 21 branches missed with 2 starts against 0), so it is not the default.
     """
     A = architectures.get(architecture)
     g0 = {**A.default_guess(branch), **(guess or {})}

@@ -52,8 +52,7 @@ def test_twelve_segment_mission_shares_points_and_poses_the_same_nlp(monkeypatch
     # speed 0, a cruise at its free speed; same design, condition and start) when shared
     assert (n_shared, n_direct) == (2, 36)
     a, b = shared.nlp, direct.nlp
-    # 224 unknowns less the 15 hover nodes' cell currents (closed form), plus 11 segment start masses
-    assert list(a.variables) == list(b.variables) and len(a.variables) == 220
+    assert list(a.variables) == list(b.variables) and len(a.variables) == 224
     assert [(v.scale, v.lb, v.ub, v.init) for v in a.variables.values()] == \
         [(v.scale, v.lb, v.ub, v.init) for v in b.variables.values()]
     assert [(g.name, g.start, g.stop, g.scale, g.equality) for g in a.groups.values()] == \

@@ -1,4 +1,4 @@
-"""The staged mission formulation (hybridopt.mission.build, ``staged=True``, the default): every fuel segment after
+"""The staged mission formulation (hybridopt.mission.build, ``staged=True``; not the default): every fuel segment after
 the first starts from a mass unknown with one balance row, and a battery share's per-cell current is the closed
 form of Eq 41 (hybridopt.flight.cell_current_closed). It must pose the same problem as the formulation before it
 (``staged=False``: node masses as the running sum of the burns, the current an unknown with Eq 41 as its row):
