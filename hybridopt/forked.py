@@ -181,7 +181,8 @@ class Forked:
         if not self.pid:
             return
         pid, self.pid = self.pid, 0
-        try:
+        # a child already reaped or gone (ChildProcessError, ProcessLookupError) has nothing left to end
+        with contextlib.suppress(ChildProcessError, ProcessLookupError):
             if self._state == "idle":
                 os.kill(pid, signal.SIGTERM)
             elif self._state == "sent":
@@ -192,8 +193,6 @@ class Forked:
                     time.sleep(0.05)
                 os.kill(pid, signal.SIGKILL)
             os.waitpid(pid, 0)
-        except (ChildProcessError, ProcessLookupError):
-            pass
 
     def __enter__(self) -> Forked:
         return self
