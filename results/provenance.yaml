@@ -1,6 +1,6 @@
 hybridopt: 0.1.0
-git_commit: 365c70c7ec9d6a1051e5bb5f8051274e70464c03+dirty
-date_utc: '2026-12-16T19:22:36+00:00'
+git_commit: 9db20a687721d84f5248050d00bff0ef2f122086
+date_utc: '2026-12-16T22:50:12+00:00'
 python: 3.11.7
 casadi: 3.8.2
 ipopt: 3.14.19
