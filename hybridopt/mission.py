@@ -21,10 +21,11 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from hybridopt import architectures
+from hybridopt import architectures, nlp_chain
 from hybridopt.architectures import blocks
 from hybridopt.flight import PointTemplates, cell_current_closed, cell_current_unknown, fly_on_fuel
 from hybridopt.nlp import NLP, Solver
+from hybridopt.nlp_chain import Hubs
 from hybridopt.quantities import kind_of
 
 SEGMENT_KINDS = ("hover", "cruise", "climb", "descend", "payload_change", "reserve")
@@ -142,6 +143,8 @@ class _Flight:
     #: fuel segments start from a mass unknown, and a battery share's cell current is in closed form (False:
     #: node masses as the running sum of the burns, the current an unknown with Eq 41 as its row)
     staged: bool = False
+    #: the points' masses as placeholders of the running sums (derivatives by the chain rule, nlp_chain)
+    hubs: Hubs = field(default_factory=Hubs)
     _conditions: dict[tuple[Any, ...], tuple[Any, Any]] = field(default_factory=dict)
     _guesses: dict[tuple[Any, ...], dict[str, float]] = field(default_factory=dict)
 
@@ -224,8 +227,8 @@ class _Flight:
                                  doc="vehicle mass at the segment's start")
             nlp.equal(f"{tag}.start_mass", start - self.mass, scale=max(self.fuel_num, 1.0),
                       doc="start mass = the mass the segments before leave")
-        seg = fly_on_fuel(nlp, self.A, tag, self.d, start, burn, [speed] * K, mode, self.branch, self.options,
-                          P, [pg] * K, current if self.has_battery else None, point=self.templates.point)
+        seg = fly_on_fuel(nlp, self.A, tag, self.d, self.hubs.at(start), burn, [speed] * K, mode, self.branch,
+                          self.options, P, [pg] * K, current if self.has_battery else None, point=self.templates.point)
         _register(nlp, tag, seg.points[0], self.A)
         if seg.charge is not None:
             self.charge = self.charge + seg.charge
@@ -240,8 +243,8 @@ class _Flight:
     def _fly_on_battery(self, tag: str, speed: Any, mode: str, length: Any | None, duration: Any | None,
                         pg: Mapping[str, float], P: Any, headwind: float) -> tuple[Any, Any]:
         """A battery-only segment: one operating point at constant mass, charge = i_c t (Eq 43)."""
-        pt = self.templates.point(self.nlp, self.A, tag, self.d, self.mass, speed, mode, self.branch, self.options,
-                                  P, pg)
+        pt = self.templates.point(self.nlp, self.A, tag, self.d, self.hubs.at(self.mass), speed, mode, self.branch,
+                                  self.options, P, pg)
         _register(self.nlp, tag, pt, self.A)
         if pt.get("battery_power") is None:
             raise ValueError(f"{self.A.NAME}: segment {tag} has neither fuel nor battery power")
@@ -345,7 +348,7 @@ class _Flight:
         duration is not part of the mission; a hover segment flown there carries the energy)."""
         P, num = self.condition(tag, Segment("hover"))  # at the flight's current altitude (takeoff: the mission's)
         pg = self.point_guess(0.0, num)
-        pt = self.templates.point(self.nlp, self.A, tag, self.d, self.mass, 0.0, "hover", self.branch,
+        pt = self.templates.point(self.nlp, self.A, tag, self.d, self.hubs.at(self.mass), 0.0, "hover", self.branch,
                                   self.options, P, pg)
         _register(self.nlp, tag, pt, self.A)
         if self.has_battery and pt.get("battery_power") is not None:
@@ -423,7 +426,7 @@ def build(architecture: str, branch: Any, options: Any, mission: Mission, params
     g0 = {**A.default_guess(branch), **(guess or {})}
     nlp = NLP(f"{A.NAME} mission [{branch.name}]")
     flight, fuel_loaded = _takeoff(nlp, A, branch, options, params, g0, mission.nodes)
-    flight.templates.share, flight.staged = shared_points, staged
+    flight.templates.share, flight.staged, flight.hubs.enabled = shared_points, staged, not staged
     declare = {"hover": flight.hover, "cruise": flight.cruise, "climb": flight.climb, "descend": flight.descend,
                "payload_change": flight.payload_change, "reserve": flight.reserve}
     if "takeoff" in mission.vertical:
@@ -444,6 +447,7 @@ def build(architecture: str, branch: Any, options: Any, mission: Mission, params
         objective = name if objective == "hover_time" else objective
     opts = _with_objective(options, objective, sense)
     blocks.objective_and_constraints(nlp, opts, objs, kind_of)
+    nlp_chain.resolve(nlp, flight.hubs)
     return nlp.build(verbose=verbose)
 
 

@@ -53,6 +53,7 @@ class NLP:
         self.objective_kind = "dimensionless"
         self.objective_scale = 1.0
         self.sense = "min"
+        self.chain: Any = None  # a mission's staged rows (nlp_chain.resolve): derivatives by the chain rule
 
     # declarations -----------------------------------------------------------------------------------
     def variable(self, name: str, init: float, scale: float | None = None, lb: Any = -math.inf,
@@ -122,11 +123,17 @@ class NLP:
             e = e / scale
         n = e.size1()
         start = len(self._glb)
-        lbv = np.broadcast_to(np.asarray(lb, float), (n,)) / scale
-        ubv = np.broadcast_to(np.asarray(ub, float), (n,)) / scale
         self._g.append(e)
-        self._glb.extend(lbv.tolist())
-        self._gub.extend(ubv.tolist())
+        if isinstance(lb, float | int) and isinstance(ub, float | int):  # scalar bounds: no numpy round trip
+            lo, hi = float(lb) / scale, float(ub) / scale
+            lbv, ubv = np.full(n, lo), np.full(n, hi)
+            self._glb.extend([lo] * n)
+            self._gub.extend([hi] * n)
+        else:
+            lbv = np.broadcast_to(np.asarray(lb, float), (n,)) / scale
+            ubv = np.broadcast_to(np.asarray(ub, float), (n,)) / scale
+            self._glb.extend(lbv.tolist())
+            self._gub.extend(ubv.tolist())
         self.groups[name] = ConstraintGroup(name, start, start + n, lbv, ubv, scale, equality, doc)
 
     def equal(self, name: str, expr: Any, scale: float = 1.0, doc: str = "") -> None:
@@ -198,6 +205,7 @@ class Solver(SolutionAssembly):
         fname = "nlp_" + "_".join(re.findall(r"[A-Za-z0-9]+", nlp.name))
         self._problem = {"x": x, "p": p, "f": f, "g": g}
         self._fname, self._opts = fname, opts
+        self._chain = (nlp.chain, sign / nlp.objective_scale) if nlp.chain is not None else None
         # no relaxed bounds and the answer projected onto them: IPOPT's x is within its bounds (a fixed unknown is
         # its bound), so the verdict need not check them
         self._bounds_exact = opts.get("ipopt.bound_relax_factor") == 0.0 and \
@@ -399,7 +407,8 @@ class Solver(SolutionAssembly):
         inst = self._instances.get(key)
         if inst is None:
             inst = self._instances[key] = Instance(self._problem, fixed, zero, self._rows_of, self._opts,
-                                                   self._fname, lambda: (self._lag[0], self._made("gx")))
+                                                   self._fname, lambda: (self._lag[0], self._made("gx")),
+                                                   chain=self._chain)
         return inst
 
     # solve ------------------------------------------------------------------------------------------

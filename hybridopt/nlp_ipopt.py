@@ -24,6 +24,8 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from hybridopt import nlp_chain
+
 #: IPOPT's warm-start settings (primal-dual start, small barrier parameter): a neighbouring solve then takes a
 #: few iterations instead of re-centring from mu = 0.1. (mu_init 1e-8 took the 12-segment mission's +2 % payload
 #: restart from 11 iterations to 6, but moved the warm-started validation sweeps: R14's H-over-X verdict at the
@@ -114,10 +116,14 @@ class Instance:
     gradient : callable
         ``() -> (lam, gx)``: the constraint multipliers' symbol and the Lagrangian's gradient d(f + lam' g)/dx
         (asked for only if this pattern eliminates unknowns: their multipliers).
+    chain : tuple, optional
+        ``(nlp_chain.Chain, objective factor)`` of a mission's NLP: IPOPT's Jacobian and Hessian are built by
+        the chain rule through its hubs (:func:`hybridopt.nlp_chain.derivatives`), not by CasADi's own.
     """
 
     def __init__(self, problem: Mapping[str, Any], fixed: np.ndarray, zero: np.ndarray, depends: np.ndarray,
-                 options: Mapping[str, Any], name: str, gradient: Callable[[], tuple[Any, Any]]) -> None:
+                 options: Mapping[str, Any], name: str, gradient: Callable[[], tuple[Any, Any]],
+                 chain: tuple[Any, float] | None = None) -> None:
         x, p, f, g = problem["x"], problem["p"], problem["f"], problem["g"]
         # every unknown fixed: IPOPT keeps them (an empty x is not an NLP) and finds no freedom itself
         eliminated = fixed & ~fixed.all()
@@ -125,6 +131,7 @@ class Instance:
         self.free = np.flatnonzero(~eliminated)
         self.fixed = np.flatnonzero(eliminated & ~zero)  # NLP parameters of this instance
         self.eliminated = np.flatnonzero(eliminated)  # not IPOPT's unknowns: their multipliers are the caller's
+        zs = None
         if zero.any():
             zs = ca.vertcat(*[x[int(i)] for i in np.flatnonzero(zero)])
             f, g = ca.substitute([f, g], [zs], [ca.DM.zeros(zs.shape[0])])
@@ -144,17 +151,20 @@ class Instance:
         # zero substitution)
         self._unposed_g = Buffered(ca.Function("unposed_g", [x, p], [ca.densify(problem["g"][unposed.tolist()])])) \
             if unposed.size else None
-        self._elim_gx = None
-        if self.eliminated.size:
-            lam, gx = gradient()
-            self._elim_gx = Buffered(ca.Function("eliminated_gx", [x, p, lam],
-                                                 [ca.densify(gx[self.eliminated.tolist()])]))
+        # built on the first read of the multipliers (the Lagrangian's gradient is most of a mission's); a sweep
+        # whose warm starts keep the unknowns fixed never reads them
+        self._elim_gx: Buffered | None = None
+        self._gradient, self._xp = gradient, (x, p)
         self.n_x, self.n_g, self.n_p = x.shape[0], g.shape[0], p.shape[0]
         self._problem = {"x": ca.vertcat(*[x[int(i)] for i in self.free]),
                          "p": ca.vertcat(p, *[x[int(i)] for i in self.fixed]),
                          "f": f, "g": g if self.rows.size == self.n_g else
                          ca.vertcat(*[g[int(i)] for i in self.rows]) if self.rows.size else ca.SX(0, 1)}
         self._options, self._name = dict(options), name
+        if chain is not None:
+            self._options.update(nlp_chain.derivatives(
+                chain[0], chain[1], self._problem["x"], self._problem["p"], zs,
+                None if self.rows.size == self.n_g else self.rows.tolist(), self._problem["g"]))
         self._cold = Buffered(ca.nlpsol(name, "ipopt", self._problem, self._options))
         self._warm: Buffered | None = None  # built on the first warm start
         self.last: Buffered = self._cold
@@ -208,8 +218,12 @@ class Instance:
     def eliminated_multipliers(self, x: np.ndarray, p: np.ndarray, lam_g: np.ndarray) -> np.ndarray:
         """``-d(f + lam_g' g)/dx`` of the eliminated unknowns at a solve's answer: what IPOPT returns as the
         multipliers of fixed unknowns (their sensitivities; a warm start of a solve that frees them)."""
-        if self._elim_gx is None:
+        if not self.eliminated.size:
             return np.zeros(0)
+        if self._elim_gx is None:
+            lam, gx = self._gradient()
+            self._elim_gx = Buffered(ca.Function("eliminated_gx", [*self._xp, lam],
+                                                 [ca.densify(gx[self.eliminated.tolist()])]))
         return -self._elim_gx.call(x, p, lam_g)[0]
 
 
