@@ -142,6 +142,7 @@ class _Template:
     rows: list[tuple[str, str, int, dict[str, Any]]]  # (method, name, index into exprs, keywords)
     point: dict[str, Any]  # point-block result: an int indexes exprs, anything else is returned as is
     exprs: list[ca.SX]  # every symbolic expression of the point (common subexpressions shared)
+    fn: ca.Function | None = None  # inputs -> exprs: what casadi.substitute builds on every call, built once
 
 
 @dataclass
@@ -213,7 +214,9 @@ def _renamed(name: str, tag: str) -> str:
 def _replay(nlp: Any, tpl: _Template, tag: str, mass: Any, speed: Any) -> dict[str, Any]:
     values = [nlp.variable(_renamed(name, tag), **kw) for name, kw in tpl.variables]
     values += [mass] + ([speed] if speed is not None else [])
-    exprs = ca.substitute(tpl.exprs, tpl.inputs, values)
+    if tpl.fn is None:  # casadi.substitute is this function's symbolic call (the same nodes)
+        tpl.fn = ca.Function("substitute", tpl.inputs, tpl.exprs, {"max_io": 0, "allow_free": True})
+    exprs = tpl.fn.call(values, True)
 
     def value(i: Any) -> Any:
         return i[1] if isinstance(i, tuple) else exprs[i]

@@ -145,7 +145,7 @@ def _jacobian(g: ca.SX, z: ca.SX) -> ca.SX:
     degree = np.diff(np.array(sp.T.colind()))
     if degree.size < 2:
         return ca.jacobian(g, z)
-    cut = 2 * max(int(np.percentile(degree, 90)), 8)
+    cut = max(int(1.5 * np.percentile(degree, 90)), 8)  # 12-segment hybrid: 2 rows (charge, fuel), 11 colours
     dense = np.flatnonzero(degree > cut)
     if not dense.size:
         return ca.jacobian(g, z)

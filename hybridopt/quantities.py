@@ -277,6 +277,7 @@ class AllNames(dict):  # type: ignore[type-arg]
         return KINDS[kind_of(key)].dimension
 
 
+@functools.lru_cache(maxsize=8192)  # static rules; a mission asks for the same names at every node
 def kind_of(name: str) -> str:
     """Quantity kind of an NLP output or unknown name from its last dotted word (``hover.motor_current`` ->
     ``current``; ``mission.1.cruise.distance`` -> ``distance``); ``dimensionless`` when no rule matches."""
