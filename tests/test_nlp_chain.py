@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from hybridopt import api, nlp_chain
+from hybridopt.problem import load_problem
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
@@ -31,9 +32,11 @@ def _solver(problem, branch, hubs: bool, monkeypatch):
     return solver
 
 
-@pytest.fixture(scope="module")
-def solvers():
-    problem = _mission_problem(12)
+@pytest.fixture(scope="module", params=["hybrid_12_segments", "section5_ic_engine.yaml",
+                                        "fig73_75_be_dropoff.yaml"])
+def solvers(request):
+    problem = _mission_problem(12) if request.param == "hybrid_12_segments" else \
+        load_problem(ROOT / "problems" / request.param)
     branch = problem.branches()[0]
     mp = pytest.MonkeyPatch()
     try:
@@ -50,15 +53,26 @@ def _serialised(solver) -> str:
 
 def test_the_posed_nlp_is_the_one_built_without_hubs(solvers):
     _, _, chained, plain = solvers
-    assert chained.nlp.chain is not None and chained.nlp.chain.mu.shape[0] == 12  # one hub per segment
+    assert chained.nlp.chain is not None and chained.nlp.chain.mu.shape[0] >= 1  # one per segment and point
     assert plain.nlp.chain is None
     assert _serialised(chained) == _serialised(plain)
 
 
-def test_chain_rule_derivatives_equal_casadis_own_at_random_points(solvers):
-    _, _, chained, plain = solvers
-    (inst,) = chained._instances.values()
-    (own,) = plain._instances.values()
+def _instances(problem, branch, solver, frozen: bool):
+    """The instance of the problem's bounds, or of an off-design pattern (every design unknown fixed: their
+    rows not posed, their values parameters of the instance)."""
+    bounds = dict(api._bounds(problem, branch, solver))
+    if frozen:
+        bounds.update({n: (solver.nlp.variables[n].init,) * 2 for n in solver.nlp.in_category("design")})
+    solver.prepare(bounds)
+    return solver._setup(solver.parameter_vector(), solver._p_side_values(solver.parameter_vector()), bounds).inst
+
+
+@pytest.mark.parametrize("frozen", [False, True], ids=["design", "off-design"])
+def test_chain_rule_derivatives_equal_casadis_own_at_random_points(solvers, frozen):
+    problem, branch, chained, plain = solvers
+    inst, own = (_instances(problem, branch, s, frozen) for s in (chained, plain))
+    assert (inst.rows.size < inst.n_g) == frozen  # the frozen closure's rows are checked, not posed
     assert inst._cold.fn.get_function("nlp_jac_g").is_a("MXFunction")  # the chain rule's, not CasADi's SX one
     nx, npar, ng = inst._problem["x"].shape[0], inst._problem["p"].shape[0], inst._problem["g"].shape[0]
     x0 = chained._x0[inst.free]
@@ -74,7 +88,7 @@ def test_chain_rule_derivatives_equal_casadis_own_at_random_points(solvers):
                 args += [rng.standard_normal(), rng.standard_normal(ng)]
             a = np.array(mine(*args)[last].nonzeros()) if last else np.array(mine(*args).nonzeros())
             b = np.array(theirs(*args)[last].nonzeros()) if last else np.array(theirs(*args).nonzeros())
-            assert np.isfinite(b).all() and b.size > 1000
+            assert np.isfinite(b).all() and b.size >= 20
             # rounding only: 1e-12 of each entry (or of the largest, for entries that are sums cancelling to ~0)
             np.testing.assert_array_less(np.abs(a - b), 1e-12 * np.maximum(np.abs(b), 1e-3 * np.abs(b).max()))
 
