@@ -224,6 +224,8 @@ class _Flight:
                                  doc="vehicle mass at the segment's start")
             nlp.equal(f"{tag}.start_mass", start - self.mass, scale=max(self.fuel_num, 1.0),
                       doc="start mass = the mass the segments before leave")
+            # a start's own design values (a multi-start's) move the take-off mass: its start mass follows
+            nlp.define(f"{tag}.start_mass", self.mass)
         seg = fly_on_fuel(nlp, self.A, tag, self.d, start, burn, [speed] * K, mode, self.branch, self.options,
                           P, [pg] * K, current if self.has_battery else None, point=self.templates.point)
         _register(nlp, tag, seg.points[0], self.A)

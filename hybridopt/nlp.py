@@ -47,6 +47,7 @@ class NLP:
         self._expr: dict[str, Any] = {}
         self.checks: dict[str, tuple[Any, float, float]] = {}
         self.param_bounds: dict[tuple[str, str], Any] = {}  # (variable, 'lb'|'ub') -> parameter expression
+        self.definitions: dict[str, Any] = {}  # variable -> the SI expression its start is worked out from
         self._category = "operating"
         self.objective: Any = None
         self.objective_name = ""
@@ -74,6 +75,15 @@ class NLP:
         self._expr[name] = expr
         self.outputs.setdefault(name, (expr, kind, doc))
         return expr
+
+    def define(self, name: str, expr: Any) -> None:
+        """The start of unknown ``name`` where a caller's start (a dict) leaves it out: ``expr`` (SI) at that
+        start, not the declared initial value. For an unknown that a row ties to other unknowns (a mission
+        segment's start mass = the mass the segments before leave): a start that moves those keeps the row
+        met. Definitions are applied in declaration order (one may read an earlier one's unknown)."""
+        if name not in self.variables:
+            raise KeyError(f"unknown NLP variable {name!r}")
+        self.definitions[name] = expr
 
     @contextmanager
     def category(self, name: str) -> Iterator[None]:
@@ -336,6 +346,28 @@ class Solver(SolutionAssembly):
         """(outputs SI, scaled constraint rows) at scaled point ``xs``."""
         return self._on_read.call(xs, p, 0.0)[0].copy(), self._at_optimum.call(xs, p, 0.0)[0].copy()
 
+    def _completed(self, xs: np.ndarray, p: np.ndarray, given: Mapping[str, float]) -> np.ndarray:
+        """``xs`` with the defined unknowns (:meth:`NLP.define`) the start ``given`` leaves out worked out, in
+        declaration order (each pass of the definitions fixes at least the next one of a chain)."""
+        defs = self.nlp.definitions
+        fn = self._lazy.get("definitions")
+        if fn is None:
+            x, p_sym = self._problem["x"], self._problem["p"]
+            names = list(defs)
+            idx = np.array([self.nlp.variables[n].index for n in names], dtype=int)
+            scales = np.array([self.nlp.variables[n].scale for n in names])
+            fn = self._lazy["definitions"] = (idx, Buffered(ca.Function(
+                "definitions", [x, p_sym], [ca.densify(ca.vertcat(*[defs[n] for n in names]))])), scales, names)
+        idx, f, scales, names = fn
+        keep = np.array([n in given for n in names])
+        if keep.all():
+            return xs
+        xs = xs.copy()
+        for _ in range(len(names)):
+            new = f.call(xs, p)[0] / scales
+            xs[idx[~keep]] = new[~keep]
+        return xs
+
     def _scaled(self, x: Mapping[str, float] | np.ndarray) -> np.ndarray:
         if isinstance(x, Mapping):
             xs = self._x0.copy()
@@ -420,6 +452,8 @@ class Solver(SolutionAssembly):
         inst = st.inst
         xs = x0.x_scaled if isinstance(x0, Solution) else self._scaled(x0 or {})
         xs = np.minimum(np.maximum(xs, st.lbx), st.ubx)  # np.clip's wrapper costs several microseconds
+        if self.nlp.definitions and not isinstance(x0, Solution):  # from the start as IPOPT gets it (clipped)
+            xs = np.minimum(np.maximum(self._completed(xs, p, x0 or {}), st.lbx), st.ubx)
         # a warm start reads no multiplier of an unknown this solve eliminates (not worked out if deferred)
         lam = (warm.lam_g, warm.lam_x_except(inst.eliminated)) if warm is not None else (None, None)
         t0 = time.perf_counter()

@@ -107,3 +107,32 @@ def test_ic_engine_mission_staged_equals_running_sum():
     end_hover = a["mission.1.hover.start_mass"] - a["mission.1.hover.fuel_burned"]
     assert a["mission.3.cruise.start_mass"] == pytest.approx(end_hover - 100 * LB, rel=1e-12)
     assert np.isfinite(a["mission.3.cruise.speed"])
+
+
+def test_a_start_moves_the_start_masses_with_its_design():
+    """A cold start given as a dict (a multi-start's design values, hybridopt.api._start) leaves the segments'
+    start masses out: each is worked out from the start itself (NLP.define: the mass the segments before leave
+    at that start), not kept at the value the build's guess gave (measured on the reliability campaign's
+    problem 68: 0.95 kg off at its first start), so IPOPT starts with every balance row met. The running-sum
+    formulation has nothing to work out."""
+    staged, plain = both(twelve_segments())
+    assert plain.nlp.definitions == {}
+    assert len(staged.nlp.definitions) == 11
+    pv = {**parameter_values(P, 400 * LB), "mission.payload": 400 * LB}
+    # a start 40 lb heavier in fuel than the build's guess: the take-off mass, and every start mass, move
+    start = {"fuel_mass": 55 * LB}
+    p = staged.parameter_vector(pv)
+    declared = staged._scaled(start)
+    xs = staged._completed(declared, p, start)
+    rows = staged.residuals(xs, pv)
+    starts = [n for n in staged.nlp.definitions]
+    assert max(abs(staged.residuals(declared, pv)[n]) for n in starts) > 10.0  # the declared values: off
+    assert max(abs(rows[n]) for n in starts) < 1e-9  # worked out from the start: every balance row met
+    # a start mass the caller gives is kept
+    given = {**start, starts[3]: 300.0}
+    kept = staged._completed(staged._scaled(given), p, given)
+    assert kept[staged.nlp.variables[starts[3]].index] * staged.nlp.variables[starts[3]].scale == pytest.approx(300.0)
+    # and a solve from it reaches the running-sum formulation's optimum
+    a, b = staged.solve(pv, bounds=DESIGN, x0=start), plain.solve(pv, bounds=DESIGN, x0=start)
+    assert a.status == b.status == "optimal"
+    assert a.objective == pytest.approx(b.objective, rel=1e-8)
