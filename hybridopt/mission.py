@@ -418,7 +418,7 @@ def build(architecture: str, branch: Any, options: Any, mission: Mission, params
     poses each fuel segment after the first burn from a start-mass unknown and a battery share's cell current in
     closed form (:attr:`_Flight.staged`): the same optimum, and a warm restart in 5 instead of 11 iterations
     (12 segments), but from the default multi-start's starts it reaches a series-hybrid mission's best optimum
-    less often (125 of 168 starts against 139 over the hybrid missions of the reliability campaign's seed 1;
+    less often (125 of 168 starts against 134 over the hybrid missions of the reliability campaign's seed 1;
     2 of 21 branches missed with 2 starts against 0), so it is not the default.
     """
     A = architectures.get(architecture)
