@@ -25,7 +25,6 @@ from hybridopt import architectures, nlp_chain
 from hybridopt.architectures import blocks
 from hybridopt.flight import PointTemplates, cell_current_closed, cell_current_unknown, fly_on_fuel
 from hybridopt.nlp import NLP, Solver
-from hybridopt.nlp_chain import Hubs
 from hybridopt.quantities import kind_of
 
 SEGMENT_KINDS = ("hover", "cruise", "climb", "descend", "payload_change", "reserve")
@@ -144,7 +143,7 @@ class _Flight:
     #: node masses as the running sum of the burns, the current an unknown with Eq 41 as its row)
     staged: bool = False
     #: the points' masses as placeholders of the running sums (derivatives by the chain rule, nlp_chain)
-    hubs: Hubs = field(default_factory=Hubs)
+    hubs: nlp_chain.Hubs = field(default_factory=nlp_chain.Hubs)
     _conditions: dict[tuple[Any, ...], tuple[Any, Any]] = field(default_factory=dict)
     _guesses: dict[tuple[Any, ...], dict[str, float]] = field(default_factory=dict)
 
@@ -227,6 +226,8 @@ class _Flight:
                                  doc="vehicle mass at the segment's start")
             nlp.equal(f"{tag}.start_mass", start - self.mass, scale=max(self.fuel_num, 1.0),
                       doc="start mass = the mass the segments before leave")
+            # a start's own design values (a multi-start's) move the take-off mass: its start mass follows
+            nlp.define(f"{tag}.start_mass", self.mass)
         seg = fly_on_fuel(nlp, self.A, tag, self.d, self.hubs.at(start), burn, [speed] * K, mode, self.branch,
                           self.options, P, [pg] * K, current if self.has_battery else None, point=self.templates.point)
         _register(nlp, tag, seg.points[0], self.A)
@@ -419,7 +420,7 @@ def build(architecture: str, branch: Any, options: Any, mission: Mission, params
     poses each fuel segment after the first burn from a start-mass unknown and a battery share's cell current in
     closed form (:attr:`_Flight.staged`): the same optimum, and a warm restart in 5 instead of 11 iterations
     (12 segments), but from the default multi-start's starts it reaches a series-hybrid mission's best optimum
-    less often (125 of 168 starts against 139 over the hybrid missions of the reliability campaign's seed 1;
+    less often (125 of 168 starts against 134 over the hybrid missions of the reliability campaign's seed 1;
     2 of 21 branches missed with 2 starts against 0), so it is not the default.
     """
     A = architectures.get(architecture)

@@ -23,10 +23,10 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from hybridopt import interrupts
+from hybridopt import interrupts, nlp_starts
 from hybridopt.nlp_ipopt import Buffered, Instance, Setup
 from hybridopt.nlp_result import SolutionAssembly
-from hybridopt.nlp_symbols import ConstraintGroup, Parameter, Variable
+from hybridopt.nlp_symbols import ConstraintGroup, Parameter, Variable, scaled_bounds
 from hybridopt.solution import Named, Solution, best_of  # noqa: F401 (re-exported: the solve result types)
 
 
@@ -47,6 +47,7 @@ class NLP:
         self._expr: dict[str, Any] = {}
         self.checks: dict[str, tuple[Any, float, float]] = {}
         self.param_bounds: dict[tuple[str, str], Any] = {}  # (variable, 'lb'|'ub') -> parameter expression
+        self.definitions: dict[str, Any] = {}  # variable -> the SI expression its start is worked out from
         self._category = "operating"
         self.objective: Any = None
         self.objective_name = ""
@@ -75,6 +76,10 @@ class NLP:
         self._expr[name] = expr
         self.outputs.setdefault(name, (expr, kind, doc))
         return expr
+
+    def define(self, name: str, expr: Any) -> None:
+        """The start of unknown ``name`` where a start leaves it out (:func:`hybridopt.nlp_starts.define`)."""
+        nlp_starts.define(self, name, expr)
 
     @contextmanager
     def category(self, name: str) -> Iterator[None]:
@@ -124,16 +129,7 @@ class NLP:
         n = e.size1()
         start = len(self._glb)
         self._g.append(e)
-        if isinstance(lb, float | int) and isinstance(ub, float | int):  # scalar bounds: no numpy round trip
-            lo, hi = float(lb) / scale, float(ub) / scale
-            lbv, ubv = np.full(n, lo), np.full(n, hi)
-            self._glb.extend([lo] * n)
-            self._gub.extend([hi] * n)
-        else:
-            lbv = np.broadcast_to(np.asarray(lb, float), (n,)) / scale
-            ubv = np.broadcast_to(np.asarray(ub, float), (n,)) / scale
-            self._glb.extend(lbv.tolist())
-            self._gub.extend(ubv.tolist())
+        lbv, ubv = scaled_bounds(lb, ub, n, scale, self._glb, self._gub)
         self.groups[name] = ConstraintGroup(name, start, start + n, lbv, ubv, scale, equality, doc)
 
     def equal(self, name: str, expr: Any, scale: float = 1.0, doc: str = "") -> None:
@@ -344,6 +340,10 @@ class Solver(SolutionAssembly):
         """(outputs SI, scaled constraint rows) at scaled point ``xs``."""
         return self._on_read.call(xs, p, 0.0)[0].copy(), self._at_optimum.call(xs, p, 0.0)[0].copy()
 
+    def _completed(self, xs: np.ndarray, p: np.ndarray, given: Mapping[str, float]) -> np.ndarray:
+        """``xs`` with the defined unknowns ``given`` leaves out worked out (:func:`nlp_starts.completed`)."""
+        return nlp_starts.completed(self, xs, p, given)
+
     def _scaled(self, x: Mapping[str, float] | np.ndarray) -> np.ndarray:
         if isinstance(x, Mapping):
             xs = self._x0.copy()
@@ -429,6 +429,8 @@ class Solver(SolutionAssembly):
         inst = st.inst
         xs = x0.x_scaled if isinstance(x0, Solution) else self._scaled(x0 or {})
         xs = np.minimum(np.maximum(xs, st.lbx), st.ubx)  # np.clip's wrapper costs several microseconds
+        if self.nlp.definitions and not isinstance(x0, Solution):  # from the start as IPOPT gets it (clipped)
+            xs = np.minimum(np.maximum(self._completed(xs, p, x0 or {}), st.lbx), st.ubx)
         # a warm start reads no multiplier of an unknown this solve eliminates (not worked out if deferred)
         lam = (warm.lam_g, warm.lam_x_except(inst.eliminated)) if warm is not None else (None, None)
         t0 = time.perf_counter()

@@ -4,6 +4,7 @@ constraint group."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -46,3 +47,20 @@ class ConstraintGroup:
     scale: float
     equality: bool
     doc: str = ""
+
+
+def scaled_bounds(lb: Any, ub: Any, n: int, scale: float, lows: list[float], highs: list[float]
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """A constraint group's ``n`` scaled bounds ``lb / scale``, ``ub / scale`` (scalars or arrays), appended to
+    ``lows`` / ``highs`` and returned as arrays. Scalar bounds (a mission's hundreds of one-row groups) skip
+    numpy's broadcast and ``tolist`` (the same values)."""
+    if isinstance(lb, float | int) and isinstance(ub, float | int):
+        lo, hi = float(lb) / scale, float(ub) / scale
+        lows.extend([lo] * n)
+        highs.extend([hi] * n)
+        return np.full(n, lo), np.full(n, hi)
+    lbv = np.broadcast_to(np.asarray(lb, float), (n,)) / scale
+    ubv = np.broadcast_to(np.asarray(ub, float), (n,)) / scale
+    lows.extend(lbv.tolist())
+    highs.extend(ubv.tolist())
+    return lbv, ubv
