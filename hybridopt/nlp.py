@@ -26,6 +26,7 @@ import numpy as np
 from hybridopt import interrupts
 from hybridopt.nlp_ipopt import Buffered, Instance, Setup
 from hybridopt.nlp_result import SolutionAssembly
+from hybridopt.nlp_starts import DefinedStarts
 from hybridopt.nlp_symbols import ConstraintGroup, Parameter, Variable
 from hybridopt.solution import Named, Solution, best_of  # noqa: F401 (re-exported: the solve result types)
 
@@ -77,10 +78,8 @@ class NLP:
         return expr
 
     def define(self, name: str, expr: Any) -> None:
-        """The start of unknown ``name`` where a caller's start (a dict) leaves it out: ``expr`` (SI) at that
-        start, not the declared initial value. For an unknown that a row ties to other unknowns (a mission
-        segment's start mass = the mass the segments before leave): a start that moves those keeps the row
-        met. Definitions are applied in declaration order (one may read an earlier one's unknown)."""
+        """Start unknown ``name``, where a caller's start (a dict) leaves it out, at ``expr`` (SI) at that start
+        (:class:`hybridopt.nlp_starts.DefinedStarts`): an unknown a row ties to others keeps the row met."""
         if name not in self.variables:
             raise KeyError(f"unknown NLP variable {name!r}")
         self.definitions[name] = expr
@@ -223,6 +222,7 @@ class Solver(SolutionAssembly):
         # build that is solved once and read for its objective, the reference benchmark's, needs none of them)
         self._lag = (lam, f + ca.dot(lam, g), out, ca.SX(nlp.objective))
         self._lazy: dict[str, Any] = {}
+        self._starts = DefinedStarts(nlp, x, p) if nlp.definitions else None
         self._kinds = {n: o[1] for n, o in nlp.outputs.items()}
         self._out_index = {n: i for i, n in enumerate(names)}
         self._sens_names: dict[bytes, dict[str, int]] = {}
@@ -346,28 +346,6 @@ class Solver(SolutionAssembly):
         """(outputs SI, scaled constraint rows) at scaled point ``xs``."""
         return self._on_read.call(xs, p, 0.0)[0].copy(), self._at_optimum.call(xs, p, 0.0)[0].copy()
 
-    def _completed(self, xs: np.ndarray, p: np.ndarray, given: Mapping[str, float]) -> np.ndarray:
-        """``xs`` with the defined unknowns (:meth:`NLP.define`) the start ``given`` leaves out worked out, in
-        declaration order (each pass of the definitions fixes at least the next one of a chain)."""
-        defs = self.nlp.definitions
-        fn = self._lazy.get("definitions")
-        if fn is None:
-            x, p_sym = self._problem["x"], self._problem["p"]
-            names = list(defs)
-            idx = np.array([self.nlp.variables[n].index for n in names], dtype=int)
-            scales = np.array([self.nlp.variables[n].scale for n in names])
-            fn = self._lazy["definitions"] = (idx, Buffered(ca.Function(
-                "definitions", [x, p_sym], [ca.densify(ca.vertcat(*[defs[n] for n in names]))])), scales, names)
-        idx, f, scales, names = fn
-        keep = np.array([n in given for n in names])
-        if keep.all():
-            return xs
-        xs = xs.copy()
-        for _ in range(len(names)):
-            new = f.call(xs, p)[0] / scales
-            xs[idx[~keep]] = new[~keep]
-        return xs
-
     def _scaled(self, x: Mapping[str, float] | np.ndarray) -> np.ndarray:
         if isinstance(x, Mapping):
             xs = self._x0.copy()
@@ -452,8 +430,8 @@ class Solver(SolutionAssembly):
         inst = st.inst
         xs = x0.x_scaled if isinstance(x0, Solution) else self._scaled(x0 or {})
         xs = np.minimum(np.maximum(xs, st.lbx), st.ubx)  # np.clip's wrapper costs several microseconds
-        if self.nlp.definitions and not isinstance(x0, Solution):  # from the start as IPOPT gets it (clipped)
-            xs = np.minimum(np.maximum(self._completed(xs, p, x0 or {}), st.lbx), st.ubx)
+        if self._starts is not None and not isinstance(x0, Solution):  # from the start as IPOPT gets it (clipped)
+            xs = np.minimum(np.maximum(self._starts.completed(xs, p, x0 or {}), st.lbx), st.ubx)
         # a warm start reads no multiplier of an unknown this solve eliminates (not worked out if deferred)
         lam = (warm.lam_g, warm.lam_x_except(inst.eliminated)) if warm is not None else (None, None)
         t0 = time.perf_counter()

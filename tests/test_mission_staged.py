@@ -123,14 +123,14 @@ def test_a_start_moves_the_start_masses_with_its_design():
     start = {"fuel_mass": 55 * LB}
     p = staged.parameter_vector(pv)
     declared = staged._scaled(start)
-    xs = staged._completed(declared, p, start)
+    xs = staged._starts.completed(declared, p, start)
     rows = staged.residuals(xs, pv)
     starts = [n for n in staged.nlp.definitions]
     assert max(abs(staged.residuals(declared, pv)[n]) for n in starts) > 10.0  # the declared values: off
     assert max(abs(rows[n]) for n in starts) < 1e-9  # worked out from the start: every balance row met
     # a start mass the caller gives is kept
     given = {**start, starts[3]: 300.0}
-    kept = staged._completed(staged._scaled(given), p, given)
+    kept = staged._starts.completed(staged._scaled(given), p, given)
     assert kept[staged.nlp.variables[starts[3]].index] * staged.nlp.variables[starts[3]].scale == pytest.approx(300.0)
     # and a solve from it reaches the running-sum formulation's optimum
     a, b = staged.solve(pv, bounds=DESIGN, x0=start), plain.solve(pv, bounds=DESIGN, x0=start)
