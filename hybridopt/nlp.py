@@ -23,9 +23,10 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from hybridopt import interrupts, nlp_starts
+from hybridopt import interrupts
 from hybridopt.nlp_ipopt import Buffered, Instance, Setup
 from hybridopt.nlp_result import SolutionAssembly
+from hybridopt.nlp_starts import DefinedStarts
 from hybridopt.nlp_symbols import ConstraintGroup, Parameter, Variable, scaled_bounds
 from hybridopt.solution import Named, Solution, best_of  # noqa: F401 (re-exported: the solve result types)
 
@@ -78,8 +79,11 @@ class NLP:
         return expr
 
     def define(self, name: str, expr: Any) -> None:
-        """The start of unknown ``name`` where a start leaves it out (:func:`hybridopt.nlp_starts.define`)."""
-        nlp_starts.define(self, name, expr)
+        """Start unknown ``name``, where a caller's start (a dict) leaves it out, at ``expr`` (SI) at that start
+        (:class:`hybridopt.nlp_starts.DefinedStarts`): an unknown a row ties to others keeps the row met."""
+        if name not in self.variables:
+            raise KeyError(f"unknown NLP variable {name!r}")
+        self.definitions[name] = expr
 
     @contextmanager
     def category(self, name: str) -> Iterator[None]:
@@ -217,6 +221,7 @@ class Solver(SolutionAssembly):
         # build that is solved once and read for its objective, the reference benchmark's, needs none of them)
         self._lag = (lam, f + ca.dot(lam, g), out, ca.SX(nlp.objective))
         self._lazy: dict[str, Any] = {}
+        self._starts = DefinedStarts(nlp, x, p) if nlp.definitions else None
         self._kinds = {n: o[1] for n, o in nlp.outputs.items()}
         self._out_index = {n: i for i, n in enumerate(names)}
         self._sens_names: dict[bytes, dict[str, int]] = {}
@@ -340,10 +345,6 @@ class Solver(SolutionAssembly):
         """(outputs SI, scaled constraint rows) at scaled point ``xs``."""
         return self._on_read.call(xs, p, 0.0)[0].copy(), self._at_optimum.call(xs, p, 0.0)[0].copy()
 
-    def _completed(self, xs: np.ndarray, p: np.ndarray, given: Mapping[str, float]) -> np.ndarray:
-        """``xs`` with the defined unknowns ``given`` leaves out worked out (:func:`nlp_starts.completed`)."""
-        return nlp_starts.completed(self, xs, p, given)
-
     def _scaled(self, x: Mapping[str, float] | np.ndarray) -> np.ndarray:
         if isinstance(x, Mapping):
             xs = self._x0.copy()
@@ -429,8 +430,8 @@ class Solver(SolutionAssembly):
         inst = st.inst
         xs = x0.x_scaled if isinstance(x0, Solution) else self._scaled(x0 or {})
         xs = np.minimum(np.maximum(xs, st.lbx), st.ubx)  # np.clip's wrapper costs several microseconds
-        if self.nlp.definitions and not isinstance(x0, Solution):  # from the start as IPOPT gets it (clipped)
-            xs = np.minimum(np.maximum(self._completed(xs, p, x0 or {}), st.lbx), st.ubx)
+        if self._starts is not None and not isinstance(x0, Solution):  # from the start as IPOPT gets it (clipped)
+            xs = np.minimum(np.maximum(self._starts.completed(xs, p, x0 or {}), st.lbx), st.ubx)
         # a warm start reads no multiplier of an unknown this solve eliminates (not worked out if deferred)
         lam = (warm.lam_g, warm.lam_x_except(inst.eliminated)) if warm is not None else (None, None)
         t0 = time.perf_counter()
