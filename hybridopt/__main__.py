@@ -1,7 +1,5 @@
 """``python -m hybridopt``: the same command line as the ``hybridopt`` script."""
 
-import sys
+from hybridopt.entry import run
 
-from hybridopt.cli import main
-
-sys.exit(main())
+run()

@@ -121,16 +121,19 @@ class Forked:
                 os.close(fd)
             return None
         if pid == 0:  # pragma: no cover (runs in the child; its effects are tested)
-            signal.signal(signal.SIGINT, signal.default_int_handler)  # Ctrl-C: the atomic writes clean up
-            signal.pthread_sigmask(signal.SIG_SETMASK, mask)
-            for fd in _PARENT_FDS:  # another child's pipe ends: its EOF must not wait for this process
-                with contextlib.suppress(OSError):
-                    os.close(fd)
-            os.close(jobs_w)
-            os.close(replies_r)
+            # the child never returns into the parent's code: SIGINT stays blocked until inside the try (a Ctrl-C
+            # during the set-up, e.g. the parent closing an idle child at once, ended the child in the parent's
+            # code: a second `interrupted`, a second test session's report)
             try:
+                signal.signal(signal.SIGINT, signal.default_int_handler)  # Ctrl-C: the atomic writes clean up
+                for fd in _PARENT_FDS:  # another child's pipe ends: its EOF must not wait for this process
+                    with contextlib.suppress(OSError):
+                        os.close(fd)
+                os.close(jobs_w)
+                os.close(replies_r)
+                signal.pthread_sigmask(signal.SIG_SETMASK, mask)
                 _child(jobs_r, replies_w, imports)
-            finally:  # the child never returns into the parent's code
+            finally:
                 os._exit(1)
         signal.pthread_sigmask(signal.SIG_SETMASK, mask)
         os.close(jobs_r)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import errno
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -144,3 +145,26 @@ def test_branches_solved_by_a_child_are_the_serial_solutions():
         assert dict(a.values) == dict(b.values)
     assert parallel.best.branch == serial.best.branch
     assert parallel.speed_sweep == serial.speed_sweep
+
+
+def test_a_ctrl_c_at_the_fork_never_runs_the_parents_code_in_the_child(tmp_path):
+    """A SIGINT that reaches the child while it sets itself up (held over the fork, delivered when it unblocks)
+    ends the child; it never raises into the parent's code that the child's copy of the stack holds (measured
+    before: 7 of 8 runs of the test above on a loaded machine, the child going on to print a second
+    `interrupted` / test report)."""
+    parent, escaped = os.getpid(), tmp_path / "escaped"
+    for _ in range(5):
+        try:
+            child = forked.Forked.start(imports=())
+        except KeyboardInterrupt:
+            if os.getpid() != parent:  # only a child whose interrupt escaped gets here
+                escaped.write_text("the child ran the parent's code")
+                os._exit(0)
+            raise
+        os.kill(child.pid, signal.SIGINT)  # at once: the child is still setting up
+        pid, status = os.waitpid(child.pid, 0)
+        child.pid = 0  # reaped here; close() closes the pipes
+        child.close()
+        assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 1  # the child's own exit, not the caller's
+    assert not escaped.exists()
+    assert not forked._PARENT_FDS
