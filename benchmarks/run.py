@@ -319,7 +319,7 @@ def bench_cli(repeats: int) -> dict[str, object]:
     """Wall time of whole commands in a fresh process (imports, load, builds, solves, speed sweep, files)."""
     import tempfile
 
-    exe = [sys.executable, "-m", "hybridopt.cli"]
+    exe = [sys.executable, "-m", "hybridopt"]  # what the `hybridopt` script runs (hybridopt.entry.run)
     # as a user's install runs: with the modules' bytecode cached (an environment that sets
     # PYTHONDONTWRITEBYTECODE recompiles hybridopt's ~50 modules from source in every process, ~0.1 s), after
     # one untimed run that writes it
