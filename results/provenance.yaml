@@ -1,6 +1,6 @@
 hybridopt: 0.1.0
-git_commit: 9db20a687721d84f5248050d00bff0ef2f122086
-date_utc: '2026-12-16T22:50:12+00:00'
+git_commit: 2f1fff245ee8074d275bad6967ed1938bc7cbd0c+dirty
+date_utc: '2026-12-17T00:19:04+00:00'
 python: 3.11.7
 casadi: 3.8.2
 ipopt: 3.14.19
