@@ -375,8 +375,32 @@ def bench_mission(repeats: int) -> dict[str, object]:
         t, w = median_time(lambda: solver.solve(pv2, bounds=bounds, x0=sol, warm=sol), repeats)  # noqa: B023
         out[f"mission{n}_warm_ms"], out[f"mission{n}_status"] = 1e3 * t, f"{sol.status}/{w.status}"
         out[f"mission{n}_unknowns"] = len(solver.nlp.variables)
+        if n == 12:  # the staged formulation beside it (an option: docs/model.md 6.5), the same warm start
+            out["mission12_staged_warm_ms"], out["mission12_staged_iterations"] = _staged_warm(problem, branch,
+                                                                                               pv2, repeats)
+            out["mission12_iterations"] = w.iterations
     api.clear_cache()
     return out
+
+
+def _staged_warm(problem: object, branch: object, pv2: dict[str, float], repeats: int) -> tuple[float, int]:
+    """Warm solve (+2 % payload, primal-dual from its own optimum) of the mission in the staged formulation."""
+    import functools
+
+    from hybridopt import api, mission
+
+    build = mission.build
+    mission.build = functools.partial(build, staged=True)  # what api's mission solver calls, for this build
+    try:
+        api.clear_cache()
+        solver = api.problem_solver(problem, branch)
+        sol = api.solve_branch(problem, branch)
+    finally:
+        mission.build = build
+        api.clear_cache()
+    bounds = api._bounds(problem, branch, solver)
+    t, w = median_time(lambda: solver.solve(pv2, bounds=bounds, x0=sol, warm=sol), repeats)
+    return 1e3 * t, w.iterations
 
 
 def bench_parallel(sizes: tuple[int, ...] = (100, 400, 1600), rounds: int = 2) -> dict[str, object]:
@@ -632,7 +656,10 @@ def main() -> None:
                  f"{missions['mission1_warm_ms']:.1f} ms | - | - |")
     row(f"12-segment series-hybrid mission build ({missions['mission12_unknowns']} unknowns)",
         missions["mission12_build_s"], "s", TARGETS["mission12_build_s"])
-    row(f"12-segment series-hybrid mission warm solve, +2 % payload ({missions['mission12_status']})",
+    row(f"12-segment series-hybrid mission warm solve, +2 % payload ({missions['mission12_status']}, "
+        f"{missions['mission12_iterations']} it; the staged formulation, an option not the default because it "
+        f"reaches a hybrid mission's best local optimum less often from cold starts (docs/model.md 6.5): "
+        f"{missions['mission12_staged_warm_ms']:.1f} ms, {missions['mission12_staged_iterations']} it)",
         missions["mission12_warm_ms"], "ms", TARGETS["mission12_warm_ms"])
     row(f"50-point Pareto front range vs hover endurance, serial ({front['front_feasible']}/"
         f"{front['front_points']} feasible)", front["front_s"], "s", TARGETS["front_s"])
