@@ -144,10 +144,11 @@ def standard_plots(result: Any, folder: Path, system: str = "us") -> list[Path]:
         out.append(performance_vs_speed(result.speed_sweep, folder / "performance_vs_speed.png",
                                         f"{p.name}: {best.branch}", p.arch.SPEED_PANELS, optimum=best.values,
                                         active=[n for n, _ in best.active], system=system))
-    if p.mission is not None:
-        from hybridopt.mission_profile import mission_profile
-        from hybridopt.plots_mission import mission_profile_plot
+    # the profile plots of the design mission and of each off-design case (a problem may have the latter only)
+    from hybridopt.mission_profile import mission_profile
+    from hybridopt.plots_mission import mission_profile_plot
 
+    if p.mission is not None:
         rows = mission_profile(best.values, best.parameters, p.mission)
         out.append(mission_profile_plot(rows, folder / "mission_profile.png", f"{p.name}: {best.branch}", system))
     for i, (name, sol) in enumerate(getattr(result, "off_design", [])):

@@ -244,6 +244,30 @@ def test_mission_profile_adds_up_to_the_mission_outputs(tmp_path, figures):
     assert si_value(case["mission_profile"][-1]["t1"]) == pytest.approx(hover["hover_time"], rel=1e-9)
 
 
+def test_off_design_profile_of_a_problem_without_a_design_mission(tmp_path):
+    """A range/endurance problem (no design mission) with an off-design mission case: its profile is plotted
+    (found by the random campaign through the command: problem 88 of benchmarks/reliability.py --seed 1 raised
+    UnboundLocalError in plots.standard_plots, the profile functions being imported only for a design mission)."""
+    from hybridopt.problem import problem_from_dict
+
+    problem = problem_from_dict({
+        "architecture": "battery_electric", "payload": "669 lb", "branches": {"n_rotors": 4},
+        "design": {"cruise_speed": {"min": "5.141 kt", "max": "162.6 kt", "initial": "28.91 kt"}},
+        "objective": "hover_endurance", "constraints": ["cruise_speed >= 13.6 m/s"],
+        "off_design": [{"name": "off-design range", "mission": [{"hover": "1 min"}, {"cruise": "max"}],
+                        "objective": "range", "payload": "320 lb"}]})
+    res = solve(problem)
+    assert res.problem.mission is None and res.best.success
+    (name, case), = res.off_design
+    assert case.success
+    written = report.write_result(res, tmp_path, plots=True)
+    profile = tmp_path / "mission_profile_off_design_1.png"
+    assert profile in written and profile.stat().st_size > 0
+    rows = mission_profile(case.values, case.parameters, problem.off_design[0]["mission"])
+    assert [r["kind"] for r in rows] == ["hover", "cruise"]
+    assert rows[-1]["d1"] == pytest.approx(case["range"], rel=1e-9)  # the cruise flies the case's range
+
+
 def test_mission_profile_burns_the_fuel_the_mission_uses():
     res = solve(load_problem(DROPOFF), speed_sweep=False)
     best = res.best
