@@ -170,6 +170,11 @@ def test_provenance_in_every_result_file(tmp_path):
     if shutil.which("git") and (ROOT / ".git").exists():
         commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True,
                                 text=True).stdout.strip()
+    # the package the commands ran (from tmp_path, as above): this clone's (an editable install) or an installed
+    # copy (`pip install .`, the README's commands), which belongs to no clone and names no commit
+    ran = subprocess.run([sys.executable, "-c", "import hybridopt; print(hybridopt.__file__)"], cwd=tmp_path,
+                         capture_output=True, text=True, check=True).stdout.strip()
+    from_clone = Path(ran).resolve().parents[1] == ROOT.resolve()
     for f in ("solve/result.yaml", "sweep/study.yaml", "sensitivity/sensitivity.yaml"):
         prov = yaml.safe_load((tmp_path / "out/small" / f).read_text())["provenance"]
         assert prov["hybridopt"] == hybridopt.__version__ and prov["casadi"] == casadi.__version__, f
@@ -178,8 +183,10 @@ def test_provenance_in_every_result_file(tmp_path):
         assert prov["problem_sha256"] == sha and Path(prov["problem_file"]).resolve() == p.resolve()
         age = datetime.datetime.now(datetime.UTC) - datetime.datetime.fromisoformat(prov["date_utc"])
         assert datetime.timedelta(0) <= age < datetime.timedelta(minutes=10)
-        if commit:  # run from this clone: its commit (+dirty with uncommitted changes)
+        if commit and from_clone:  # run from this clone: its commit (+dirty with uncommitted changes)
             assert prov["git_commit"].split("+")[0] == commit
+        elif not from_clone:  # an installed copy: no commit to name
+            assert prov["git_commit"] is None
 
 
 def test_git_commit_started_ahead_is_the_one_asked_afresh():
