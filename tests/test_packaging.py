@@ -35,7 +35,8 @@ def test_ci_runs_the_readme_test_command():
     command = 'python3 -m venv .venv && . .venv/bin/activate && pip install ".[test]" && python -m pytest -q'
     assert command in readme
     ci = (ROOT / ".ci" / "run").read_text().splitlines()
-    assert ci[-1] == "python -m pytest -q" and 'python -m pip install --quiet -e ".[test]"' in ci
+    # installed as the README installs it (not editable: the commands then run an installed copy, as a user's do)
+    assert ci[-1] == "python -m pytest -q" and 'python -m pip install --quiet ".[test]"' in ci
 
 
 @pytest.mark.slow
