@@ -278,13 +278,12 @@ OFF_DESIGN_OUTPUTS = ("range", "radius", "hover_time", "takeoff_mass", "fuel_use
 
 def off_design_sweep(problem: Problem, design: Solution, case: Mapping[str, Any]) -> list[dict[str, Any]]:
     """An off-design mission over payloads and/or fuel fractions (full factorial), the design frozen; each
-    point warm-started from the previous one on one built solver."""
-    import itertools
+    point warm-started from the previous one solved on one built solver, one step away (solved in snake
+    order, :mod:`hybridopt.grids`; the rows come back with the last name fastest)."""
+    from hybridopt import grids
 
-    names = list(case["sweep"])
     rows, prev = [], None
-    for combo in itertools.product(*(case["sweep"][n] for n in names)):
-        point = dict(zip(names, combo, strict=True))
+    for point in grids.snake_points(case["sweep"]):
         c = {**case, **point}
         sol = solve_off_design(problem, design, c, x0=prev)
         if sol.success:
@@ -295,7 +294,7 @@ def off_design_sweep(problem: Problem, design: Solution, case: Mapping[str, Any]
         speeds = {k: sol.values[k] for k in sol.values if k.endswith(".speed") and k.startswith("mission.")}
         row.update({k: (v if sol.success else math.nan) for k, v in speeds.items()})
         rows.append(row)
-    return rows
+    return grids.raster_sorted(rows, case["sweep"])
 
 
 def solve_off_design(problem: Problem, design: Solution, case: Mapping[str, Any], x0: Solution | None = None

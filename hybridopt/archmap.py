@@ -171,11 +171,9 @@ class MapResult:
 
 def grid(x: Axis, y: Axis) -> list[tuple[int, int]]:
     """(i, j) of the cells in snake order: along x, back along x on the next y (each a neighbour of the last)."""
-    out = []
-    for j in range(len(y.values)):
-        cols = range(len(x.values)) if j % 2 == 0 else range(len(x.values) - 1, -1, -1)
-        out += [(i, j) for i in cols]
-    return out
+    from hybridopt.grids import snake
+
+    return [(i, j) for j, i in snake([len(y.values), len(x.values)])]
 
 
 def winner(objectives: Mapping[str, float], sense: str) -> tuple[str, float]:

@@ -21,7 +21,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from hybridopt import architectures, nlp_chain
+from hybridopt import architectures, nlp_chain, nlp_ipopt
 from hybridopt.architectures import blocks
 from hybridopt.flight import PointTemplates, cell_current_closed, cell_current_unknown, fly_on_fuel
 from hybridopt.nlp import NLP, Solver
@@ -449,6 +449,7 @@ def build(architecture: str, branch: Any, options: Any, mission: Mission, params
     opts = _with_objective(options, objective, sense)
     blocks.objective_and_constraints(nlp, opts, objs, kind_of)
     nlp_chain.resolve(nlp, flight.hubs)
+    nlp.warm_options = dict(nlp_ipopt.MISSION_WARM_OPTIONS)  # its many near-active rows (see there)
     return nlp.build(verbose=verbose)
 
 

@@ -56,6 +56,7 @@ class NLP:
         self.objective_scale = 1.0
         self.sense = "min"
         self.chain: Any = None  # a mission's staged rows (nlp_chain.resolve): derivatives by the chain rule
+        self.warm_options: dict[str, Any] = {}  # IPOPT options a warm start adds (a mission's, nlp_ipopt)
 
     # declarations -----------------------------------------------------------------------------------
     def variable(self, name: str, init: float, scale: float | None = None, lb: Any = -math.inf,
@@ -120,8 +121,7 @@ class NLP:
         self._expr[name] = ps
         return ps
 
-    def _constrain(self, name: str, expr: Any, lb: Any, ub: Any, scale: float, equality: bool,
-                   doc: str) -> None:
+    def _constrain(self, name: str, expr: Any, lb: Any, ub: Any, scale: float, equality: bool, doc: str) -> None:
         if name in self.groups:
             raise ValueError(f"duplicate constraint group {name!r}")
         # a mission declares hundreds of rows: no conversion or CasADi shape query that is not needed
@@ -409,7 +409,7 @@ class Solver(SolutionAssembly):
         if inst is None:
             inst = self._instances[key] = Instance(self._problem, fixed, zero, self._rows_of, self._opts,
                                                    self._fname, lambda: (self._lag[0], self._made("gx")),
-                                                   chain=self._chain)
+                                                   chain=self._chain, warm_options=self.nlp.warm_options)
         return inst
 
     # solve ------------------------------------------------------------------------------------------

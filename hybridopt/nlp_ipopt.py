@@ -34,6 +34,17 @@ WARM_OPTIONS = {"ipopt.warm_start_init_point": "yes", "ipopt.mu_init": 1e-6, "ip
                 "ipopt.warm_start_mult_bound_push": 1e-9, "ipopt.warm_start_slack_bound_push": 1e-9,
                 "ipopt.mu_strategy": "monotone"}
 
+#: What a mission's warm start adds (``NLP.warm_options``, set by :func:`hybridopt.mission.build`): slacks and
+#: bound multipliers pushed to the barrier parameter itself, so the start lies near the central path IPOPT
+#: resumes on. A mission has hundreds of inequality rows, dozens near their bounds, and a payload step changes
+#: which are active (12-segment hybrid, +2 %: 11 bounds and 27 rows). With pushes of 1e-9 its warm restart spent
+#: iterations on inertia corrections and a blow-up of the dual infeasibility: +2 % payload 11 iterations, +5 % 23,
+#: and -2 % stopped 1.3e-5 short of the optimum; with these all take 6 and reach it. Range problems keep 1e-9:
+#: there the same pushes gain about half an iteration a restart and moved a feasibility-edge point of R14's
+#: validation sweep to the H design's other local optimum (docs/model.md section 6.6).
+MISSION_WARM_OPTIONS = {"ipopt.warm_start_bound_push": 1e-6, "ipopt.warm_start_mult_bound_push": 1e-6,
+                        "ipopt.warm_start_slack_bound_push": 1e-6}
+
 
 class Buffered:
     """A CasADi function called in place: ``call(*inputs)`` copies the inputs into preallocated arrays, runs
@@ -110,7 +121,7 @@ class Instance:
     depends : numpy.ndarray of bool
         ``depends[row, j]``: constraint row ``row`` depends structurally on unknown ``j``.
     options : dict
-        nlpsol options of the cold solve (the warm one adds :data:`WARM_OPTIONS`).
+        nlpsol options of the cold solve (the warm one adds :data:`WARM_OPTIONS` and ``warm_options``).
     name : str
         The solver's function name.
     gradient : callable
@@ -119,11 +130,13 @@ class Instance:
     chain : tuple, optional
         ``(nlp_chain.Chain, objective factor)`` of a mission's NLP: IPOPT's Jacobian and Hessian are built by
         the chain rule through its hubs (:func:`hybridopt.nlp_chain.derivatives`), not by CasADi's own.
+    warm_options : dict, optional
+        What the warm instance adds to :data:`WARM_OPTIONS` (a mission's :data:`MISSION_WARM_OPTIONS`).
     """
 
     def __init__(self, problem: Mapping[str, Any], fixed: np.ndarray, zero: np.ndarray, depends: np.ndarray,
                  options: Mapping[str, Any], name: str, gradient: Callable[[], tuple[Any, Any]],
-                 chain: tuple[Any, float] | None = None) -> None:
+                 chain: tuple[Any, float] | None = None, warm_options: Mapping[str, Any] | None = None) -> None:
         x, p, f, g = problem["x"], problem["p"], problem["f"], problem["g"]
         # every unknown fixed: IPOPT keeps them (an empty x is not an NLP) and finds no freedom itself
         eliminated = fixed & ~fixed.all()
@@ -161,6 +174,7 @@ class Instance:
                          "f": f, "g": g if self.rows.size == self.n_g else
                          ca.vertcat(*[g[int(i)] for i in self.rows]) if self.rows.size else ca.SX(0, 1)}
         self._options, self._name = dict(options), name
+        self._warm_options = {**WARM_OPTIONS, **(warm_options or {})}
         if chain is not None:
             self._options.update(nlp_chain.derivatives(
                 chain[0], chain[1], self._problem["x"], self._problem["p"], zs,
@@ -179,7 +193,7 @@ class Instance:
             shared = {"grad_f": cold.get_function("nlp_grad_f"), "jac_g": cold.get_function("nlp_jac_g"),
                       "hess_lag": cold.get_function("nlp_hess_l")}
             self._warm = Buffered(ca.nlpsol(self._name + "_warm", "ipopt", self._problem,
-                                            {**self._options, **WARM_OPTIONS, **shared}))
+                                            {**self._options, **self._warm_options, **shared}))
         return self._warm
 
     def solve(self, x0: np.ndarray, p: np.ndarray, setup: Setup, lam_g0: np.ndarray | None = None,

@@ -10,7 +10,6 @@ tolerance.
 from __future__ import annotations
 
 import contextlib
-import itertools
 import math
 import os
 import sys
@@ -19,7 +18,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any, TextIO
 
-from hybridopt import interrupts, solving
+from hybridopt import grids, interrupts, solving
 from hybridopt.api import _bounds, problem_parameters, problem_solver, solve_branch
 from hybridopt.architectures.blocks import epsilon_parameter
 from hybridopt.conditions import SWEEP_NAMES
@@ -350,10 +349,11 @@ def _collect(futures: Sequence[Any], progress: Progress | None, stop: Callable[[
 # sweeps ------------------------------------------------------------------------------------------------------
 def sweep_points(problem: Problem, branch: Any, sweep: Mapping[str, Sequence[float]] | None = None
                  ) -> list[dict[str, float]]:
-    """The full-factorial points of a sweep (last name fastest), without names the branch lacks."""
+    """The full-factorial points of a sweep, without names the branch lacks, in the order they are solved:
+    each one step from the one before (:func:`hybridopt.grids.snake`; :func:`run_sweep` returns the rows with
+    the last name fastest)."""
     sweep = sweep if sweep is not None else problem.sweep
-    names = [n for n in sweep if n not in branch.inactive]
-    return [dict(zip(names, combo, strict=True)) for combo in itertools.product(*(sweep[n] for n in names))]
+    return grids.snake_points({n: sweep[n] for n in sweep if n not in branch.inactive})
 
 
 def run_sweep(problem: Problem, sweep: Mapping[str, Sequence[float | str]] | None = None, *,
@@ -371,6 +371,7 @@ def run_sweep(problem: Problem, sweep: Mapping[str, Sequence[float | str]] | Non
     rows, interrupted = run_points(problem, tasks, workers=workers, scheduler=scheduler, progress=prog)
     if prog:
         prog.close()
+    rows = grids.raster_sorted(rows, sweep, [br.name for br in problem.branches()])
     return StudyResult(problem, "sweep", list(sweep), rows, interrupted, time.perf_counter() - t0)
 
 
@@ -409,6 +410,7 @@ def pareto(problem: Problem, versus: str | Sequence[str], *, sense: str | Sequen
                                                                                             strict=True)]
     tasks = []
     anchors: dict[str, list[tuple[float, float]]] = {}
+    grid_of: dict[str, dict[str, list[float]]] = {}  # a two-quantity front's epsilon grid, per branch
     per_axis = points if len(names) == 1 else max(2, round(math.sqrt(points)))
     if limits is not None and not (all(math.isfinite(v) for v in limits) and limits[0] < limits[1]):
         raise ValueError(f"pareto limits must be finite with the lower one first, got {limits}")
@@ -434,10 +436,10 @@ def pareto(problem: Problem, versus: str | Sequence[str], *, sense: str | Sequen
             ranges = [limits if limits and len(names) == 1 else (a.values[n], e.values[n])
                       for n, e in zip(names, ends, strict=True)]
             anchors[br.name] = ranges
-            axes = [[lo + (hi - lo) * i / (per_axis - 1) for i in range(per_axis)] for lo, hi in ranges]
-            grid = itertools.product(*axes)
-            tasks.append((bi, [{epsilon_parameter(n): e for n, e in zip(names, combo, strict=True)}
-                               for combo in grid]))
+            axes = {epsilon_parameter(n): [lo + (hi - lo) * i / (per_axis - 1) for i in range(per_axis)]
+                    for n, (lo, hi) in zip(names, ranges, strict=True)}
+            grid_of[br.name] = axes
+            tasks.append((bi, grids.snake_points(axes)))  # each bound one step from the last solved
     prog = progress if isinstance(progress, Progress) else (
         Progress(sum(len(p) for _, p in tasks), "front points") if progress else None)
     t0 = time.perf_counter()
@@ -445,6 +447,9 @@ def pareto(problem: Problem, versus: str | Sequence[str], *, sense: str | Sequen
                                    progress=prog, record=tuple(n for n in names if n != "payload"))
     if prog:
         prog.close()
+    if grid_of:  # solved in snake order, returned in the grid's raster order
+        rows = [r for br in problem.branches()
+                for r in grids.raster_sorted([r for r in rows if r["branch"] == br.name], grid_of.get(br.name, {}))]
     for r in rows:
         for n in names:
             r.setdefault(n, math.nan)

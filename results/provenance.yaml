@@ -1,6 +1,6 @@
 hybridopt: 0.1.0
-git_commit: 2f1fff245ee8074d275bad6967ed1938bc7cbd0c+dirty
-date_utc: '2026-12-17T00:19:04+00:00'
+git_commit: f8a2dc80c58a9ac8d638f053dedfcb1938d9db0d+dirty
+date_utc: '2026-12-17T01:57:06+00:00'
 python: 3.11.7
 casadi: 3.8.2
 ipopt: 3.14.19
