@@ -25,6 +25,21 @@ QUICK = ROOT / "problems" / "quickstart.yaml"
 POSIX = pytest.mark.skipif(os.name != "posix", reason="POSIX signals, umask and ptys")
 
 
+@pytest.fixture(autouse=True, scope="module")
+def _sigint_deliverable():
+    """Ctrl-C must reach these tests and the processes they start. A suite started as a background job of a
+    non-interactive shell inherits SIGINT ignored (POSIX; a child keeps an ignored signal across exec), and six
+    of these tests then failed: the default handler is restored for this module's tests."""
+    if not hasattr(signal, "SIGINT") or signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:
+        yield
+        return
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def _no_solve(monkeypatch):
     """Make every solve entry point fail the test: the output check must come first."""
     import hybridopt.api
