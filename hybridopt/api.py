@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt import architectures, solving, units
+from hybridopt import architectures, grids, solving, units
 from hybridopt.nlp import Solution, Solver, best_of
 from hybridopt.parameters import Parameters
 from hybridopt.problem import Problem
@@ -280,8 +280,6 @@ def off_design_sweep(problem: Problem, design: Solution, case: Mapping[str, Any]
     """An off-design mission over payloads and/or fuel fractions (full factorial), the design frozen; each
     point warm-started from the previous one solved on one built solver, one step away (solved in snake
     order, :mod:`hybridopt.grids`; the rows come back with the last name fastest)."""
-    from hybridopt import grids
-
     rows, prev = [], None
     for point in grids.snake_points(case["sweep"]):
         c = {**case, **point}

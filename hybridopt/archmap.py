@@ -20,6 +20,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from hybridopt import grids
 from hybridopt.conditions import SWEEP_NAMES
 from hybridopt.conditions import read_value as read_condition
 from hybridopt.problem_checks import Ctx, design_value, parameter_value
@@ -171,9 +172,7 @@ class MapResult:
 
 def grid(x: Axis, y: Axis) -> list[tuple[int, int]]:
     """(i, j) of the cells in snake order: along x, back along x on the next y (each a neighbour of the last)."""
-    from hybridopt.grids import snake
-
-    return [(i, j) for j, i in snake([len(y.values), len(x.values)])]
+    return [(i, j) for j, i in grids.snake([len(y.values), len(x.values)])]
 
 
 def winner(objectives: Mapping[str, float], sense: str) -> tuple[str, float]:

@@ -410,7 +410,7 @@ def pareto(problem: Problem, versus: str | Sequence[str], *, sense: str | Sequen
                                                                                             strict=True)]
     tasks = []
     anchors: dict[str, list[tuple[float, float]]] = {}
-    grid_of: dict[str, dict[str, list[float]]] = {}  # a two-quantity front's epsilon grid, per branch
+    grid_of: dict[str, dict[str, list[float]]] = {}  # a front's epsilon grid, per branch
     per_axis = points if len(names) == 1 else max(2, round(math.sqrt(points)))
     if limits is not None and not (all(math.isfinite(v) for v in limits) and limits[0] < limits[1]):
         raise ValueError(f"pareto limits must be finite with the lower one first, got {limits}")
@@ -447,7 +447,7 @@ def pareto(problem: Problem, versus: str | Sequence[str], *, sense: str | Sequen
                                    progress=prog, record=tuple(n for n in names if n != "payload"))
     if prog:
         prog.close()
-    if grid_of:  # solved in snake order, returned in the grid's raster order
+    if grid_of:  # a grid solved in snake order, returned in its raster order (one bound: already in order)
         rows = [r for br in problem.branches()
                 for r in grids.raster_sorted([r for r in rows if r["branch"] == br.name], grid_of.get(br.name, {}))]
     for r in rows:
