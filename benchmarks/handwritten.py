@@ -21,14 +21,14 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from hybridopt import units
 from hybridopt.architectures import blocks
 from hybridopt.architectures.ic_engine import model as icm
 from hybridopt.architectures.ic_engine import numeric as icn
 from hybridopt.architectures.series_hybrid import model as shm
 from hybridopt.architectures.series_hybrid import numeric as shn
 from hybridopt.components import electric_machine, engine, rotor, transmission
-from hybridopt.parameters import DeSmidt2020, Parameters
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.util import units
 
 IPOPT = {"ipopt.print_level": 0, "ipopt.sb": "yes", "print_time": False, "show_eval_warnings": False,
          "calc_lam_p": False, "ipopt.tol": 1e-10, "ipopt.acceptable_tol": 1e-7, "ipopt.max_iter": 500,

@@ -21,13 +21,13 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from hybridopt import units
 from hybridopt.architectures import battery_electric as be
 from hybridopt.architectures import blocks
 from hybridopt.components import battery, rotor
-from hybridopt.parameters import DeSmidt2020, Parameters
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.util import units
 
-#: IPOPT options of hybridopt's NLP (hybridopt/nlp.py) and of its primal-dual warm restart
+#: IPOPT options of hybridopt's NLP (hybridopt/optimizer/nlp.py) and of its primal-dual warm restart
 IPOPT = {"ipopt.tol": 1e-10, "ipopt.acceptable_tol": 1e-7, "ipopt.max_iter": 500, "ipopt.mu_strategy": "adaptive",
          "ipopt.bound_relax_factor": 0.0, "ipopt.honor_original_bounds": "yes", "show_eval_warnings": False}
 WARM = {**IPOPT, "ipopt.warm_start_init_point": "yes", "ipopt.mu_init": 1e-6, "ipopt.warm_start_bound_push": 1e-9,

@@ -30,7 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
-from hybridopt import api, units
+from hybridopt.solvers import orchestrator as api
+from hybridopt.util import units
 
 ROOT = Path(__file__).resolve().parents[1]
 RECORD = ROOT / "results" / "reference_grid.json"
@@ -86,7 +87,7 @@ def first_reaching(objectives: Sequence[float], target: float, accuracy: float) 
 
 def hybrid_problem():
     """The series hybrid at 400 lb payload with its full design free (the NLP the grid is compared with)."""
-    from hybridopt.problem import problem_from_dict
+    from hybridopt.inputs.problem import problem_from_dict
 
     return problem_from_dict({"architecture": "series_hybrid", "payload": "400 lb", "design": HYBRID_DESIGN,
                               "branches": {"n_rotors": 4, "stage_I": "geared", "stage_II": "geared"},
@@ -167,10 +168,10 @@ def battery_electric(accuracies: Sequence[float] = (1e-6, 1e-3), repeats: int = 
     bound 0.2, a point of every grid (the battery mass is not: the zooms find it)."""
     from dataclasses import replace
 
-    from hybridopt.api import parameter_values
     from hybridopt.architectures import battery_electric as be
-    from hybridopt.problem import load_problem
+    from hybridopt.inputs.problem import load_problem
     from hybridopt.reference import battery_electric as ref
+    from hybridopt.solvers.orchestrator import parameter_values
 
     problem = replace(load_problem(ROOT / "problems" / "quickstart.yaml"), constraints=())
     branch = be.Branch(4, True)

@@ -3,9 +3,9 @@
     python benchmarks/reliability.py                         # 2000 problems, seed 0, 2 workers
     python benchmarks/reliability.py --problems 200 --seed 3 --output out/rel.md --json out/rel.json
 
-Problem ``i`` of seed ``S`` is ``hybridopt.campaign.sample_problem(np.random.default_rng([S, i]))``: valid
+Problem ``i`` of seed ``S`` is ``hybridopt.trades.campaign.sample_problem(np.random.default_rng([S, i]))``: valid
 problems over the documented ranges for the three architectures. Each is solved in a worker process with a
-per-problem timeout and classified (hybridopt.campaign.CLASSES); every 10th success and every infeasible or
+per-problem timeout and classified (hybridopt.trades.campaign.CLASSES); every 10th success and every infeasible or
 failed problem is re-solved with ``solver: {multistart: 8}``. Done when (issue 11): 0 crashes, 0 hangs,
 0 unnamed failures, multi-start 8 disagreeing in under 0.5 % of the re-solved problems. With ``--minimise``
 the first example of each non-success class is shrunk (greedy deletion of keys while the class persists)
@@ -33,7 +33,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from hybridopt import __version__, architectures  # noqa: E402
-from hybridopt.campaign import CLASSES, disagreement, evaluate, run_tasks, sample_problem, with_multistart  # noqa: E402,E501
+from hybridopt.trades.campaign import CLASSES, disagreement, evaluate, run_tasks, sample_problem, with_multistart  # noqa: E402,E501
 
 DONE_WHEN = {"crash": 0, "hang": 0, "unnamed failure": 0}
 DISAGREEMENT_TARGET = 0.005

@@ -37,9 +37,11 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from hybridopt import __version__, architectures, studies, units  # noqa: E402
-from hybridopt.api import parameter_values  # noqa: E402
-from hybridopt.problem import load_problem  # noqa: E402
+from hybridopt import __version__, architectures  # noqa: E402
+from hybridopt.inputs.problem import load_problem  # noqa: E402
+from hybridopt.solvers.orchestrator import parameter_values  # noqa: E402
+from hybridopt.trades import studies  # noqa: E402
+from hybridopt.util import units  # noqa: E402
 
 sys.path.insert(0, str(ROOT / "benchmarks"))
 import reference_grid  # noqa: E402
@@ -140,9 +142,9 @@ def bench_versus_hand(name: str, repeats: int) -> dict[str, object]:
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import handwritten as hw
 
-    from hybridopt import solving
     from hybridopt.architectures.ic_engine import numeric as icn
     from hybridopt.architectures.series_hybrid import numeric as shn
+    from hybridopt.solvers import robust as solving
 
     problem = load_problem(ROOT / "problems" / PROBLEMS[name])
     arch, branch = problem.arch, problem.branches()[0]
@@ -242,7 +244,7 @@ def bench_peer(repeats: int) -> dict[str, object]:
         return {"peer_missing": reason}
     import aerosandbox
 
-    from hybridopt import solving
+    from hybridopt.solvers import robust as solving
 
     problem = load_problem(ROOT / "problems" / "quickstart.yaml")
     arch, branch = problem.arch, problem.branches()[0]
@@ -319,7 +321,7 @@ def bench_cli(repeats: int) -> dict[str, object]:
     """Wall time of whole commands in a fresh process (imports, load, builds, solves, speed sweep, files)."""
     import tempfile
 
-    exe = [sys.executable, "-m", "hybridopt"]  # what the `hybridopt` script runs (hybridopt.entry.run)
+    exe = [sys.executable, "-m", "hybridopt"]  # what the `hybridopt` script runs (hybridopt.commands.entry.run)
     # as a user's install runs: with the modules' bytecode cached (an environment that sets
     # PYTHONDONTWRITEBYTECODE recompiles hybridopt's ~50 modules from source in every process, ~0.1 s), after
     # one untimed run that writes it
@@ -329,7 +331,7 @@ def bench_cli(repeats: int) -> dict[str, object]:
         for key, args in (("cli_solve_s", ["solve", str(ROOT / "problems" / "hybrid_400lb.yaml"), "--no-plots"]),
                           ("cli_quickstart_s", ["solve", str(ROOT / "problems" / "quickstart.yaml")])):
             def run(args: list[str] = args, serial: bool = False) -> None:
-                # serial: HYBRIDOPT_FORK=0, no child on the second core (hybridopt.forked): the figure beside
+                # serial: HYBRIDOPT_FORK=0, no child on the second core (hybridopt.solvers.forked): the figure beside
                 # the default's, which uses the second core when one is free; the two interleaved
                 e = {**env, "HYBRIDOPT_FORK": "0"} if serial else env
                 subprocess.run([*exe, *args, "--output", tmp], capture_output=True, check=True, cwd=tmp, env=e)
@@ -343,7 +345,7 @@ def bench_cli(repeats: int) -> dict[str, object]:
 def _mission_problem(segments: int):
     """A series-hybrid mission of ``segments`` segments: 2 km cruise legs and 1 min hovers alternating, the last
     a maximised cruise (the 400 lb, 15 lb fuel, 2.0 / 0.3 vehicle of hybrid_400lb.yaml)."""
-    from hybridopt.problem import problem_from_dict
+    from hybridopt.inputs.problem import problem_from_dict
 
     segs: list[dict[str, object]] = [{"cruise": {"distance": "2 km", "name": f"leg{i}"}} if i % 2 == 0 else
                                      {"hover": {"duration": "1 min", "name": f"hover{i}"}} for i in range(segments - 1)]
@@ -357,7 +359,7 @@ def _mission_problem(segments: int):
 
 def bench_mission(repeats: int) -> dict[str, object]:
     """Build and warm solve (+2 % payload) of 1- and 12-segment series-hybrid missions."""
-    from hybridopt import api
+    from hybridopt.solvers import orchestrator as api
 
     out: dict[str, object] = {}
     for n in (1, 12):
@@ -387,7 +389,8 @@ def _staged_warm(problem: object, branch: object, pv2: dict[str, float], repeats
     """Warm solve (+2 % payload, primal-dual from its own optimum) of the mission in the staged formulation."""
     import functools
 
-    from hybridopt import api, mission
+    from hybridopt.missions import mission
+    from hybridopt.solvers import orchestrator as api
 
     build = mission.build
     mission.build = functools.partial(build, staged=True)  # what api's mission solver calls, for this build
@@ -437,8 +440,9 @@ SWEEP_CHILD = """
 import resource, sys, time
 sys.path.insert(0, {root!r})
 from dataclasses import replace
-from hybridopt import studies, units
-from hybridopt.problem import load_problem
+from hybridopt.trades import studies
+from hybridopt.util import units
+from hybridopt.inputs.problem import load_problem
 p = load_problem({path!r})
 p = replace(p, branch_spec={{**p.branch_spec, "drive": ("geared",)}},
             sweep={{"payload": [x * units.LB for x in range(100, 600, 5)],
@@ -470,7 +474,7 @@ def bench_refusal(repeats: int) -> dict[str, object]:
     sys.path.insert(0, str(ROOT / "tests"))
     from test_bad_input import ATTACKS  # the corpus the tests check for the message (one list of attacks)
 
-    from hybridopt.problem import ProblemError, load_problem
+    from hybridopt.inputs.problem import ProblemError, load_problem
 
     worst, label = 0.0, ""
     with tempfile.TemporaryDirectory() as tmp:
@@ -494,8 +498,8 @@ def bench_refusal(repeats: int) -> dict[str, object]:
 def bench_map(n: int = 20) -> dict[str, object]:
     """An n x n map of the three architectures (payload x cruise distance), serial and on all cores: wall time
     and points (one solve per architecture and branch per cell) per second."""
-    from hybridopt import archmap
-    from hybridopt.problem_checks import Ctx
+    from hybridopt.inputs.checks import Ctx
+    from hybridopt.trades import archmap
 
     cmp = load_problem(ROOT / "problems" / "map_payload_distance.yaml")
     x = archmap.resolve(Ctx(), "x", cmp, "payload", {"from": "100 lb", "to": "500 lb", "points": n})

@@ -5,10 +5,10 @@ rotor diameter capped at 12 ft and at least 8 minutes of hover, then compare wit
 Run: python examples/custom_objective.py
 """
 
-from hybridopt import units
-from hybridopt.api import parameter_values
 from hybridopt.architectures import battery_electric as be
-from hybridopt.parameters import DeSmidt2020
+from hybridopt.components.parameters import DeSmidt2020
+from hybridopt.solvers.orchestrator import parameter_values
+from hybridopt.util import units
 
 branch = be.Branch(n_rotors=4, geared=True)
 payload = 400 * units.LB

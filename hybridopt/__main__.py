@@ -1,5 +1,5 @@
 """``python -m hybridopt``: the same command line as the ``hybridopt`` script."""
 
-from hybridopt.entry import run
+from hybridopt.commands.entry import run
 
 run()

@@ -20,10 +20,10 @@ from typing import Any
 
 import yaml
 
-from hybridopt import units
-from hybridopt.api import solve
-from hybridopt.outputs import make_folder, write_text_atomic
-from hybridopt.problem import problem_from_dict
+from hybridopt.inputs.problem import problem_from_dict
+from hybridopt.solvers.orchestrator import solve
+from hybridopt.util import units
+from hybridopt.util.files import make_folder, write_text_atomic
 
 ARCHITECTURES = ("battery_electric", "ic_engine", "series_hybrid")
 SEA_LEVEL = "sea level ISA"
@@ -98,7 +98,8 @@ def markdown(rows: Sequence[dict[str, Any]]) -> str:
     out += ["", "Verdict (longest range):", "",
             "| condition | sized at the condition | sea-level design flown there |", "|---|---|---|"]
     out += [f"| {c} | {_verdict(rows, 'sized_range', c)} | {_verdict(rows, 'flown_range', c)} |" for c in conds]
-    out += ["", "Hover ceiling of each sea-level design at its gross mass (ISA; `hybridopt.api.hover_ceiling`):", ""]
+    out += ["", "Hover ceiling of each sea-level design at its gross mass "
+            "(ISA; `hybridopt.solvers.orchestrator.hover_ceiling`):", ""]
     for arch in ARCHITECTURES:
         c = next(r["ceiling"] for r in rows if r["architecture"] == arch)
         h = "cannot hover above sea level" if not c["altitude"] else f"{c['altitude']:.0f} m"
@@ -133,7 +134,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = ap.parse_args(argv)
     rows = run(Path(args.problems))
     folder = make_folder(args.output)
-    from hybridopt.plots_conditions import hot_and_high_figure
+    from hybridopt.output.plots.conditions import hot_and_high_figure
 
     hot_and_high_figure(rows, make_folder(Path(folder) / "figures") / "hot_and_high.png")
     write_text_atomic(Path(folder) / "hot_and_high.md", markdown(rows))

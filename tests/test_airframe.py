@@ -11,11 +11,11 @@ from helpers import assert_float_equals_casadi
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hybridopt import units
 from hybridopt.components import airframe as af
 from hybridopt.components import esc
 from hybridopt.components import structure as st_
-from hybridopt.parameters import DeSmidt2020 as P
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.util import units
 
 M = 500.0  # kg
 

@@ -10,7 +10,7 @@ import pytest
 from hybridopt import architectures
 from hybridopt.architectures import interface
 from hybridopt.architectures import series_hybrid as sh
-from hybridopt.parameters import DeSmidt2020
+from hybridopt.components.parameters import DeSmidt2020
 
 SHIPPED = ("battery_electric", "ic_engine", "series_hybrid")
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from hybridopt.components import atmosphere as atm
-from hybridopt.parameters import DeSmidt2020 as P
+from hybridopt.components.parameters import DeSmidt2020 as P
 
 # ISO 2533 / ICAO standard atmosphere table values: altitude [m] -> (T [K], p [Pa], rho [kg/m^3], a [m/s])
 ISA_TABLE = {

@@ -17,10 +17,11 @@ from pathlib import Path
 
 import pytest
 
-from hybridopt import limits, units
-from hybridopt.cli import main
-from hybridopt.parameters import Parameters
-from hybridopt.problem import ProblemError, load_problem
+from hybridopt.commands.main import main
+from hybridopt.components import limits
+from hybridopt.components.parameters import Parameters
+from hybridopt.inputs.problem import ProblemError, load_problem
+from hybridopt.util import units
 
 ROOT = Path(__file__).resolve().parents[1]
 QUICKSTART = str(ROOT / "problems" / "quickstart.yaml")
@@ -401,8 +402,8 @@ def test_parameter_quantities_are_expressed_in_the_parameters_unit(tmp_path):
 
 def test_allow_large_sweep_flag_reaches_the_checks(tmp_path):
     """``--allow-large-sweep`` confirms a large ``--set`` sweep and a large file sweep (checked, not solved)."""
-    from hybridopt import cli_checks
-    from hybridopt.cli import _parser
+    from hybridopt.commands import checks as cli_checks
+    from hybridopt.commands.main import _parser
 
     big = ["sweep", QUICKSTART, "--set", f"payload=1lb:400lb:{limits.MAX_SWEEP_POINTS + 1}"]
     with pytest.raises(ProblemError, match="--allow-large-sweep"):

@@ -11,9 +11,9 @@ from helpers import assert_float_equals_casadi
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from hybridopt import units
 from hybridopt.components import battery as b
-from hybridopt.parameters import DeSmidt2020 as P
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.util import units
 
 U_C, R_C, Q_C, M_C = 3.7, 6.0e-3, 7920.0, 0.06333  # Table 2 cell
 P_CELL_MAX = U_C**2 / (4 * R_C)  # Eq 42 per cell: 570.4 W

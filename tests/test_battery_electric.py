@@ -8,11 +8,11 @@ import math
 import numpy as np
 import pytest
 
-from hybridopt import units
-from hybridopt.api import get_solver, parameter_values
 from hybridopt.architectures import battery_electric as be
-from hybridopt.parameters import DeSmidt2020 as P
+from hybridopt.components.parameters import DeSmidt2020 as P
 from hybridopt.reference import battery_electric as ref
+from hybridopt.solvers.orchestrator import get_solver, parameter_values
+from hybridopt.util import units
 
 LB = units.LB
 GEARED, DIRECT = be.Branch(4, True), be.Branch(4, False)

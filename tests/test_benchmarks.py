@@ -11,8 +11,9 @@ from pathlib import Path
 
 import pytest
 
-from hybridopt import api, solving
-from hybridopt.problem import load_problem
+from hybridopt.inputs.problem import load_problem
+from hybridopt.solvers import orchestrator as api
+from hybridopt.solvers import robust as solving
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
@@ -64,7 +65,7 @@ def test_running_point_start_is_the_best_grid_point_of_the_refined_search():
     feasible range (Eq 118), its fuel flow at least the refined minimum and within 0.5 % of it (the 400-point
     grid spans Eq 112's minimum speed to the redline)."""
     from hybridopt.architectures import matching
-    from hybridopt.parameters import DeSmidt2020 as P
+    from hybridopt.components.parameters import DeSmidt2020 as P
 
     m = matching.match(80 * 745.7, 2.0, 1.0, 0.97, P)
     for p_out in (40 * 745.7, 60 * 745.7, 75 * 745.7):
@@ -150,9 +151,9 @@ def test_reference_history_and_speed_width_keep_the_reference_numbers():
     golden-section width is the reference's own: its grid optimum is unchanged by the new keyword."""
     import numpy as np
 
-    from hybridopt import units
     from hybridopt.architectures import battery_electric as be
     from hybridopt.reference import battery_electric as ref
+    from hybridopt.util import units
 
     args = (400 * units.LB, be.Branch(4, True), np.linspace(1500, 3000, 4) * units.LB, [0.2, 0.6])
     hist: list[dict[str, float]] = []

@@ -8,9 +8,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hybridopt import units
-from hybridopt.cli import main
-from hybridopt.problem import ProblemError, json_schema, load_problem
+from hybridopt.commands.main import main
+from hybridopt.inputs.problem import ProblemError, json_schema, load_problem
+from hybridopt.util import units
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = sorted((ROOT / "problems").glob("*.yaml"))

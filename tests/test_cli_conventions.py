@@ -20,7 +20,7 @@ import pytest
 import yaml
 
 import hybridopt
-from hybridopt import shipped
+from hybridopt.inputs import shipped
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = Path(sys.executable).parent / "hybridopt"
@@ -192,7 +192,7 @@ def test_provenance_in_every_result_file(tmp_path):
 def test_git_commit_started_ahead_is_the_one_asked_afresh():
     """``solve`` starts its git queries before solving (provenance.start_git_commit): the same answer as
     asking when the result is written, and each query is used once."""
-    from hybridopt import provenance
+    from hybridopt.output import provenance
 
     provenance.start_git_commit()
     ahead = provenance.git_commit()
@@ -222,9 +222,9 @@ def test_shipped_folder_in_a_clone_is_problems():
 
 def test_the_readme_quick_start_numbers():
     """The numbers the README quotes for the two questions (its own solves, rounded as printed there)."""
-    from hybridopt import units
-    from hybridopt.api import solve
-    from hybridopt.problem import load_problem
+    from hybridopt.inputs.problem import load_problem
+    from hybridopt.solvers.orchestrator import solve
+    from hybridopt.util import units
 
     rng = solve(load_problem(ROOT / "problems" / "quickstart.yaml")).best  # the report's question: max range
     assert rng.values["gross_mass"] / units.LB == pytest.approx(4224, rel=5e-4)

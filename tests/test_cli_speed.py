@@ -19,18 +19,20 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from hybridopt import cli, plots, report  # noqa: E402
-from hybridopt.api import solve  # noqa: E402
-from hybridopt.outputs import save_figure_atomic  # noqa: E402
-from hybridopt.problem import load_problem  # noqa: E402
-from hybridopt.units import KNOT  # noqa: E402
+from hybridopt.commands import main as cli  # noqa: E402
+from hybridopt.inputs.problem import load_problem  # noqa: E402
+from hybridopt.output import report  # noqa: E402
+from hybridopt.output.plots import standard as plots  # noqa: E402
+from hybridopt.solvers.orchestrator import solve  # noqa: E402
+from hybridopt.util.files import save_figure_atomic  # noqa: E402
+from hybridopt.util.units import KNOT  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 QUICK = ROOT / "problems" / "quickstart.yaml"
 
 
 def test_a_solve_without_plots_never_loads_matplotlib(tmp_path):
-    code = ("import sys; from hybridopt import cli; "
+    code = ("import sys; from hybridopt.commands import main as cli; "
             f"rc = cli.main(['solve', {str(QUICK)!r}, '--no-plots', '--quiet', '--output', {str(tmp_path)!r}]); "
             "print(rc, 'matplotlib' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

@@ -9,12 +9,15 @@ from pathlib import Path
 
 import pytest
 
-from hybridopt import archmap, plots_compare, report_compare, units
-from hybridopt.api import solve
-from hybridopt.cli import main
-from hybridopt.compare import solve_comparison
-from hybridopt.problem import ProblemError, problem_from_dict
-from hybridopt.problem_compare import Comparison, comparison_from_dict
+from hybridopt.commands.main import main
+from hybridopt.inputs.compare import Comparison, comparison_from_dict
+from hybridopt.inputs.problem import ProblemError, problem_from_dict
+from hybridopt.output import report_compare
+from hybridopt.output.plots import compare as plots_compare
+from hybridopt.solvers.orchestrator import solve
+from hybridopt.trades import archmap
+from hybridopt.trades.compare import solve_comparison
+from hybridopt.util import units
 
 LB, MI = units.LB, units.to_si(1.0, "mi")
 ROOT = Path(__file__).resolve().parents[1]
@@ -47,7 +50,7 @@ def test_comparison_numbers_equal_the_single_architecture_files():
     assert margin == pytest.approx(100 * abs(be - ic) / max(be, ic), rel=1e-12)
     text = report_compare.comparison_summary(res)
     assert f"winner: {win}" in text and f"({margin:.1f} %)" in text
-    from hybridopt import plots_compare as pc
+    from hybridopt.output.plots import compare as pc
 
     figs = []
     pc_save, pc.save_figure_atomic = pc.save_figure_atomic, lambda fig, p: figs.append(fig) or p
@@ -179,7 +182,7 @@ def test_cli_comparison_and_map(tmp_path, capsys):
 
 
 def test_shipped_comparison_and_map_files_load():
-    from hybridopt.problem import load_problem
+    from hybridopt.inputs.problem import load_problem
 
     for name in ("compare_400lb_30mi.yaml", "map_payload_distance.yaml"):
         cmp = load_problem(ROOT / "problems" / name)
@@ -193,7 +196,7 @@ def test_pareto_fronts_of_several_architectures_have_one_legend_entry_each(tmp_p
     """Two studies (architectures) of two branches each: one curve and one legend entry per study, through
     its best-branch envelope (range max vs hover endurance max; by hand: in study A, branch a2's (2, 5)
     dominates a1's (1, 4); (3, 1) stays)."""
-    from hybridopt import plots
+    from hybridopt.output.plots import standard as plots
 
     def rows(pts):
         return [{"branch": b, "status": "optimal", "objective": o, "hover_endurance": e} for b, e, o in pts]
@@ -218,7 +221,7 @@ def test_section5_comparison_equals_the_section5_files():
     the report."""
     from dataclasses import replace
 
-    from hybridopt.problem import load_problem
+    from hybridopt.inputs.problem import load_problem
 
     cmp = load_problem(ROOT / "problems" / "compare_section5.yaml")
     cmp.problems = {a: replace(p, off_design=()) for a, p in cmp.problems.items()}

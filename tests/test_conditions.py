@@ -9,13 +9,13 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hybridopt import units
-from hybridopt.api import hover_ceiling, solve
 from hybridopt.components import atmosphere as atm
 from hybridopt.components import battery, engine, rotor
-from hybridopt.parameters import DeSmidt2020 as P
-from hybridopt.problem import ProblemError, problem_from_dict
-from hybridopt.studies import run_sweep
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.inputs.problem import ProblemError, problem_from_dict
+from hybridopt.solvers.orchestrator import hover_ceiling, solve
+from hybridopt.trades.studies import run_sweep
+from hybridopt.util import units
 
 ROOT = Path(__file__).resolve().parents[1]
 LB = units.LB

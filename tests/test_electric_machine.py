@@ -11,9 +11,9 @@ from helpers import assert_float_equals_casadi
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hybridopt import units
 from hybridopt.components import electric_machine as em
-from hybridopt.parameters import DeSmidt2020 as P
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.util import units
 
 A = P.generator_copper_coeff  # 0.25 1/(J s), E6
 P_OUT = 100 * units.HP  # Figs 48-50 generator output power

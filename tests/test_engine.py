@@ -10,9 +10,9 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from hybridopt import units
 from hybridopt.components import engine as e
-from hybridopt.parameters import DeSmidt2020 as P
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.util import units
 
 V_100HP = 100 * units.HP / P.engine_power_density  # the Fig 26/27 engine: P_e,max = 100 hp (Eq 69)
 OMEGA = 4000 * units.RPM

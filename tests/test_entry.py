@@ -1,4 +1,4 @@
-"""The console script's entry (hybridopt.entry.run): the command's exit status and all of its output, then the
+"""The console script's entry (hybridopt.commands.entry.run): the command's exit status and all of its output, then the
 process ends without the interpreter's teardown where nothing else runs in it."""
 
 from __future__ import annotations
@@ -11,7 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from hybridopt import cli, entry
+from hybridopt.commands import entry
+from hybridopt.commands import main as cli
 
 ROOT = Path(__file__).resolve().parents[1]
 QUICK = ROOT / "problems" / "quickstart.yaml"

@@ -1,4 +1,4 @@
-"""Custom objectives and constraints as expressions (hybridopt.expressions), in problem files and in Python, and
+"""Custom objectives and constraints as expressions (hybridopt.util.expressions), in problem files and in Python, and
 the one options vocabulary (the Python option names are the problem-file keys)."""
 
 from __future__ import annotations
@@ -9,14 +9,14 @@ import warnings
 import casadi as ca
 import pytest
 
-from hybridopt import expressions as E
-from hybridopt import units
-from hybridopt.api import get_solver, parameter_values, solve
 from hybridopt.architectures import battery_electric as be
 from hybridopt.architectures import ic_engine as ic
 from hybridopt.architectures import series_hybrid as sh
-from hybridopt.parameters import DeSmidt2020 as P
-from hybridopt.problem import ProblemError, problem_from_dict
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.inputs.problem import ProblemError, problem_from_dict
+from hybridopt.solvers.orchestrator import get_solver, parameter_values, solve
+from hybridopt.util import expressions as E
+from hybridopt.util import units
 
 DIMS = {**be.QUANTITIES, "mission_time": "time"}
 GEARED = be.Branch(n_rotors=4, geared=True)
@@ -33,7 +33,7 @@ def test_dimension_of_expressions():
 
 
 def test_kind_of_an_expression_follows_its_dimension():
-    from hybridopt.quantities import kind_of
+    from hybridopt.util.quantities import kind_of
 
     assert kind_of("range / mission_time") == "speed"
     assert kind_of("gross_mass / payload_mass") == "dimensionless"  # a ratio, not an angle
@@ -180,7 +180,7 @@ def test_readme_python_example_runs_with_strings():
 
 
 def test_python_sweep_takes_quantity_strings():
-    from hybridopt.studies import run_sweep
+    from hybridopt.trades.studies import run_sweep
 
     prob = problem_from_dict({**BASE, "constraints": ["hover_endurance >= 8 min"]})
     a = run_sweep(prob, {"payload": ["300 lb", "400 lb"]})

@@ -17,8 +17,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hybridopt import outputs
-from hybridopt.cli import main
+from hybridopt.commands.main import main
+from hybridopt.util import files as outputs
 
 ROOT = Path(__file__).resolve().parents[1]
 QUICK = ROOT / "problems" / "quickstart.yaml"
@@ -42,15 +42,16 @@ def _sigint_deliverable():
 
 def _no_solve(monkeypatch):
     """Make every solve entry point fail the test: the output check must come first."""
-    import hybridopt.api
-    import hybridopt.studies
+    import hybridopt.solvers.orchestrator
+    import hybridopt.trades.studies
     import hybridopt.validation  # noqa: F401 - imported first, so its own `from api import solve` stays real
     from hybridopt.architectures import matching
 
     def boom(*a, **k):
         raise AssertionError("solved before the output folder was checked")
 
-    for mod, name in ((hybridopt.api, "solve"), (hybridopt.studies, "run_sweep"), (hybridopt.studies, "pareto"),
+    for mod, name in ((hybridopt.solvers.orchestrator, "solve"), (hybridopt.trades.studies, "run_sweep"),
+                      (hybridopt.trades.studies, "pareto"),
                       (matching, "match")):
         monkeypatch.setattr(mod, name, boom)
 
@@ -144,7 +145,7 @@ def test_a_write_failure_is_an_output_error_naming_the_file(tmp_path):
 UMASK_RUN = """
 import os, sys
 os.umask(int(sys.argv[1], 8))
-from hybridopt.cli import main
+from hybridopt.commands.main import main
 sys.exit(main(sys.argv[2:]))
 """
 
@@ -172,7 +173,7 @@ def _run_and_interrupt(tmp_path: Path, extra: list[str], after_points: int = 20,
 
     out = tmp_path / "o"
     master, slave = pty.openpty()
-    proc = subprocess.Popen([sys.executable, "-m", "hybridopt.cli", "sweep", str(QUICK), "--set",
+    proc = subprocess.Popen([sys.executable, "-m", "hybridopt.commands.main", "sweep", str(QUICK), "--set",
                              f"payload=100lb:400lb:{points}", "--output", str(out), "--no-plots", *extra],
                             stdout=subprocess.PIPE, stderr=slave, text=True, start_new_session=True)
     os.close(slave)
@@ -235,8 +236,9 @@ def test_ctrl_c_stops_a_dask_study_and_keeps_the_running_chunks_rows():
 
     import distributed
 
-    from hybridopt import studies, units
-    from hybridopt.problem import load_problem
+    from hybridopt.inputs.problem import load_problem
+    from hybridopt.trades import studies
+    from hybridopt.util import units
 
     p = load_problem(QUICK)
     p = replace(p, sweep={"payload": [units.LB * (100 + 300 * i / 1999) for i in range(2000)]})
@@ -258,8 +260,8 @@ def test_casadi_swallowed_sigint_raises_keyboard_interrupt():
     """A SIGINT inside IPOPT becomes a failed solve in CasADi; the solver turns it back into Ctrl-C."""
     import threading
 
-    from hybridopt.api import problem_parameters, problem_solver
-    from hybridopt.problem import load_problem
+    from hybridopt.inputs.problem import load_problem
+    from hybridopt.solvers.orchestrator import problem_parameters, problem_solver
 
     p = load_problem(QUICK)
     solver = problem_solver(p, p.branches()[0])
@@ -276,13 +278,13 @@ def test_casadi_swallowed_sigint_raises_keyboard_interrupt():
 @POSIX
 def test_ctrl_c_in_a_plain_solve_is_exit_130_without_traceback(tmp_path):
     proc = subprocess.Popen([sys.executable, "-c", "import signal, os, sys\n"
-                             "from hybridopt import api\n"
+                             "from hybridopt.solvers import orchestrator as api\n"
                              "real = api.solve_branch\n"
                              "def slow(*a, **k):\n"
                              "    os.kill(os.getpid(), signal.SIGINT)\n"
                              "    return real(*a, **k)\n"
                              "api.solve_branch = slow\n"
-                             "from hybridopt.cli import main\n"
+                             "from hybridopt.commands.main import main\n"
                              f"sys.exit(main(['solve', {str(QUICK)!r}, '--output', {str(tmp_path / 'o')!r}]))\n"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     stdout, stderr = proc.communicate(timeout=60)
@@ -296,7 +298,7 @@ def test_concurrent_runs_into_one_folder_leave_whole_files(tmp_path):
     from PIL import Image
 
     out = tmp_path / "shared"
-    cmds = [[sys.executable, "-m", "hybridopt.cli", "sweep", str(QUICK), "--set", f"payload=100lb:{hi}lb:4",
+    cmds = [[sys.executable, "-m", "hybridopt.commands.main", "sweep", str(QUICK), "--set", f"payload=100lb:{hi}lb:4",
              "--output", str(out), "--workers", "1"] for hi in (300, 400)]
     procs = [subprocess.Popen(c, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for c in cmds]
     results = [p.communicate(timeout=120) for p in procs]
@@ -319,7 +321,7 @@ def test_ctrl_c_in_the_transmission_command_is_exit_130_not_a_failed_split(capsy
     (simulated: the split catches the interrupt and returns a failure) still stops the command (exit 130)."""
     from dataclasses import replace
 
-    from hybridopt.cli import main
+    from hybridopt.commands.main import main
     from hybridopt.components import transmission
 
     real = transmission.minimum_mass_split
@@ -341,7 +343,7 @@ def test_ctrl_c_in_the_transmission_command_is_exit_130_not_a_failed_split(capsy
 def test_a_ctrl_c_surfacing_as_system_error_is_an_interrupt():
     """SWIG reports a KeyboardInterrupt raised inside a CasADi call made from C as SystemError (seen in a sweep
     stopped while a solution was converted); `interrupts.translated` turns it back, other SystemErrors pass."""
-    from hybridopt import interrupts
+    from hybridopt.util import interrupts
 
     def casadi_like():
         try:

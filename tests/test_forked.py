@@ -1,5 +1,5 @@
 """``hybridopt solve`` draws its plots in a child forked before the solve and solves half the branches in another
-(hybridopt.forked): the figures and solutions must be bit for bit the ones of the solving process, an error
+(hybridopt.solvers.forked): the figures and solutions must be bit for bit the ones of the solving process, an error
 must reach the parent as itself, and a child that cannot answer must leave the work to the parent."""
 
 from __future__ import annotations
@@ -14,9 +14,11 @@ from pathlib import Path
 
 import pytest
 
-from hybridopt import api, forked, result_files
-from hybridopt.outputs import OutputError
-from hybridopt.problem import load_problem
+from hybridopt.inputs.problem import load_problem
+from hybridopt.output import result_files
+from hybridopt.solvers import forked
+from hybridopt.solvers import orchestrator as api
+from hybridopt.util.files import OutputError
 
 ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.skipif(not hasattr(os, "fork") or forked._cpus() < 2, reason="a child needs fork and two CPUs")
@@ -32,7 +34,7 @@ def _idle(monkeypatch):
 
 
 def _pid_and_plotting_loaded() -> tuple[int, bool]:
-    return os.getpid(), "hybridopt.plots" in sys.modules
+    return os.getpid(), "hybridopt.output.plots.standard" in sys.modules
 
 
 def _refuse(path: str) -> None:
@@ -117,7 +119,8 @@ def test_no_child_without_a_free_cpu(monkeypatch):
 
 def test_solve_writes_the_figures_the_solving_process_draws(tmp_path):
     out = tmp_path / "cli"
-    subprocess.run([sys.executable, "-m", "hybridopt.cli", "solve", str(ROOT / "problems" / "quickstart.yaml"),
+    subprocess.run([sys.executable, "-m", "hybridopt.commands.main", "solve",
+                    str(ROOT / "problems" / "quickstart.yaml"),
                     "--output", str(out), "--quiet"], check=True, cwd=tmp_path)
     problem = load_problem(ROOT / "problems" / "quickstart.yaml")
     here = tmp_path / "here"

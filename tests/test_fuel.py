@@ -6,8 +6,8 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from hybridopt import units
 from hybridopt.components import fuel
+from hybridopt.util import units
 
 
 def test_15_lb_tank_by_hand():

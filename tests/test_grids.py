@@ -1,4 +1,4 @@
-"""Studies visit a full-factorial grid in snake order (hybridopt.grids): every point is warm-started from a
+"""Studies visit a full-factorial grid in snake order (hybridopt.util.grids): every point is warm-started from a
 neighbour one step away, never from the far end of the row before, and the rows come back in raster order (the
 last name fastest). Before, a two-name sweep's first point of each row followed the last point of the row
 before: on the series hybrid's closest reading (MODEL_NOTES V1+V5+V6+V7) such a jump from (400 lb, 5 lb fuel) to
@@ -12,9 +12,11 @@ from pathlib import Path
 
 import pytest
 
-from hybridopt import api, grids, studies, units
-from hybridopt.archmap import Axis, grid
-from hybridopt.problem import load_problem
+from hybridopt.inputs.problem import load_problem
+from hybridopt.solvers import orchestrator as api
+from hybridopt.trades import studies
+from hybridopt.trades.archmap import Axis, grid
+from hybridopt.util import grids, units
 
 ROOT = Path(__file__).resolve().parents[1]
 LB = units.LB

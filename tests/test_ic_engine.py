@@ -11,15 +11,15 @@ import numpy as np
 import pytest
 import yaml
 
-from hybridopt import units
-from hybridopt.api import get_solver, parameter_values
-from hybridopt.api import solve as solve_problem
 from hybridopt.architectures import ic_engine as ic
 from hybridopt.components import engine, transmission
-from hybridopt.parameters import DeSmidt2020 as P
-from hybridopt.problem import problem_from_dict
-from hybridopt.quantities import si_value, si_values
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.inputs.problem import problem_from_dict
 from hybridopt.reference import ic_engine as ref
+from hybridopt.solvers.orchestrator import get_solver, parameter_values
+from hybridopt.solvers.orchestrator import solve as solve_problem
+from hybridopt.util import units
+from hybridopt.util.quantities import si_value, si_values
 
 LB, MI = units.LB, units.MILE
 H, X = ic.Branch("H"), ic.Branch("X")
@@ -375,7 +375,7 @@ def test_warm_start_reuses_solver_and_agrees_with_cold_start():
 
 # problem files ----------------------------------------------------------------------------------------------
 def test_shipped_problem_file_solves_via_cli(tmp_path, capsys):
-    from hybridopt.cli import main
+    from hybridopt.commands.main import main
 
     out = tmp_path / "out"
     assert main(["solve", str(ROOT / "problems" / "ic_engine_400lb.yaml"), "--output", str(out)]) == 0
@@ -391,12 +391,12 @@ def test_shipped_problem_file_solves_via_cli(tmp_path, capsys):
     assert (out / "performance_vs_speed.png").stat().st_size > 1000
 
 
-# missions (the design block and operating-point block shared with hybridopt.mission) ------------------------
+# missions (the design block and operating-point block shared with hybridopt.missions.mission) ------------------------
 def test_single_cruise_mission_is_the_range_problem():
     """One 'cruise: max' segment with the full tank on the same 5 nodes is exactly the Section 3 range (same
     equations, one more variable - the fuel burned - bounded by the fuel loaded): 1e-8; a free hover burns the
     whole tank at a falling mass, so it outlasts the constant-mass hover endurance of the design point."""
-    from hybridopt import mission as M
+    from hybridopt.missions import mission as M
 
     b = fixed(15, 0.45)
     pv = {**parameter_values(P, 400 * LB), "mission.payload": 400 * LB}

@@ -1,4 +1,4 @@
-"""Infeasibility in the user's words (hybridopt.infeasibility): the user's own constraint named with the nearest
+"""Infeasibility in the user's words (hybridopt.solvers.infeasibility): the user's own constraint named with the nearest
 feasible bound, physical limits with values and units, and never an objective value for an infeasible branch."""
 
 from __future__ import annotations
@@ -9,11 +9,11 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hybridopt import units
-from hybridopt.api import solve
-from hybridopt.cli import main
-from hybridopt.infeasibility import limit_words
-from hybridopt.problem import load_problem, problem_from_dict
+from hybridopt.commands.main import main
+from hybridopt.inputs.problem import load_problem, problem_from_dict
+from hybridopt.solvers.infeasibility import limit_words
+from hybridopt.solvers.orchestrator import solve
+from hybridopt.util import units
 
 ROOT = Path(__file__).resolve().parents[1]
 QUICK = yaml.safe_load((ROOT / "problems" / "quickstart.yaml").read_text())
@@ -68,7 +68,7 @@ def test_limit_words_give_values_and_units():
 def test_sweep_row_reasons_quote_the_users_constraint():
     from types import SimpleNamespace
 
-    from hybridopt.infeasibility import reasons
+    from hybridopt.solvers.infeasibility import reasons
 
     prob = problem_from_dict({**QUICK, "constraints": ["range >= 500 mi"]})
     sol = SimpleNamespace(violated=[(f"user: range >= {500 * units.MILE:g}", 0.9), ("hover.c_rate", 0.1)],

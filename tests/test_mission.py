@@ -7,14 +7,14 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hybridopt import mission as M
-from hybridopt import units
-from hybridopt.api import parameter_values, solve
 from hybridopt.architectures import battery_electric as be
-from hybridopt.cli import main
+from hybridopt.commands.main import main
 from hybridopt.components import battery
-from hybridopt.parameters import DeSmidt2020 as P
-from hybridopt.problem import ProblemError, load_problem
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.inputs.problem import ProblemError, load_problem
+from hybridopt.missions import mission as M
+from hybridopt.solvers.orchestrator import parameter_values, solve
+from hybridopt.util import units
 
 LB = units.LB
 ROOT = Path(__file__).resolve().parents[1]
@@ -106,7 +106,7 @@ def test_off_design_at_design_conditions_reproduces_the_design():
     p = load_problem(ROOT / "problems" / "mission_500lb_10km.yaml")
     from dataclasses import replace
 
-    from hybridopt.api import solve_off_design
+    from hybridopt.solvers.orchestrator import solve_off_design
 
     p4 = replace(p, branch_spec={"n_rotors": (4,), "drive": ("geared",)}, off_design=())
     res = solve(p4)

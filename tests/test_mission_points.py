@@ -1,4 +1,5 @@
-"""Missions declare each kind of operating point once and replay it at every node (hybridopt.flight.PointTemplates):
+"""Missions declare each kind of operating point once and replay it at every node
+(hybridopt.architectures.flight.PointTemplates):
 the NLP must be the one the direct route (every node declared by its own point block) poses, row for row, and
 its optimum the same."""
 
@@ -7,12 +8,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from hybridopt import mission as M
-from hybridopt import units
-from hybridopt.api import parameter_values
 from hybridopt.architectures import ic_engine as ic
 from hybridopt.architectures import series_hybrid as sh
-from hybridopt.parameters import DeSmidt2020 as P
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.missions import mission as M
+from hybridopt.solvers.orchestrator import parameter_values
+from hybridopt.util import units
 
 LB = units.LB
 GEARED = sh.Branch(4, "geared", "geared")

@@ -1,6 +1,8 @@
-"""The staged mission formulation (hybridopt.mission.build, ``staged=True``; not the default): every fuel segment after
+"""The staged mission formulation (hybridopt.missions.mission.build, ``staged=True``; not the default): every fuel
+segment after
 the first starts from a mass unknown with one balance row, and a battery share's per-cell current is the closed
-form of Eq 41 (hybridopt.flight.cell_current_closed). It must pose the same problem as the formulation before it
+form of Eq 41 (hybridopt.architectures.flight.cell_current_closed). It must pose the same problem as the formulation
+before it
 (``staged=False``: node masses as the running sum of the burns, the current an unknown with Eq 41 as its row):
 the same optimum, to IPOPT's tolerance."""
 
@@ -10,12 +12,12 @@ import numpy as np
 import pytest
 from test_mission_points import DESIGN, GEARED, GUESS, LB, twelve_segments
 
-from hybridopt import mission as M
-from hybridopt.api import parameter_values
 from hybridopt.architectures import ic_engine as ic
 from hybridopt.architectures import series_hybrid as sh
 from hybridopt.components import battery
-from hybridopt.parameters import DeSmidt2020 as P
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.missions import mission as M
+from hybridopt.solvers.orchestrator import parameter_values
 
 
 def both(mission: M.Mission, arch: str = "series_hybrid", branch=GEARED, options=None, guess=GUESS, **kw):
@@ -110,8 +112,8 @@ def test_ic_engine_mission_staged_equals_running_sum():
 
 
 def test_a_start_moves_the_start_masses_with_its_design():
-    """A cold start given as a dict (a multi-start's design values, hybridopt.api._start) leaves the segments'
-    start masses out: each is worked out from the start itself (NLP.define: the mass the segments before leave
+    """A cold start given as a dict (a multi-start's design values, hybridopt.solvers.orchestrator._start) leaves the
+    segments' start masses out: each is worked out from the start itself (NLP.define: the mass the segments before leave
     at that start), not kept at the value the build's guess gave (measured on the reliability campaign's
     problem 68: 0.95 kg off at its first start), so IPOPT starts with every balance row met. The running-sum
     formulation has nothing to work out."""

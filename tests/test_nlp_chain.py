@@ -1,4 +1,4 @@
-"""hybridopt.nlp_chain: a mission's IPOPT derivatives by the chain rule through its segment start masses.
+"""hybridopt.optimizer.chain: a mission's IPOPT derivatives by the chain rule through its segment start masses.
 
 What must hold: the NLP IPOPT solves is the very one built without hubs (identical serialised function); the
 chain-rule Jacobian and Hessian have CasADi's own sparsity and its values to rounding at random points; and a
@@ -13,8 +13,9 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from hybridopt import api, nlp_chain
-from hybridopt.problem import load_problem
+from hybridopt.inputs.problem import load_problem
+from hybridopt.optimizer import chain as nlp_chain
+from hybridopt.solvers import orchestrator as api
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))

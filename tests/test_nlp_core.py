@@ -11,7 +11,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from hybridopt.nlp import NLP, Named
+from hybridopt.optimizer.nlp import NLP, Named
 
 
 def _problem():

@@ -11,12 +11,15 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hybridopt import plots, quantities, report, studies
-from hybridopt.api import solve
-from hybridopt.mission_profile import mission_profile
-from hybridopt.problem import load_problem
-from hybridopt.quantities import si_value
-from hybridopt.units import DEG, FT, HP, KNOT, LB, LBF, MILE
+from hybridopt.inputs.problem import load_problem
+from hybridopt.missions.profile import mission_profile
+from hybridopt.output import report
+from hybridopt.output.plots import standard as plots
+from hybridopt.solvers.orchestrator import solve
+from hybridopt.trades import studies
+from hybridopt.util import quantities
+from hybridopt.util.quantities import si_value
+from hybridopt.util.units import DEG, FT, HP, KNOT, LB, LBF, MILE
 
 ROOT = Path(__file__).resolve().parents[1]
 QUICK = ROOT / "problems" / "quickstart.yaml"
@@ -38,7 +41,7 @@ def figures(monkeypatch):
         saved.append(fig)
         return Path(path)
 
-    from hybridopt import plots_mission
+    from hybridopt.output.plots import mission as plots_mission
 
     monkeypatch.setattr(plots, "save_figure_atomic", keep)
     monkeypatch.setattr(plots_mission, "save_figure_atomic", keep)
@@ -77,7 +80,7 @@ def test_result_values_read_back_to_si_also_from_the_older_bare_si_files():
 
 
 def test_parameters_show_in_the_registry_unit_of_their_kind():
-    from hybridopt.parameters import DeSmidt2020 as P
+    from hybridopt.components.parameters import DeSmidt2020 as P
 
     assert report.parameter_unit(P, "tip_speed_hover") == ("ft/s", pytest.approx(FT))  # a tip speed, not kt
     assert report.parameter_unit(P, "cell_mass") == ("g", pytest.approx(1e-3))
@@ -248,7 +251,7 @@ def test_off_design_profile_of_a_problem_without_a_design_mission(tmp_path):
     """A range/endurance problem (no design mission) with an off-design mission case: its profile is plotted
     (found by the random campaign through the command: problem 88 of benchmarks/reliability.py --seed 1 raised
     UnboundLocalError in plots.standard_plots, the profile functions being imported only for a design mission)."""
-    from hybridopt.problem import problem_from_dict
+    from hybridopt.inputs.problem import problem_from_dict
 
     problem = problem_from_dict({
         "architecture": "battery_electric", "payload": "669 lb", "branches": {"n_rotors": 4},
@@ -327,18 +330,18 @@ def test_three_objective_front_labels_and_infeasible_points(figures):
 
 
 def test_result_yaml_text_is_pyyaml_text(tmp_path):
-    """hybridopt.yaml_text writes PyYAML's own text (block style, quoting, no folding) without its representer:
+    """hybridopt.output.yaml_text writes PyYAML's own text (block style, quoting, no folding) without its representer:
     compared on a solved four-branch result, on an infeasible one (reasons with ': ' are quoted), and on
     random documents of words near the 80-column fold."""
     import random
 
-    from hybridopt import result_files, yaml_text
+    from hybridopt.output import result_files, yaml_text
 
     dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
     for name, data in (("hybrid", None), ("infeasible", {"design": {"battery_mass": "10 lb"}})):
         p = load_problem(ROOT / "problems" / ("hybrid_400lb.yaml" if name == "hybrid" else "quickstart.yaml"))
         if data:
-            from hybridopt.problem import problem_from_dict
+            from hybridopt.inputs.problem import problem_from_dict
 
             p = problem_from_dict({"architecture": "battery_electric", "payload": "400 lb", **data})
         res = solve(p, speed_sweep=(name == "hybrid"))

@@ -1,4 +1,5 @@
-"""Tests of hybridopt.parameters: DeSmidt2020 against Tables 2/5/6 of ARL-CR-0850 (E8 row shift undone), in SI."""
+"""Tests of hybridopt.components.parameters: DeSmidt2020 against Tables 2/5/6 of ARL-CR-0850 (E8 row shift undone), in
+SI."""
 
 from __future__ import annotations
 
@@ -7,9 +8,9 @@ import math
 
 import pytest
 
-from hybridopt import units
 from hybridopt.components.gears import contact_coefficient, gear_mass_constant
-from hybridopt.parameters import DeSmidt2020, Parameters
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.util import units
 
 P = DeSmidt2020
 

@@ -2,7 +2,7 @@
 definite status, name why when they fail, and are physically consistent when they succeed; multi-start 8
 agrees with the default; every parameter override is honoured whatever was built before.
 
-The property tests draw problems with :func:`hybridopt.campaign.sample_problem` (the campaign's sampler,
+The property tests draw problems with :func:`hybridopt.trades.campaign.sample_problem` (the campaign's sampler,
 benchmarks/reliability.py); a failing example prints its seed and its problem dict (reproduce it with
 ``sample_problem(np.random.default_rng(seed))``).
 """
@@ -19,9 +19,11 @@ import yaml
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
-from hybridopt import api, architectures, campaign
-from hybridopt.campaign import classify, consistency, disagreement, sample_problem, with_multistart
-from hybridopt.problem import problem_from_dict
+from hybridopt import architectures
+from hybridopt.inputs.problem import problem_from_dict
+from hybridopt.solvers import orchestrator as api
+from hybridopt.trades import campaign
+from hybridopt.trades.campaign import classify, consistency, disagreement, sample_problem, with_multistart
 
 DEFINITE = ("optimal", "acceptable", "infeasible", "failed")
 SEEDS = st.integers(min_value=0, max_value=2**32 - 1)

@@ -11,10 +11,10 @@ from helpers import assert_float_equals_casadi
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hybridopt import units
 from hybridopt.components import airframe as af
 from hybridopt.components import rotor as r
-from hybridopt.parameters import DeSmidt2020 as P
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.util import units
 
 M = 500.0  # kg, a medium quad (Sec 2.2 scale)
 N = 4

@@ -11,14 +11,15 @@ import numpy as np
 import pytest
 import yaml
 
-from hybridopt import solving, units
-from hybridopt.api import get_solver, parameter_values
 from hybridopt.architectures import matching
 from hybridopt.architectures import series_hybrid as sh
-from hybridopt.parameters import DeSmidt2020 as P
-from hybridopt.problem import load_problem
-from hybridopt.quantities import si_value
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.inputs.problem import load_problem
 from hybridopt.reference import series_hybrid as ref
+from hybridopt.solvers import robust as solving
+from hybridopt.solvers.orchestrator import get_solver, parameter_values
+from hybridopt.util import units
+from hybridopt.util.quantities import si_value
 
 LB, MI, KT, HP = units.LB, units.MILE, units.KNOT, units.HP
 ROOT = Path(__file__).resolve().parents[1]
@@ -131,7 +132,7 @@ def test_printed_quartic_eq117_gives_the_feasible_range_for_unit_stage_efficienc
 
 
 def test_figure_48_50_plots_are_written(tmp_path):
-    from hybridopt.plots_matching import figure_48_50
+    from hybridopt.output.plots.matching import figure_48_50
 
     paths = figure_48_50(tmp_path)
     assert len(paths) == 3 and all(p.stat().st_size > 10000 for p in paths)
@@ -302,8 +303,8 @@ def test_a_failed_start_beside_a_success_is_not_diagnosed_and_an_all_failed_one_
     stage ratios, gamma; Fig 47 rule): the redrawn start of the default multi-start ends infeasible and the
     hover-sizing start succeeds, so no numeric check runs; the redrawn start alone is explained as before
     (the numeric check first in ``violated``, then IPOPT's residuals)."""
-    from hybridopt import api
-    from hybridopt.problem import problem_from_dict
+    from hybridopt.inputs.problem import problem_from_dict
+    from hybridopt.solvers import orchestrator as api
 
     problem = problem_from_dict({
         "architecture": "series_hybrid", "payload": "400 lb", "objective": "range",
@@ -441,7 +442,7 @@ def test_sensitivity_to_the_fixed_fuel_load():
 
 # problem files and the CLI -----------------------------------------------------------------------------------
 def test_problem_file_solves_via_the_cli(tmp_path, capsys):
-    from hybridopt.cli import main
+    from hybridopt.commands.main import main
 
     out = tmp_path / "out"
     assert main(["solve", str(ROOT / "problems" / "hybrid_400lb.yaml"), "--output", str(out)]) == 0
@@ -458,7 +459,7 @@ def test_problem_file_solves_via_the_cli(tmp_path, capsys):
 
 
 def test_match_command(tmp_path, capsys):
-    from hybridopt.cli import main
+    from hybridopt.commands.main import main
 
     assert main(["match", "--power", "100 hp", "--ratio", "1.5", "--output", str(tmp_path)]) == 0
     text = capsys.readouterr().out
@@ -481,8 +482,8 @@ def test_problem_files_fix_zero_and_select_branches():
 def test_v8_total_inflow_variant_selectable():
     """MODEL_NOTES V8 is a switch of the hybrid too (the shared trim blocks honour it): it solves and moves
     the range (V1/V8 are alternative readings of the momentum relation)."""
-    from hybridopt.api import solve
-    from hybridopt.problem import problem_from_dict
+    from hybridopt.inputs.problem import problem_from_dict
+    from hybridopt.solvers.orchestrator import solve
 
     base = {"architecture": "series_hybrid", "payload": "400 lb",
             "design": {"fuel_mass": "15 lb", "gear_ratio_I": 2.0, "gear_ratio_II": 0.3, "battery_power_fraction": 0,

@@ -1,4 +1,4 @@
-"""Series-hybrid missions: the design block and operating-point block shared by build() and hybridopt.mission
+"""Series-hybrid missions: the design block and operating-point block shared by build() and hybridopt.missions.mission
 (D7, D8, D10, D11); the battery in hover only, fuel always; off-design with the design frozen."""
 
 from __future__ import annotations
@@ -9,15 +9,15 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hybridopt import mission as M
-from hybridopt import units
-from hybridopt.api import parameter_values, solve, solve_off_design
 from hybridopt.architectures import series_hybrid as sh
-from hybridopt.cli import main
+from hybridopt.commands.main import main
 from hybridopt.components import battery
-from hybridopt.parameters import DeSmidt2020 as P
-from hybridopt.problem import load_problem
-from hybridopt.quantities import si_value
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.inputs.problem import load_problem
+from hybridopt.missions import mission as M
+from hybridopt.solvers.orchestrator import parameter_values, solve, solve_off_design
+from hybridopt.util import units
+from hybridopt.util.quantities import si_value
 
 LB = units.LB
 ROOT = Path(__file__).resolve().parents[1]
@@ -145,7 +145,7 @@ def test_off_design_far_from_the_design_point():
     each started from the design alone: the sized unknowns are frozen with the sizing variables
     (the NLP's design category) and a failed start is retried by continuation from the design's payload and tank; a
     continuation reproduces the direct solve where that one succeeds."""
-    from hybridopt.api import _design_walk, mission_solver
+    from hybridopt.solvers.orchestrator import _design_walk, mission_solver
 
     p = replace(load_problem(DROPOFF), off_design=())
     d = solve(p).best

@@ -1,4 +1,4 @@
-"""The one solve path (hybridopt.solving, api.solve): start points that never fail, retries before a branch is
+"""The one solve path (hybridopt.solvers.robust, api.solve): start points that never fail, retries before a branch is
 reported infeasible, honest reasons, and parameters honoured whatever was built before."""
 
 from __future__ import annotations
@@ -9,12 +9,14 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from hybridopt import api, solving, units
 from hybridopt.architectures import ic_engine as ic
 from hybridopt.architectures import series_hybrid as sh
-from hybridopt.nlp import Solution
-from hybridopt.parameters import DeSmidt2020 as P
-from hybridopt.problem import problem_from_dict
+from hybridopt.components.parameters import DeSmidt2020 as P
+from hybridopt.inputs.problem import problem_from_dict
+from hybridopt.optimizer.nlp import Solution
+from hybridopt.solvers import orchestrator as api
+from hybridopt.solvers import robust as solving
+from hybridopt.util import units
 
 LB = units.LB
 
@@ -195,7 +197,7 @@ def test_off_design_freezes_every_design_block_unknown(arch):
 
 def test_summary_names_the_reason_of_a_failure_that_violates_nothing():
     """'Violated constraints:' followed by nothing is gone: a failed branch prints IPOPT's reason instead."""
-    from hybridopt import report
+    from hybridopt.output import report
 
     p = _ic()
     sol = Solution("failed", False, 1.0, "range", "distance", "max", 37, 0.01, {}, {}, {}, {}, [], [], {},

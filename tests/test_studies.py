@@ -10,11 +10,12 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hybridopt import studies, units
-from hybridopt.api import solve_branch
-from hybridopt.cli import main
-from hybridopt.nlp import Solver
-from hybridopt.problem import load_problem
+from hybridopt.commands.main import main
+from hybridopt.inputs.problem import load_problem
+from hybridopt.optimizer.nlp import Solver
+from hybridopt.solvers.orchestrator import solve_branch
+from hybridopt.trades import studies
+from hybridopt.util import units
 
 ROOT = Path(__file__).resolve().parents[1]
 QUICK = ROOT / "problems" / "quickstart.yaml"

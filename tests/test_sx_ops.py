@@ -1,4 +1,4 @@
-"""hybridopt.sx_ops: SX arithmetic through SX.binary/SX.unary builds the very same NLP as CasADi's operators.
+"""hybridopt.util.sx_ops: SX arithmetic through SX.binary/SX.unary builds the very same NLP as CasADi's operators.
 
 The check is the strongest there is: every architecture's range NLP and two mission NLPs, built
 once with the fast path and once with CasADi's own operators, serialise to the identical CasADi function of
@@ -12,8 +12,10 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from hybridopt import _math, api, sx_ops
-from hybridopt.problem import load_problem
+from hybridopt.inputs.problem import load_problem
+from hybridopt.solvers import orchestrator as api
+from hybridopt.util import elementary as _math
+from hybridopt.util import sx_ops
 
 PROBLEMS = Path(__file__).resolve().parents[1] / "problems"
 

@@ -12,8 +12,8 @@ from hypothesis import strategies as st
 
 from hybridopt.components import transmission as tr
 from hybridopt.components.gears import stage_mass
-from hybridopt.parameters import DeSmidt2020
-from hybridopt.units import HP, RPM
+from hybridopt.components.parameters import DeSmidt2020
+from hybridopt.util.units import HP, RPM
 
 P_E = 100 * HP  # Table 4 / Figs 30-33 design input power, 745.7 W/hp
 OMEGA_E = 5000 * RPM  # design input speed

@@ -1,4 +1,4 @@
-"""Tests of hybridopt.units: conversion constants (MODEL_NOTES "Units and constants") and quantity parsing."""
+"""Tests of hybridopt.util.units: conversion constants (MODEL_NOTES "Units and constants") and quantity parsing."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hybridopt import units
-from hybridopt.units import UnitError, convert, parse_quantity, to_si
+from hybridopt.util import units
+from hybridopt.util.units import UnitError, convert, parse_quantity, to_si
 
 # --- conversion constants -----------------------------------------------------------------------------------
 
@@ -82,7 +82,7 @@ def test_energy_and_specific_energy_units_have_their_own_names():
 
 
 def test_energy_units_have_the_energy_kind():
-    from hybridopt.quantities import kind_of_unit
+    from hybridopt.util.quantities import kind_of_unit
 
     assert [kind_of_unit(u) for u in ("Wh", "kWh", "MJ", "N m", "Wh/kg")] == ["energy"] * 3 + ["torque", "specific"]
 

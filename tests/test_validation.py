@@ -10,11 +10,11 @@ from pathlib import Path
 
 import pytest
 
-from hybridopt import units
-from hybridopt.api import solve
-from hybridopt.cli import main
-from hybridopt.problem import load_problem
-from hybridopt.studies import run_sweep
+from hybridopt.commands.main import main
+from hybridopt.inputs.problem import load_problem
+from hybridopt.solvers.orchestrator import solve
+from hybridopt.trades.studies import run_sweep
+from hybridopt.util import units
 from hybridopt.validation.common import CLOSEST, Check, claim, closest, near, verdict
 
 ROOT = Path(__file__).resolve().parents[1]

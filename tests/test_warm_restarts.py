@@ -1,4 +1,4 @@
-"""A mission's warm restart starts near IPOPT's central path (hybridopt.nlp_ipopt.MISSION_WARM_OPTIONS: slacks and
+"""A mission's warm restart starts near IPOPT's central path (hybridopt.optimizer.ipopt.MISSION_WARM_OPTIONS: slacks and
 bound multipliers pushed to the barrier parameter, 1e-6). With the pushes of a range problem's warm start (1e-9),
 the 12-segment series-hybrid mission's restarts took 11 (+2 % payload), 4 (-2 %) and 23 (+5 %) iterations, and
 the -2 % one stopped 1.25e-5 (relative) short of the optimum while IPOPT reported success; now each takes 6
@@ -11,8 +11,9 @@ from pathlib import Path
 
 import pytest
 
-from hybridopt import api, nlp_ipopt
-from hybridopt.problem import load_problem
+from hybridopt.inputs.problem import load_problem
+from hybridopt.optimizer import ipopt as nlp_ipopt
+from hybridopt.solvers import orchestrator as api
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))

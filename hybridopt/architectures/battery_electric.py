@@ -21,12 +21,12 @@ from typing import Any
 
 from hybridopt import architectures
 from hybridopt.architectures import DesignVariable, blocks
+from hybridopt.architectures.flight import fly_point
 from hybridopt.components import battery, structure
-from hybridopt.flight import fly_point
-from hybridopt.nlp import NLP, Solver
-from hybridopt.numerics import fixed_point
-from hybridopt.parameters import DeSmidt2020, Parameters
-from hybridopt.quantities import dimensions_of, kind_of  # the one rule set (kind_of re-exported)
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.optimizer.nlp import NLP, Solver
+from hybridopt.util.numerics import fixed_point
+from hybridopt.util.quantities import dimensions_of, kind_of  # the one rule set (kind_of re-exported)
 
 NAME = "battery_electric"
 ENERGY = ("battery",)  # what a mission draws on
@@ -229,7 +229,7 @@ def design_block(nlp: NLP, branch: Branch, options: Options, params: Parameters,
     """The sized vehicle: parameters, design unknowns, closure (Eq 1) and the hover design point's limits.
 
     Returns (parameter symbols, design quantities, numeric guess). Shared by :func:`build` (the report's
-    range / endurance problems) and :mod:`hybridopt.mission` (any mission).
+    range / endurance problems) and :mod:`hybridopt.missions.mission` (any mission).
     """
     P = blocks.declare_parameters(nlp, params)
     m_p = nlp.parameter("payload_mass", g0["payload_mass"], kind="mass", doc="design payload")

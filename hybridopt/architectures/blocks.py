@@ -3,7 +3,7 @@ the electric drive chain and the battery discharge, each as a pure composition o
 
 Every block has a pure part (``*_performance``: explicit formulas, floats or symbols) used by both the NLP and
 the numeric reference procedure, and an NLP part (``*_block``) that declares the block's own unknowns and
-equalities in an :class:`~hybridopt.nlp.NLP`. Mission segments of later issues instantiate the same blocks.
+equalities in an :class:`~hybridopt.optimizer.nlp.NLP`. Mission segments of later issues instantiate the same blocks.
 """
 
 from __future__ import annotations
@@ -23,9 +23,9 @@ from hybridopt.architectures.vocabulary import (  # noqa: F401 (options_vocabula
 from hybridopt.architectures.vocabulary import constraint_tuple as _constraint_tuple
 from hybridopt.architectures.vocabulary import objective_tuple as _objective_tuple
 from hybridopt.components import airframe, atmosphere, battery, electric_machine, esc, gears, rotor
-from hybridopt.nlp import NLP
-from hybridopt.parameters import Parameters
-from hybridopt.quantities import kind_of_unit
+from hybridopt.components.parameters import Parameters
+from hybridopt.optimizer.nlp import NLP
+from hybridopt.util.quantities import kind_of_unit
 
 Params = Any  # a Parameters instance (floats) or a namespace of CasADi symbols with the same names
 

@@ -69,7 +69,7 @@ REQUIRED: dict[str, Member] = {
 ELECTRIC_SPEED_SWEEP_KEYS = ("range", "cruise.battery_power", "cruise.tip_speed", "cruise.rotor_speed",
                              "cruise.motor_current", "cruise.motor_voltage", "cruise.motor_torque", "cruise.c_rate",
                              "cruise.rotor_power")
-#: (the panels' labels and units come from the quantity registry, hybridopt.quantities)
+#: (the panels' labels and units come from the quantity registry, hybridopt.util.quantities)
 ELECTRIC_SPEED_PANELS = ("range", "cruise.battery_power", "cruise.tip_speed", "cruise.motor_current")
 
 

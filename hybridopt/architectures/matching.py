@@ -30,12 +30,12 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt import units
 from hybridopt.architectures import blocks
 from hybridopt.components import electric_machine, engine, gears
-from hybridopt.nlp import NLP, Solver
-from hybridopt.numerics import golden_min
-from hybridopt.parameters import DeSmidt2020, Parameters
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.optimizer.nlp import NLP, Solver
+from hybridopt.util import units
+from hybridopt.util.numerics import golden_min
 
 #: WOT-equivalent mean piston speed v_pst/beta [m/s] of the engine at the minimum-m_egg point, found by
 #: :func:`match_scan` for 50-150 hp and n_gb,I = 0.75-2 (12.7-12.9 m/s): used only for starting guesses

@@ -7,8 +7,8 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from typing import Any
 
-from hybridopt import expressions
-from hybridopt.quantities import KINDS, AllNames, kind_of, kind_of_dimension
+from hybridopt.util import expressions
+from hybridopt.util.quantities import KINDS, AllNames, kind_of, kind_of_dimension
 
 
 def constraint_tuple(c: Any) -> tuple[str, str, float]:
@@ -73,7 +73,7 @@ def _old_attribute(self: Any, old: str, new: str) -> Any:
 
 def expression_output(nlp: Any, text: str, q: Mapping[str, Any]) -> None:
     """Register an objective or constraint given as an expression of named quantities (``range / gross_mass``,
-    :mod:`hybridopt.expressions`) as the NLP output of that name, so that it is solved, reported and swept like
+    :mod:`hybridopt.util.expressions`) as the NLP output of that name, so that it is solved, reported and swept like
     any quantity; a plain name is left to the caller."""
     if text in nlp.outputs or expressions.is_plain_name(text):
         return

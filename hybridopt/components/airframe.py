@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from hybridopt import units
-from hybridopt._math import Scalar, arctan, sqrt
-from hybridopt.parameters import DeSmidt2020 as _P
+from hybridopt.components.parameters import DeSmidt2020 as _P
+from hybridopt.util import units
+from hybridopt.util.elementary import Scalar, arctan, sqrt
 
 
 def drag_area(mass: Scalar, *, coeff: float = _P.drag_area_coeff, mass_in_lb: bool = False) -> Scalar:

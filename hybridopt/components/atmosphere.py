@@ -13,7 +13,7 @@ Every function accepts floats, numpy arrays and CasADi symbols alike; SI units t
 
 from __future__ import annotations
 
-from hybridopt._math import Scalar, exp, sqrt, where
+from hybridopt.util.elementary import Scalar, exp, sqrt, where
 
 #: ISA constants (ISO 2533:1975 Table 1)
 SEA_LEVEL_TEMPERATURE = 288.15  # T0 [K]

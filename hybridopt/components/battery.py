@@ -7,8 +7,8 @@ current root. E4: Eq 47 is C_rate = 3600/t_d.
 
 from __future__ import annotations
 
-from hybridopt._math import Scalar, exp, fmax, sqrt, where
-from hybridopt.parameters import DeSmidt2020 as _P
+from hybridopt.components.parameters import DeSmidt2020 as _P
+from hybridopt.util.elementary import Scalar, exp, fmax, sqrt, where
 
 
 def pack(n_series: Scalar, n_parallel: Scalar, *, cell_voltage: float = _P.cell_voltage,

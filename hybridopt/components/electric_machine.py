@@ -13,9 +13,9 @@ from __future__ import annotations
 
 import math
 
-from hybridopt import units
-from hybridopt._math import Scalar, sqrt
-from hybridopt.parameters import DeSmidt2020 as _P
+from hybridopt.components.parameters import DeSmidt2020 as _P
+from hybridopt.util import units
+from hybridopt.util.elementary import Scalar, sqrt
 
 
 def mass(torque_max: Scalar, *, coeff: float = _P.machine_mass_coeff, exponent: float = _P.machine_mass_exp

@@ -29,8 +29,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from hybridopt._math import Scalar, power, sqrt
-from hybridopt.parameters import DeSmidt2020 as _P
+from hybridopt.components.parameters import DeSmidt2020 as _P
+from hybridopt.util.elementary import Scalar, power, sqrt
 
 # Map torque rises with displacement at fixed (Omega, beta) only while v_pst/beta < 8/3 v_TQ (D1): with
 # P ~ V ~ S^3, Eq 67 is TQ ~ S^4 (4 v_TQ^2 beta + 2 u v_TQ - u^2/beta), u = S Omega/pi; dTQ/dS = 0 gives

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from hybridopt._math import Scalar
-from hybridopt.parameters import DeSmidt2020 as _P
+from hybridopt.components.parameters import DeSmidt2020 as _P
+from hybridopt.util.elementary import Scalar
 
 
 def output_power(motor_input_power: Scalar, n_rotors: Scalar) -> Scalar:

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from hybridopt import units
-from hybridopt._math import Scalar
-from hybridopt.parameters import DeSmidt2020 as _P
+from hybridopt.components.parameters import DeSmidt2020 as _P
+from hybridopt.util import units
+from hybridopt.util.elementary import Scalar
 
 _GRAM = 1e-3  # kg; Eq 85 is a fit in grams
 

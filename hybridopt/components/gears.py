@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import math
 
-from hybridopt._math import Scalar, cos, sin, sqrt
-from hybridopt.parameters import DeSmidt2020 as _P
+from hybridopt.components.parameters import DeSmidt2020 as _P
+from hybridopt.util.elementary import Scalar, cos, sin, sqrt
 
 
 def contact_coefficient(modulus: float = _P.gear_modulus, poisson: float = _P.gear_poisson) -> Scalar:

@@ -13,9 +13,9 @@ import math
 
 import numpy as np
 
-from hybridopt import units
-from hybridopt._math import Scalar, cos, sin, sqrt
-from hybridopt.parameters import DeSmidt2020 as _P
+from hybridopt.components.parameters import DeSmidt2020 as _P
+from hybridopt.util import units
+from hybridopt.util.elementary import Scalar, cos, sin, sqrt
 
 
 def disk_area(radius: Scalar) -> Scalar:

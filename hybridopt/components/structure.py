@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from hybridopt._math import Scalar
-from hybridopt.parameters import DeSmidt2020 as _P
+from hybridopt.components.parameters import DeSmidt2020 as _P
+from hybridopt.util.elementary import Scalar
 
 
 def structural_mass(carried_mass: Scalar, *, fraction: float = _P.structural_fraction) -> Scalar:

@@ -49,9 +49,9 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from hybridopt._math import Scalar
 from hybridopt.components.gears import _K_GEAR, stage_mass
-from hybridopt.parameters import DeSmidt2020 as _P
+from hybridopt.components.parameters import DeSmidt2020 as _P
+from hybridopt.util.elementary import Scalar
 
 LAYOUTS = ("H", "X")
 MULTIPLICITIES = {"H": (1, 2, 4), "X": (1, 1, 4)}

@@ -15,8 +15,8 @@ import numpy as np
 
 from hybridopt.architectures.battery_electric import Branch, close_design, cruise_numeric
 from hybridopt.components import battery
-from hybridopt.numerics import golden_max
-from hybridopt.parameters import DeSmidt2020, Parameters
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.util.numerics import golden_max
 
 DEFAULT_SPEEDS = np.linspace(2.0, 80.0, 40)
 

@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 
 from hybridopt.architectures.ic_engine import Branch, close_design, cruise_node_numeric, cruise_numeric, node_masses
-from hybridopt.numerics import golden_max
-from hybridopt.parameters import DeSmidt2020, Parameters
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.util.numerics import golden_max
 
 DEFAULT_SPEEDS = np.linspace(2.0, 80.0, 40)
 

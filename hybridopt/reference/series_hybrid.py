@@ -20,8 +20,8 @@ from typing import Any
 import numpy as np
 
 from hybridopt.architectures.series_hybrid import Branch, close_design, mission_numeric
-from hybridopt.numerics import golden_max
-from hybridopt.parameters import DeSmidt2020, Parameters
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.util.numerics import golden_max
 
 DEFAULT_SPEEDS = np.linspace(10.0, 60.0, 26)
 QUAD_GEARED = Branch(4, "geared", "geared")

@@ -19,8 +19,8 @@ from pathlib import Path
 
 import yaml
 
-from hybridopt.outputs import write_text_atomic
-from hybridopt.provenance import file_sha256, provenance
+from hybridopt.output.provenance import file_sha256, provenance
+from hybridopt.util.files import write_text_atomic
 from hybridopt.validation import common
 from hybridopt.validation.battery_electric import battery_electric_rows
 from hybridopt.validation.common import CLOSEST, CLOSEST_LABEL, closest
@@ -39,8 +39,8 @@ def validate(problems: str | Path | None = None, output: str | Path = "results")
     """Run every in-scope check, redraw the figures into ``output/figures`` and write ``output/validation.md``,
     ``output/validation.json`` (every check's numbers) and ``output/provenance.yaml``; ``problems`` defaults to
     the shipped problem files."""
-    from hybridopt import shipped
-    from hybridopt.api import clear_cache
+    from hybridopt.inputs import shipped
+    from hybridopt.solvers.orchestrator import clear_cache
 
     problems = shipped.problems_dir() if problems is None else problems
     clear_cache()  # the table must not depend on solvers built (with other starting values) before

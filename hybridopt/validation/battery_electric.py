@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from hybridopt import plots_validation as vplots
-from hybridopt import units
+from hybridopt.output.plots import validation as vplots
+from hybridopt.util import units
 from hybridopt.validation.common import (
     CLOSEST_LABEL,
     LB,

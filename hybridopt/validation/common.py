@@ -14,10 +14,10 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt import units
-from hybridopt.problem import Problem, load_problem
-from hybridopt.studies import StudyResult as SweepResult
-from hybridopt.studies import run_sweep
+from hybridopt.inputs.problem import Problem, load_problem
+from hybridopt.trades.studies import StudyResult as SweepResult
+from hybridopt.trades.studies import run_sweep
+from hybridopt.util import units
 
 LB, MI = units.LB, units.MILE
 

@@ -11,9 +11,9 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt import plots_validation as vplots
-from hybridopt import units
-from hybridopt.problem import Problem
+from hybridopt.inputs.problem import Problem
+from hybridopt.output.plots import validation as vplots
+from hybridopt.util import units
 from hybridopt.validation.common import (
     CLOSEST_LABEL,
     LB,

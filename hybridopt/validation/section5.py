@@ -9,11 +9,11 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt import plots_validation as vplots
-from hybridopt import units
-from hybridopt.api import solve
-from hybridopt.parameters import DeSmidt2020
-from hybridopt.problem import load_problem
+from hybridopt.components.parameters import DeSmidt2020
+from hybridopt.inputs.problem import load_problem
+from hybridopt.output.plots import validation as vplots
+from hybridopt.solvers.orchestrator import solve
+from hybridopt.util import units
 from hybridopt.validation.common import CLOSEST_LABEL, LB, MI, Check, Row, claim, closest, row, sweep, xy
 
 ARCHS = (("battery_electric", "battery-electric"), ("ic_engine", "IC engine"), ("series_hybrid", "hybrid"))

@@ -10,12 +10,13 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt import plots, units
-from hybridopt import plots_validation as vplots
-from hybridopt.api import solve
 from hybridopt.architectures import matching
-from hybridopt.plots_matching import figure_48_50
-from hybridopt.problem import Problem, load_problem
+from hybridopt.inputs.problem import Problem, load_problem
+from hybridopt.output.plots import standard as plots
+from hybridopt.output.plots import validation as vplots
+from hybridopt.output.plots.matching import figure_48_50
+from hybridopt.solvers.orchestrator import solve
+from hybridopt.util import units
 from hybridopt.validation.common import CLOSEST_LABEL, MI, QUALITATIVE, Check, Row, claim, closest, near, row, sweep
 from hybridopt.validation.hybrid_studies import hybrid_study_rows
 

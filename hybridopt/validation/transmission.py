@@ -6,9 +6,9 @@ from pathlib import Path
 
 import numpy as np
 
-from hybridopt import plots_validation as vplots
-from hybridopt import units
 from hybridopt.components import transmission
+from hybridopt.output.plots import validation as vplots
+from hybridopt.util import units
 from hybridopt.validation.common import Row, claim, near, row
 
 

@@ -13,9 +13,9 @@ import math
 from pathlib import Path
 from typing import Any
 
-from hybridopt import units
-from hybridopt.api import solve
-from hybridopt.problem import load_problem
+from hybridopt.inputs.problem import load_problem
+from hybridopt.solvers.orchestrator import solve
+from hybridopt.util import units
 
 KG, KM = 1.0, 1000.0
 

@@ -12,6 +12,7 @@ import casadi as ca
 
 from hybridopt import architectures
 from hybridopt.architectures import blocks
+from hybridopt.architectures.flight import fly_on_fuel
 from hybridopt.architectures.ic_engine.model import (
     NAME,
     OBJECTIVES,
@@ -24,9 +25,8 @@ from hybridopt.architectures.ic_engine.model import (
 )
 from hybridopt.architectures.ic_engine.numeric import default_guess, initial_guess
 from hybridopt.components import engine, transmission
-from hybridopt.flight import fly_on_fuel
-from hybridopt.nlp import NLP, Solver
-from hybridopt.parameters import DeSmidt2020, Parameters
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.optimizer.nlp import NLP, Solver
 
 _BRANCH, _OPTIONS = Branch(), Options()  # the defaults of build, named once (B008: imported, not seen as frozen)
 
@@ -42,7 +42,7 @@ def design_block(nlp: NLP, branch: Branch, options: Options, params: Parameters,
     (Fig 28, D1), the closure (Eq 55) on its stable root.
 
     Returns (parameter symbols, design quantities, numeric guess). Shared by :func:`build` (the report's
-    range / endurance problems) and :mod:`hybridopt.mission` (any mission).
+    range / endurance problems) and :mod:`hybridopt.missions.mission` (any mission).
     """
     g0 = {**default_guess(branch), **{k: v for k, v in g0.items() if v is not None}}
     P = blocks.declare_parameters(nlp, params)

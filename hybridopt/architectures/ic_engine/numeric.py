@@ -11,7 +11,6 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt import units
 from hybridopt.architectures import blocks
 from hybridopt.architectures.ic_engine.model import (
     STAGES,
@@ -24,8 +23,9 @@ from hybridopt.architectures.ic_engine.model import (
     node_masses,
 )
 from hybridopt.components import engine, transmission
-from hybridopt.numerics import fixed_point
-from hybridopt.parameters import DeSmidt2020, Parameters
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.util import units
+from hybridopt.util.numerics import fixed_point
 
 
 # numeric sizing (fixed point) -- the cheap closed-form start and the reference's inner loop ---------------

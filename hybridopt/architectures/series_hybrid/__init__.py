@@ -17,7 +17,7 @@ finds the minimum-fuel running line of Eqs 115-118 itself), the Eq 109 generator
 point (Eq 67/75, throttle <= 1, redline) and the D5 limits); range = integral of v/mdot over the fuel burned
 (Eq 74).
 
-Missions (:mod:`hybridopt.mission`; ``ENERGY`` = fuel and battery): the vehicle is :func:`design_block` (the
+Missions (:mod:`hybridopt.missions.mission`; ``ENERGY`` = fuel and battery): the vehicle is :func:`design_block` (the
 sizing above without the cruise, the D11 hover segment or its fuel bound), every segment point a
 :func:`point_block` at its own mass and speed. Battery use (D8, a project decision): in a hover point (mode
 'hover') the battery supplies gamma_bpf P_esc,in of that point - the design point's split - and the

@@ -10,12 +10,12 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from hybridopt import units
-from hybridopt._math import sqrt
 from hybridopt.architectures import DesignVariable, blocks, matching
+from hybridopt.architectures.flight import node_masses
 from hybridopt.components import battery, engine, fuel, structure
-from hybridopt.flight import node_masses
-from hybridopt.quantities import dimensions_of, kind_of  # noqa: F401 (kind_of: re-exported)
+from hybridopt.util import units
+from hybridopt.util.elementary import sqrt
+from hybridopt.util.quantities import dimensions_of, kind_of  # noqa: F401 (kind_of: re-exported)
 
 NAME = "series_hybrid"
 ENERGY = ("fuel", "battery")  # what a mission draws on (the battery only in hover, D8)
@@ -85,7 +85,7 @@ MASS_ITEMS = [("rotors", "rotor_mass", True), ("motors", "motor_mass", True),
               ("engine", "engine_mass", False), ("fuel tank", "fuel_tank_mass", False),
               ("structure", "structure_mass", False), ("battery", "battery_mass", False),
               ("fuel", "fuel_mass", False), ("payload", "payload_mass", False)]
-#: outputs of a sweep row (hybridopt.api.run_sweep) and of the speed sweep at a solved design
+#: outputs of a sweep row (hybridopt.solvers.orchestrator.run_sweep) and of the speed sweep at a solved design
 SWEEP_OUTPUTS = ("gross_mass", "empty_mass", "fuel_mass", "gear_ratio_I", "gear_ratio_II", "battery_power_fraction",
                  "hover_time", "generator_speed", "cruise_speed", "range", "hover_endurance", "rotor_diameter",
                  "rotor_mass", "motor_mass", "gearbox_II_mass", "esc_mass", "generator_mass", "gearbox_I_mass",

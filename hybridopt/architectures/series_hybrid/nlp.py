@@ -11,6 +11,7 @@ import casadi as ca
 
 from hybridopt import architectures
 from hybridopt.architectures import blocks, matching
+from hybridopt.architectures.flight import fly_on_fuel
 from hybridopt.architectures.series_hybrid.model import (
     DESIGN_VARIABLES,
     NAME,
@@ -25,9 +26,8 @@ from hybridopt.architectures.series_hybrid.model import (
     stage_efficiencies,
 )
 from hybridopt.architectures.series_hybrid.numeric import default_guess, diagnose, initial_guess
-from hybridopt.flight import fly_on_fuel
-from hybridopt.nlp import NLP, Solver
-from hybridopt.parameters import DeSmidt2020, Parameters
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.optimizer.nlp import NLP, Solver
 
 _BRANCH, _OPTIONS = Branch(), Options()  # the defaults of build, named once (B008: imported, not seen as frozen)
 
@@ -89,8 +89,8 @@ def design_block(nlp: NLP, branch: Branch, options: Options, params: Parameters,
     Eq 110 root, the closure (Eq 88) and the hover motor-current limit. Returns (parameter symbols, design
     quantities, numeric guess of :func:`initial_guess`). The design quantities carry every output of
     :func:`design_point` plus ``fuel_capacity`` (= ``fuel_mass``), the design variables and
-    ``engine_displacement``: what :func:`point_block` and :mod:`hybridopt.mission` read. Shared by
-    :func:`build` (the report's range / endurance problems) and :mod:`hybridopt.mission` (any mission).
+    ``engine_displacement``: what :func:`point_block` and :mod:`hybridopt.missions.mission` read. Shared by
+    :func:`build` (the report's range / endurance problems) and :mod:`hybridopt.missions.mission` (any mission).
     """
     g0 = {**default_guess(branch), **{k: v for k, v in g0.items() if v is not None}}
     gs = initial_guess(g0, g0["payload_mass"], branch, params, options)

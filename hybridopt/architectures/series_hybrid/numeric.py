@@ -12,7 +12,6 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt import units
 from hybridopt.architectures import blocks, matching
 from hybridopt.architectures.series_hybrid.model import (
     Branch,
@@ -25,8 +24,9 @@ from hybridopt.architectures.series_hybrid.model import (
     stage_efficiencies,
 )
 from hybridopt.components import electric_machine, engine
-from hybridopt.numerics import fixed_point
-from hybridopt.parameters import DeSmidt2020, Parameters
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.util import units
+from hybridopt.util.numerics import fixed_point
 
 _BRANCH = Branch()  # the signatures' default, named once: ruff's B008 cannot see that an imported Branch is frozen
 

@@ -1,0 +1,232 @@
+"""YAML problem files: the format, its validation (file, key path, line, what is allowed), its JSON Schema,
+and the translation into NLP builds and solves.
+
+Reading is in three steps: :mod:`hybridopt.inputs.safe_yaml` reads the text with resource limits and refuses
+duplicate keys; the semantic pass (:mod:`hybridopt.inputs.checks` for the plain sections,
+:mod:`hybridopt.inputs.studies` for sweeps, Pareto fronts, missions and off-design cases) checks every value
+against its admissible range (:mod:`hybridopt.components.limits`, the parameter metadata); :func:`problem_from_dict`
+assembles the :class:`Problem`. docs/problem-files.md and ``hybridopt schema`` (:mod:`hybridopt.inputs.schema`)
+describe the same format.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+from hybridopt import architectures
+from hybridopt.components import limits
+from hybridopt.components.parameters import DeSmidt2020, Parameters
+from hybridopt.inputs import checks, safe_yaml, studies
+from hybridopt.inputs import conditions as cond
+from hybridopt.inputs.checks import SOLVER_KEYS, Ctx, ProblemError
+from hybridopt.inputs.studies import sweep_dimension
+from hybridopt.util.suggest import did_you_mean
+
+__all__ = ["PARAMETER_SETS", "SOLVER_KEYS", "TOP_KEYS", "Problem", "ProblemError", "json_schema", "load_problem",
+           "problem_from_dict", "sweep_dimension"]
+
+PARAMETER_SETS: dict[str, Parameters] = {"DeSmidt2020": DeSmidt2020}
+TOP_KEYS = {
+    "name": "a title for the study (string)",
+    "architecture": "the propulsion architecture (see docs/problem-files.md)",
+    "parameters": f"parameter set name, one of {list(PARAMETER_SETS)} (default DeSmidt2020)",
+    "overrides": "mapping of parameter name -> value with unit, e.g. {structural_fraction: 0.3}",
+    "battery": "the battery by pack-level specific energy instead of cell data, e.g. {specific_energy: 250 Wh/kg}",
+    "payload": "design payload, a positive mass such as '400 lb' (required)",
+    "design": "mapping of design variables -> fixed value, 'free' or {min, max, initial}",
+    "branches": "mapping of discrete choices, e.g. {n_rotors: [4, 6, 8], drive: [geared, direct]}",
+    "objective": "a named objective, or {maximize|minimize: quantity}",
+    "constraints": "list of strings 'quantity >= value unit', e.g. 'hover_endurance >= 10 min'",
+    "variants": "mapping of model variants (MODEL_NOTES V1-V8) of the architecture",
+    "solver": f"mapping {{multistart: int in [1, {limits.MAX_MULTISTART}], verbose: bool}}",
+    "output": "output folder (relative to the current directory), default out/<file stem>",
+    "sweep": "mapping name -> list of values or {from, to, points}; names: payload, a design variable or a "
+             f"parameter; several names give the full factorial, the last one varies fastest; at most "
+             f"{limits.MAX_SWEEP_POINTS} points unless confirmed (--allow-large-sweep)",
+    "pareto": "mapping {versus: quantity or payload, sense: max|min, points: int >= 3}: the Pareto front of the "
+              "objective against a second quantity (epsilon constraint)",
+    "mission": "the design mission: a list of segments (hover, cruise, payload_change, reserve), see "
+               "docs/problem-files.md",
+    "mission_payload": "payload at takeoff on the design mission, a mass >= 0 (default: the design payload)",
+    "off_design": "list of off-design missions flown by the frozen design: {name, mission, payload, "
+                  "fuel_fraction, objective, sweep, conditions, vertical_takeoff_landing}",
+    "conditions": "the design condition {altitude, temperature_offset, battery_temperature}, e.g. "
+                  "{altitude: 2000 m, temperature_offset: 20 K}; default sea level ISA",
+    "map": "architecture map of a comparison: {x: {NAME: {from, to, points}}, y: {NAME: {from, to, points}}}; "
+           "names: payload, a parameter, a design variable, mission.<segment name>.distance|duration",
+    "vertical_takeoff_landing": "true (default) or false: every mission takes off at its takeoff mass and lands at "
+                                "its landing mass vertically, checked as hovers against the design's limits",
+}
+
+
+@dataclass
+class Problem:
+    """A validated problem (SI values)."""
+
+    name: str
+    architecture: str
+    params: Parameters
+    payload: float
+    design: dict[str, dict[str, Any]]  # name -> {"fixed": value} or {"min", "max", "initial"}
+    branch_spec: dict[str, tuple[Any, ...]] = field(default_factory=dict)
+    objective: str = "range"
+    sense: str = "max"
+    constraints: tuple[tuple[str, str, float], ...] = ()
+    constraint_text: tuple[str, ...] = ()
+    variants: dict[str, Any] = field(default_factory=dict)
+    multistart: int = 2  # checks.DEFAULT_MULTISTART: the hover-sizing start and one redrawn
+    verbose: bool = False
+    output: str = "out/problem"
+    source: str = "<dict>"
+    overrides: dict[str, float] = field(default_factory=dict)
+    sweep: dict[str, list[float]] = field(default_factory=dict)
+    pareto: dict[str, Any] = field(default_factory=dict)
+    mission: Any = None  # hybridopt.missions.mission.Mission
+    mission_payload: float | None = None
+    off_design: tuple[dict[str, Any], ...] = ()
+    conditions: dict[str, float] = field(default_factory=dict)  # the given design condition (SI: m, K)
+
+    @property
+    def arch(self) -> ModuleType:
+        """The architecture module."""
+        return architectures.get(self.architecture)
+
+    def options(self, objective: str | None = None, sense: str | None = None, constraints: bool = True) -> Any:
+        """NLP build options of this problem (optionally with another objective and without constraints)."""
+        opts = self.arch.make_options(objective or self.objective, sense if objective else (sense or self.sense),
+                                      self.constraints if constraints else (), self.variants)
+        return replace(opts, rotor_limits=True) if self.rotor_limits else opts
+
+    @property
+    def rotor_limits(self) -> bool:
+        """Whether the tip-Mach and blade-loading limits are posed: with a ``conditions`` section or an override
+        of either limit (without, the report's NLP row for row)."""
+        return bool(self.conditions) or bool({"tip_mach_max", "blade_loading_max"} & set(self.overrides)) or any(
+            c.get("conditions") for c in self.off_design)
+
+    def branches(self) -> list[Any]:
+        return self.arch.branches(self.branch_spec)
+
+    def bounds(self, branch: Any) -> dict[str, tuple[float, float]]:
+        """SI bounds of the branch's design variables (a fixed value is equal bounds)."""
+        return {name: (spec["fixed"], spec["fixed"]) if "fixed" in spec else (spec["min"], spec["max"])
+                for name, spec in self.design.items() if name not in branch.inactive}
+
+    def initial(self, branch: Any) -> dict[str, float]:
+        """SI initial guesses of the branch's design variables (and the payload)."""
+        g: dict[str, float] = {"payload_mass": self.payload}
+        for name, spec in self.design.items():
+            if name not in branch.inactive:
+                v = spec.get("fixed", spec.get("initial"))
+                g[name] = v if v is not None else self.arch.default_initial(name, self.payload)
+        return g
+
+
+def load_problem(path: str | Path, *, allow_large_sweep: bool = False) -> Any:
+    """Read and validate a YAML problem file; raise :class:`ProblemError` on any bad input. A file whose
+    ``architecture`` is a list or ``all`` gives a :class:`hybridopt.inputs.compare.Comparison`.
+
+    ``allow_large_sweep`` confirms a sweep, off-design sweep or Pareto front above
+    :data:`hybridopt.components.limits.MAX_SWEEP_POINTS` points (the CLI's ``--allow-large-sweep``).
+    """
+    path = Path(path)
+    try:
+        data, node = safe_yaml.load(safe_yaml.read_text(path))
+        lines = safe_yaml.line_index(node)
+    except safe_yaml.YamlInputError as e:
+        raise ProblemError(str(path), e.key, e.message, e.line) from None
+    from hybridopt.inputs.compare import comparison_from_dict, is_comparison
+
+    if is_comparison(data):
+        return comparison_from_dict(data, source=str(path), lines=lines, default_output=f"out/{path.stem}",
+                                    allow_large_sweep=allow_large_sweep)
+    return problem_from_dict(data, source=str(path), lines=lines, default_output=f"out/{path.stem}",
+                             allow_large_sweep=allow_large_sweep)
+
+
+def _architecture(ctx: Ctx, data: Mapping[str, Any]) -> tuple[str, ModuleType, Parameters, dict[str, float]]:
+    arch = data.get("architecture")
+    if arch is None:
+        raise ctx.err("architecture", f"missing; allowed: {architectures.names()}")
+    if not isinstance(arch, str) or arch not in architectures.names():
+        raise ctx.err("architecture", f"unknown architecture {arch!r}; {did_you_mean(arch, architectures.names())}"
+                      f"allowed: {architectures.names()}")
+    pset = data.get("parameters", "DeSmidt2020")
+    if not isinstance(pset, str) or pset not in PARAMETER_SETS:
+        raise ctx.err("parameters", f"unknown parameter set {pset!r}; {did_you_mean(pset, PARAMETER_SETS)}"
+                      f"allowed: {list(PARAMETER_SETS)}")
+    overrides = checks.overrides(ctx, data, PARAMETER_SETS[pset], arch)
+    params = PARAMETER_SETS[pset].replace(**overrides) if overrides else PARAMETER_SETS[pset]
+    params, overrides = checks.battery(ctx, data, params, overrides)
+    return arch, architectures.get(arch), params, overrides
+
+
+def _payload(ctx: Ctx, data: Mapping[str, Any]) -> float:
+    if "payload" not in data:
+        raise ctx.err("payload", "missing; give the design payload as a mass, e.g. payload: 400 lb")
+    return ctx.qty("payload", data["payload"], "mass")
+
+
+def _mission(ctx: Ctx, data: Mapping[str, Any], payload: float, mission_payload: float | None,
+             sweep: Mapping[str, list[float]]) -> Any:
+    """The design mission (None without one), checked to carry what it drops at every payload it is flown
+    with: the mission payload, else the design payload or each swept one (the design mission carries it)."""
+    if "mission" not in data:
+        return None
+    from hybridopt.missions.mission import parse_mission  # only for a problem with a mission
+
+    mission = parse_mission(data["mission"], ctx.err, ctx.qty)
+    carried = [mission_payload] if mission_payload is not None else sweep.get("payload", [payload])
+    studies.check_payload_on_board(ctx, "mission", mission, carried)
+    return mission
+
+
+def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, int] | None = None,
+                      default_output: str = "out/problem", allow_large_sweep: bool = False) -> Problem:
+    """Validate a problem given as a mapping (the YAML content); raise :class:`ProblemError`."""
+    ctx = Ctx(source, lines or {}, allow_large_sweep)
+    if not isinstance(data, Mapping):
+        raise ctx.err("", "the file must be a mapping of keys (see docs/problem-files.md)")
+    ctx.known("", data, TOP_KEYS)
+    if "map" in data:
+        raise ctx.err("map", "only in a comparison (architecture: a list or all)")
+    arch, A, params, overrides = _architecture(ctx, data)
+    conditions = cond.design_conditions(ctx, data, params, overrides)
+    params = params.replace(**conditions) if conditions else params
+    payload = _payload(ctx, data)
+    design = checks.design(ctx, data, A)
+    branch_spec = checks.branches(ctx, data, A, design)
+    sweep = studies.sweep(ctx, data.get("sweep"), params, A)
+    mission_payload = studies.mission_payload(ctx, data, data.get("mission"))
+    vertical = checks.flag(ctx, data, "vertical_takeoff_landing", True)
+    mission = _mission(ctx, data, payload, mission_payload, sweep)
+    if mission is not None and vertical:
+        from hybridopt.missions.mission import design_checks
+
+        mission = replace(mission, vertical=design_checks(mission, mission_payload))
+    objective, sense = checks.objective(ctx, data, A, mission)
+    cons, ctext = checks.constraints(ctx, data, A, mission)
+    variants = checks.variants(ctx, data, A)
+    checks.variant_quantities(ctx, A, variants, objective, cons, design)
+    multistart, verbose = checks.solver(ctx, data)
+    return Problem(
+        name=checks.text_key(ctx, data, "name", Path(source).stem, "a string"), architecture=arch, params=params,
+        payload=payload, design=design, branch_spec=branch_spec, objective=objective, sense=sense,
+        constraints=tuple(cons), constraint_text=tuple(ctext), variants=variants,
+        multistart=multistart, verbose=verbose,
+        output=checks.text_key(ctx, data, "output", default_output, "a folder path"), source=source,
+        overrides=overrides, sweep=sweep, pareto=studies.pareto(ctx, data.get("pareto"), A, bool(sweep)),
+        mission=mission, mission_payload=mission_payload,
+        off_design=studies.off_design(ctx, data, payload, params, vertical),
+        conditions=conditions)
+
+
+def json_schema() -> dict[str, Any]:
+    """JSON Schema (draft 2020-12) of the problem-file format (see :func:`hybridopt.inputs.schema.json_schema`)."""
+    from hybridopt.inputs.schema import json_schema as schema
+
+    return schema()

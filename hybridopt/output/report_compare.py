@@ -1,0 +1,221 @@
+"""Outputs of a comparison and of an architecture map: the comparison table, ``result.yaml`` with its
+``comparison:`` list, payload-range CSV files, ``map.csv``; each architecture's full result in its subfolder."""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from hybridopt.output import report, yaml_text
+from hybridopt.util.files import make_folder, write_text_atomic
+from hybridopt.util.quantities import display_unit, label, to_display
+
+OK = ("optimal", "acceptable")
+TABLE = (("gross_mass", "gross"), ("empty_mass", "empty"), ("battery_mass", "battery"), ("fuel_mass", "fuel"),
+         ("mission.battery_charge_used", "charge used"), ("fuel_used", "fuel used"), ("mission_time", "time"))
+
+
+def _q(v: float, kind: str) -> dict[str, Any]:
+    from hybridopt.util.quantities import si_unit
+
+    return {"value": v if math.isfinite(v) else None, "unit": si_unit(kind)}
+
+
+def _cell(sol: Any, name: str, system: str) -> str:
+    if sol is None or name not in sol.values:
+        return "-"
+    if name == "mission.battery_charge_used":
+        return f"{100 * sol[name]:.0f} %"
+    v, u = sol.display(name, system)
+    return f"{report._fmt(v)} {u}".strip()
+
+
+def _fixed_text(cmp: Any, arch: str, system: str) -> str:
+    from hybridopt.util.quantities import kind_of
+
+    items = [f"{n} = {report._fmt(to_display(v, kind_of(n), system)[0])} {to_display(v, kind_of(n), system)[1]}"
+             .strip() for n, v in cmp.fixed(arch)]
+    return ", ".join(items) or "nothing (every design variable free)"
+
+
+def comparison_summary(res: Any, system: str = "us") -> str:
+    """The comparison table (one row per architecture), the winner and its margin, what was fixed and what
+    ignored per architecture."""
+    cmp = res.comparison
+    p0 = next(iter(cmp.problems.values()))
+    lines = [f"hybridopt comparison: {cmp.name} (payload {report._fmt(to_display(p0.payload, 'mass', system)[0])} "
+             f"{display_unit('mass', system)}, objective: {cmp.sense} {cmp.objective})"]
+    head = f"  {'architecture':<17} {'status':<11} {'best branch':<26} {cmp.objective:>12}"
+    head += "".join(f" {t:>11}" for _, t in TABLE)
+    lines.append(head)
+    for arch, r in res.results.items():
+        b = r.best
+        obj = report.fmt_objective(b, system) if b is not None else "-"
+        line = f"  {arch:<17} {r.status:<11} {(b.branch if b else '-'):<26} {obj:>12}"
+        line += "".join(f" {_cell(b, n, system):>11}" for n, _ in TABLE)
+        lines.append(line)
+    for arch, r in res.results.items():
+        b = r.best
+        if b is None:
+            lines.append(f"  {arch}: no feasible design: " + "; ".join(report._failure(s) for s in r.solutions[:2]))
+        elif b.active:
+            lines.append(f"  {arch} active limits: " + ", ".join(n for n, _ in b.active[:6]))
+    win, margin = res.winner
+    if win == "none":
+        lines.append("winner: none (no architecture found a feasible design)")
+    else:
+        objs = res.objectives()
+        ranked = sorted((a for a in objs if math.isfinite(objs[a])), key=lambda a: objs[a],
+                        reverse=cmp.sense == "max")
+        if len(ranked) > 1:
+            b, s = res.results[win].best, res.results[ranked[1]].best
+            d, u = to_display(abs(b.objective - s.objective), b.objective_kind, system)
+            lines.append(f"winner: {win}, {cmp.sense} {cmp.objective} better than {ranked[1]} by {report._fmt(d)} "
+                         f"{u} ({margin:.1f} %)")
+        else:
+            lines.append(f"winner: {win} (the only feasible architecture)")
+    lines.append("fixed per architecture (everything else free):")
+    lines += [f"  {a}: {_fixed_text(cmp, a, system)}" for a in cmp.architectures]
+    ign = {a: v for a, v in cmp.ignored.items() if v}
+    if ign:
+        lines.append("ignored for an architecture that does not have it:")
+        lines += [f"  {a}: {', '.join(v)}" for a, v in ign.items()]
+    return "\n".join(lines)
+
+
+def comparison_dict(res: Any) -> dict[str, Any]:
+    """``result.yaml`` of a comparison: the problem, the winner, ``comparison:`` (one entry per architecture,
+    its full result below it)."""
+    cmp = res.comparison
+    win, margin = res.winner
+    entries = []
+    for arch, r in res.results.items():
+        b = r.best
+        kind = b.objective_kind if b is not None else "dimensionless"
+        entries.append({"architecture": arch, "status": r.status, "best_branch": b.branch if b else None,
+                        "objective": _q(b.objective if b else math.nan, kind),
+                        "gross_mass": _q(b["gross_mass"] if b and "gross_mass" in b.values else math.nan, "mass"),
+                        "fixed": {n: v for n, v in cmp.fixed(arch)}, "ignored": cmp.ignored.get(arch, []),
+                        "result": report.result_dict(r)})
+    return {"problem": {"name": cmp.name, "source": cmp.source, "architectures": cmp.architectures,
+                        "objective": cmp.objective, "sense": cmp.sense},
+            "status": res.status, "winner": win, "margin_percent": margin if math.isfinite(margin) else None,
+            "comparison": entries}
+
+
+def payload_range_rows(result: Any, case_name: str) -> tuple[list[dict[str, Any]], str]:
+    """(rows, case objective) of an off-design payload sweep of ``result``: payload, the objective, status and
+    the limit that ends it (a vertical takeoff that the design's limits forbid)."""
+    case = next(c for c in result.problem.off_design if c["name"] == case_name)
+    rows = result.off_design_sweeps[case_name]
+    return rows, case["objective"]
+
+
+def write_payload_range(result: Any, folder: Path, system: str = "us") -> list[Path]:
+    """``payload_<objective>_<case>.csv`` for every off-design sweep over payload (units in the headers) and
+    the standard payload-range (payload-endurance) plot."""
+    from hybridopt.util.quantities import kind_of
+
+    out = []
+    for name, rows in result.off_design_sweeps.items():
+        case = next(c for c in result.problem.off_design if c["name"] == name)
+        if "payload" not in case["sweep"]:
+            continue
+        obj = case["objective"]
+        kind = kind_of(obj)
+        cols = ["payload"] + [k for k in ("fuel_fraction",) if k in case["sweep"]]
+        buf = io.StringIO()
+        w = csv.writer(buf)
+        w.writerow([label(c, "mass" if c == "payload" else "dimensionless", system) for c in cols]
+                   + [label(obj, kind, system), "takeoff_mass" + f" [{display_unit('mass', system)}]", "status",
+                      "limit"])
+        for r in rows:
+            ok = r["status"] in OK
+            w.writerow([f"{to_display(r[c], 'mass' if c == 'payload' else 'dimensionless', system)[0]:.6g}"
+                        for c in cols]
+                       + [f"{to_display(r['objective'], kind, system)[0]:.6g}" if ok else "",
+                          f"{to_display(r.get('takeoff_mass', math.nan), 'mass', system)[0]:.6g}" if ok else "",
+                          r["status"], r.get("limit") or ("" if ok else r.get("violated", ""))])
+        stem = f"payload_{obj}_" + "".join(ch if ch.isalnum() else "_" for ch in name).strip("_")
+        out.append(write_text_atomic(folder / f"{stem}.csv", buf.getvalue()))
+    return out
+
+
+def write_comparison(res: Any, folder: str | Path, *, plots: bool = True, system: str = "us") -> list[Path]:
+    """``result.yaml`` (with ``comparison:``), each architecture's own result folder, the grouped mass
+    breakdown and the payload-range plots of every architecture on one plot per off-design sweep."""
+    folder = make_folder(folder)
+    written = [write_text_atomic(folder / "result.yaml", yaml_text.dump(comparison_dict(res)))]
+    for arch, r in res.results.items():
+        sub = make_folder(folder / arch)
+        written += report.write_result(r, sub, plots=plots, system=system)
+    if plots:
+        from hybridopt.output.plots import compare as plots_compare
+
+        written += plots_compare.grouped_mass_breakdown(res, folder / "mass_breakdown.png")
+        written += plots_compare.payload_range_plots(res.results, folder, system)
+    return written
+
+
+def map_summary(result: Any, system: str = "us") -> str:
+    """Where each architecture wins on the map, and the cells none can fly."""
+    from hybridopt.trades.archmap import verdict
+
+    cmp, x, y = result.comparison, result.x, result.y
+    lines = [f"hybridopt map: {cmp.name}, {cmp.sense} {cmp.objective} over {x.name} x {y.name} "
+             f"({len(x.values)} x {len(y.values)} cells, {result.points} solves in {result.wall_time:.1f} s, "
+             f"{result.points / max(result.wall_time, 1e-9):.1f} points/s)"
+             + (" - INTERRUPTED" if result.interrupted else "")]
+    for arch, n, (x0, x1), (y0, y1) in verdict(result):
+        ux, uy = display_unit(x.kind, system), display_unit(y.kind, system)
+        def d(v: float, kind: str) -> str:
+            return report._fmt(to_display(v, kind, system)[0])
+
+        lines.append(f"  {arch:<17} wins {n:>4} cells: {x.name} {d(x0, x.kind)}..{d(x1, x.kind)} {ux}, {y.name} "
+                     f"{d(y0, y.kind)}..{d(y1, y.kind)} {uy}" if arch != "none"
+                     else f"  no architecture feasible in {n} cells")
+    for arch in cmp.architectures:
+        bad = sum(1 for r in result.rows if r[f"{arch}.status"] not in OK)
+        lines.append(f"  {arch}: infeasible or failed in {bad} of {len(result.rows)} cells")
+    return "\n".join(lines)
+
+
+def write_map(result: Any, folder: str | Path, *, plots: bool = True, system: str = "us") -> list[Path]:
+    """``map.csv`` (x, y with units in the header, winner, margin, each architecture's objective, status and
+    best branch), ``map.yaml`` (axes, timing, per-winner regions) and ``map.png``."""
+    from hybridopt.util.quantities import kind_of
+
+    folder = make_folder(folder)
+    cmp, x, y = result.comparison, result.x, result.y
+    okind = kind_of(cmp.objective)
+    head = [label(x.name, x.kind, system), label(y.name, y.kind, system), "winner", "margin [%]"]
+    for a in cmp.architectures:
+        head += [label(f"{a} {cmp.objective}", okind, system), f"{a} status", f"{a} branch", f"{a} violated"]
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(head)
+    for r in result.rows:
+        line = [f"{to_display(r['x'], x.kind, system)[0]:.6g}", f"{to_display(r['y'], y.kind, system)[0]:.6g}",
+                r["winner"], f"{r['margin']:.4g}" if math.isfinite(r["margin"]) else ""]
+        for a in cmp.architectures:
+            v = r[f"{a}.objective"]
+            line += [f"{to_display(v, okind, system)[0]:.6g}" if math.isfinite(v) else "", r[f"{a}.status"],
+                     r[f"{a}.branch"], r[f"{a}.violated"]]
+        w.writerow(line)
+    meta = {"name": cmp.name, "source": cmp.source, "objective": cmp.objective, "sense": cmp.sense,
+            "x": {"name": x.name, "unit": display_unit(x.kind, system)},
+            "y": {"name": y.name, "unit": display_unit(y.kind, system)},
+            "cells": len(result.rows), "solves": result.points, "wall_time_s": result.wall_time,
+            "interrupted": result.interrupted, "summary": map_summary(result, system).splitlines()}
+    written = [write_text_atomic(folder / "map.csv", buf.getvalue()),
+               write_text_atomic(folder / "map.yaml", yaml.safe_dump(meta, sort_keys=False))]
+    if plots:
+        from hybridopt.output.plots import compare as plots_compare
+
+        written.append(plots_compare.map_plot(result, folder / "map.png", system))
+    return written

@@ -1,0 +1,241 @@
+"""Work of one ``hybridopt solve`` done by a forked child on the second CPU while the parent works.
+
+Two jobs are cut out of the command's critical path this way:
+
+- **the plots**: importing matplotlib takes about a third of the quick start's time (0.35 s, as long as the
+  builds and solves together) and nothing of it depends on the result. A child is forked before the solve,
+  imports the plotting modules while the parent builds and solves, then receives one job (the pickled result,
+  a few kB), draws the figures and returns the paths written (or the exception raised, re-raised in the
+  parent). The same functions on the same values: the same files, each written atomically by the child;
+- **half the branches** (:func:`hybridopt.solvers.orchestrator.solve` with ``processes=2``): a child forked at the start
+  solves the second half of the branches while the parent solves the first, and returns their solutions
+  (pickled as plain values): the same builds from the same starts, so the same solutions.
+
+Where a child cannot help, the parent does the work itself, exactly as before: off Linux, no free CPU (one
+CPU, or other processes' tasks runnable on every other CPU: :func:`free_cpu`), a job that does not pickle, a
+child that died (its reply missing). Ctrl-C reaches both processes (one process group): the child's atomic
+writes clean up their temporary files and the parent reaps it.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import importlib
+import os
+import pickle
+import signal
+import sys
+import time
+from collections.abc import Callable, Iterator
+from typing import Any
+
+#: this process's ends of its live children's pipes (a later child closes its copies)
+_PARENT_FDS: set[int] = set()
+
+
+def _cpus() -> int:
+    """CPUs this process may run on (its affinity where the platform tells it)."""
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
+def _runnable() -> int | None:
+    """Tasks of other processes runnable on the machine now (``/proc/loadavg`` less this process's own running
+    threads, e.g. a BLAS worker still spinning after the imports); None where unknown."""
+    try:
+        with open("/proc/loadavg") as f:
+            running = int(f.read().split()[3].split("/")[0])
+        own = 0
+        for task in os.listdir("/proc/self/task"):
+            with contextlib.suppress(OSError), open(f"/proc/self/task/{task}/stat") as f:
+                own += f.read().rsplit(")", 1)[1].split()[0] == "R"
+        return max(running - max(own, 1), 0)
+    except (OSError, ValueError, IndexError):
+        return None
+
+
+def free_cpu() -> bool:
+    """Whether a second CPU is likely free for a child: two or more CPUs and, at this instant, fewer tasks of
+    other processes runnable than CPUs less this one's (else a load average over the last minute below CPUs -
+    0.5). On a busy machine the child would wait for a CPU while the parent waits for the child.
+    ``HYBRIDOPT_FORK=0`` in the environment: never (a sandbox that forbids ``fork``, a serial timing)."""
+    if os.environ.get("HYBRIDOPT_FORK", "1").strip() == "0":
+        return False
+    cpus = _cpus()
+    if cpus < 2:
+        return False
+    others = _runnable()
+    if others is not None:
+        return others < cpus - 1
+    try:
+        return os.getloadavg()[0] < cpus - 0.5
+    except (AttributeError, OSError):  # no load figure at all: the CPU count decides
+        return True
+
+
+def _read_all(fd: int) -> bytes:
+    chunks = []
+    while chunk := os.read(fd, 1 << 16):
+        chunks.append(chunk)
+    return b"".join(chunks)
+
+
+def _write_all(fd: int, data: bytes) -> None:
+    view = memoryview(data)
+    while view:
+        view = view[os.write(fd, view):]
+
+
+class Forked:
+    """A forked child that imported some modules; :meth:`run` (or :meth:`send`, then :meth:`receive`) hands it
+    one job.
+
+    Use :func:`started` around the solve (``with started() as plotter``); it gives None where a child cannot
+    help (then draw in this process).
+    """
+
+    def __init__(self, pid: int, jobs: int, replies: int) -> None:
+        self.pid, self._jobs, self._replies = pid, jobs, replies
+        self._state = "idle"  # "sent": a job is running; "answered": its reply is read, the child exits
+
+    @classmethod
+    def start(cls, imports: tuple[str, ...] = ("hybridopt.output.plots.standard", "hybridopt.output.plots.compare"), *,
+              check: bool = True) -> Forked | None:
+        """Fork the child (it starts importing ``imports`` at once); None off Linux or, with ``check``, without
+        a free CPU (:func:`free_cpu`; ``check=False``: the caller has decided)."""
+        # Linux only: where fork is Python's own default for worker processes (macOS's frameworks are not
+        # fork-safe, and a child that hangs would hang the command)
+        if not hasattr(os, "fork") or not sys.platform.startswith("linux") or (check and not free_cpu()):
+            return None
+        jobs_r, jobs_w = os.pipe()
+        replies_r, replies_w = os.pipe()
+        for stream in (sys.stdout, sys.stderr):  # nothing buffered may be written twice
+            with contextlib.suppress(Exception):
+                stream.flush()
+        # SIGINT held over the fork: a Ctrl-C at that instant reaches the child once its handler is installed
+        mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        try:
+            pid = os.fork()
+        except OSError:
+            signal.pthread_sigmask(signal.SIG_SETMASK, mask)
+            for fd in (jobs_r, jobs_w, replies_r, replies_w):
+                os.close(fd)
+            return None
+        if pid == 0:  # pragma: no cover (runs in the child; its effects are tested)
+            # the child never returns into the parent's code: SIGINT stays blocked until inside the try (a Ctrl-C
+            # during the set-up, e.g. the parent closing an idle child at once, ended the child in the parent's
+            # code: a second `interrupted`, a second test session's report)
+            try:
+                signal.signal(signal.SIGINT, signal.default_int_handler)  # Ctrl-C: the atomic writes clean up
+                for fd in _PARENT_FDS:  # another child's pipe ends: its EOF must not wait for this process
+                    with contextlib.suppress(OSError):
+                        os.close(fd)
+                os.close(jobs_w)
+                os.close(replies_r)
+                signal.pthread_sigmask(signal.SIG_SETMASK, mask)
+                _child(jobs_r, replies_w, imports)
+            finally:
+                os._exit(1)
+        signal.pthread_sigmask(signal.SIG_SETMASK, mask)
+        os.close(jobs_r)
+        os.close(replies_w)
+        _PARENT_FDS.update((jobs_w, replies_r))
+        return cls(pid, jobs_w, replies_r)
+
+    def send(self, fn: Callable[..., Any], *args: Any) -> bool:
+        """Hand the child the job ``fn(*args)`` (``fn`` a module-level function, ``args`` picklable) and return
+        at once; False where it cannot be sent (the child is ended: run the job here)."""
+        try:
+            _write_all(self._jobs, pickle.dumps((fn, args)))
+        except (OSError, pickle.PicklingError, TypeError, AttributeError):
+            self.close()
+            return False
+        os.close(self._jobs)
+        _PARENT_FDS.discard(self._jobs)
+        self._jobs = -1
+        self._state = "sent"
+        return True
+
+    def receive(self, fn: Callable[..., Any], *args: Any) -> Any:
+        """The sent job's result, or its exception raised here; ``fn(*args)`` in this process where the child
+        gives no answer (it died: killed, out of memory)."""
+        reply = _read_all(self._replies)
+        self._state = "answered"  # the reply pipe is closed: the child is exiting
+        self.close()
+        try:
+            kind, value = pickle.loads(reply)
+        except Exception:
+            return fn(*args)
+        if kind == "error":
+            raise value
+        return value
+
+    def run(self, fn: Callable[..., Any], *args: Any) -> Any:
+        """``fn(*args)`` in the child: :meth:`send`, then :meth:`receive` (here where it cannot be sent)."""
+        return self.receive(fn, *args) if self.send(fn, *args) else fn(*args)
+
+    def close(self) -> None:
+        """End the child and reap it: one without a job is terminated (it holds nothing), one still working
+        (this process was interrupted) gets SIGINT, so that its atomic writes clean up, and SIGKILL after 5 s."""
+        for fd in (self._jobs, self._replies):
+            if fd >= 0:
+                os.close(fd)
+                _PARENT_FDS.discard(fd)
+        self._jobs = self._replies = -1
+        if not self.pid:
+            return
+        pid, self.pid = self.pid, 0
+        # a child already reaped or gone (ChildProcessError, ProcessLookupError) has nothing left to end
+        with contextlib.suppress(ChildProcessError, ProcessLookupError):
+            if self._state == "idle":
+                os.kill(pid, signal.SIGTERM)
+            elif self._state == "sent":
+                os.kill(pid, signal.SIGINT)
+                for _ in range(100):
+                    if os.waitpid(pid, os.WNOHANG)[0]:
+                        return
+                    time.sleep(0.05)
+                os.kill(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+
+    def __enter__(self) -> Forked:
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+
+@contextlib.contextmanager
+def started(enabled: bool = True) -> Iterator[Forked | None]:
+    """A :class:`Forked` plot child for the block (None where not ``enabled``, the caller's decision, e.g. by
+    :func:`free_cpu`, or off Linux), ended and reaped after it."""
+    plotter = Forked.start(check=False) if enabled else None
+    try:
+        yield plotter
+    finally:
+        if plotter is not None:
+            plotter.close()
+
+
+def _child(jobs: int, replies: int, imports: tuple[str, ...]) -> None:  # pragma: no cover (runs in the child)
+    """Import ``imports``, wait for one job, run it, send back its result or exception, exit."""
+    code = 0
+    try:
+        for name in imports:  # what this process exists for: imported while the parent works
+            importlib.import_module(name)
+
+        data = _read_all(jobs)
+        if data:
+            fn, args = pickle.loads(data)
+            try:
+                reply = ("ok", fn(*args))
+            except Exception as e:
+                reply = ("error", e)
+            try:
+                payload = pickle.dumps(reply)
+            except Exception:
+                payload = pickle.dumps(("error", RuntimeError(f"the child's job failed: {reply[1]!r}")))
+            _write_all(replies, payload)
+    except BaseException:  # an interrupt or a broken pipe: the parent reports it
+        code = 1
+    finally:
+        os._exit(code)

@@ -1,0 +1,173 @@
+"""Why no design is feasible, in the user's words: their own constraints with the nearest feasible bound, and
+the physical limits a solve ran into, with values and units.
+
+For each user constraint ``Q >= b`` (``<=``) the problem is re-solved with Q as the objective (max for ``>=``,
+min for ``<=``) under the other constraints: the optimum is the nearest feasible relaxation of that bound
+("range >= 500 mi cannot be met: at most 61.4 mi with the other constraints"). One solve per constraint, only
+when the problem is infeasible. Where even the problem without any user constraint is infeasible, the physical
+limits violated at the solver's last point are named (``hover motor current would be 523 A > 400 A``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import re
+from collections.abc import Callable, Mapping
+from typing import Any
+
+from hybridopt.util import expressions, units
+from hybridopt.util.quantities import kind_of, to_display
+
+#: limit groups (last word of the group name) -> (output read at the last point, parameter or output holding
+#: the limit, words)
+_LIMITS: dict[str, tuple[str, str, str]] = {
+    "motor_current_limit": ("motor_current", "motor_current_max", "motor current"),
+    "c_rate": ("c_rate", "c_rate_max", "battery C-rate"),
+    "throttle_limit": ("throttle", "1", "engine throttle"),
+    "engine_redline": ("piston_speed", "piston_speed_redline", "mean piston speed"),
+    "motor_torque_limit": ("motor_torque", "motor_torque_max", "motor torque"),
+    "generator_torque_limit": ("generator_torque", "generator_torque_max", "generator torque"),
+}
+#: other groups -> what their violation means
+_WORDS: dict[str, str] = {
+    "closure": "the sizing does not close: the components would weigh more than the gross mass they are sized for",
+    "stable_root": "the sizing does not close on a stable root (the mass loop diverges)",
+    "battery": "the battery cannot deliver the power (cell power above its maximum U_c^2/(4 R_c))",
+    "battery_root": "the battery cannot deliver the power (cell power above its maximum U_c^2/(4 R_c))",
+    "momentum": "the rotors cannot produce the thrust (momentum theory has no solution)",
+    "trim": "the rotors cannot trim (blade-element thrust below the required thrust)",
+    "trim_branch": "the rotors cannot trim on the physical root",
+    "engine_sizing": "the engine cannot deliver the hover torque at its sizing throttle",
+    "engine_rising_branch": "the engine would be sized past the peak of its torque map (D1)",
+    "engine_torque": "the engine cannot deliver the required torque",
+    "generator_power": "the generator cannot deliver the required power",
+    "generator_min_speed": "the generator cannot run fast enough for its power",
+    "hover_fuel": "hover burns more fuel than is loaded",
+    "battery_charge": "the battery charge does not last the mission",
+    "ratio_split": "the gear ratio cannot be split into the transmission's stages",
+}
+
+
+def _where(group: str) -> str:
+    """'at hover', 'in cruise', 'on mission segment 2 (cruise)' from a group name."""
+    parts = group.split(".")
+    if parts[0] == "mission" and len(parts) > 2 and parts[1].isdigit():
+        return f" on mission segment {int(parts[1]) + 1} ({parts[2]})"
+    return {"hover": " at hover", "cruise": " in cruise"}.get(parts[0], "")
+
+
+def _shown(value: float, name: str, system: str) -> str:
+    v, u = to_display(value, kind_of(name), system)
+    return f"{v:.4g} {u}".strip()
+
+
+def limit_words(sol: Any, system: str = "us") -> list[str]:
+    """The violated physical limits of one solution, in words with values and units (largest first), e.g.
+    ``engine throttle would be 1.07 > 1 in cruise``; internal or user groups are skipped."""
+    out: list[str] = []
+    for name, _ in sol.violated:
+        if name.startswith(("user:", "epsilon:")):
+            continue
+        if name.startswith("bounds of "):
+            var = name[len("bounds of "):]
+            out.append(f"{var.replace('_', ' ')} at the end of its allowed range (design.{var} or its default)")
+            continue
+        last = name.split(".")[-1].replace(" (numeric check of the design)", "")
+        prefix = name[: name.rfind(".")] if "." in name else ""
+        if last in _LIMITS:
+            what, limit, words = _LIMITS[last]
+            value = sol.values.get(f"{prefix}.{what}" if prefix else what, math.nan)
+            bound = 1.0 if limit == "1" else sol.values.get(limit, sol.parameters.get(limit, math.nan))
+            if math.isfinite(value) and math.isfinite(bound):
+                out.append(f"{words} would be {_shown(value, what, system)} > {_shown(bound, what, system)}"
+                           f"{_where(name)}")
+                continue
+            out.append(f"{words} above its limit{_where(name)}")
+        elif last in _WORDS:
+            out.append(_WORDS[last] + _where(name))
+        else:
+            out.append(f"{name} not met")
+    return list(dict.fromkeys(out))
+
+
+def reasons(sol: Any, problem: Any = None, count: int = 3) -> str:
+    """Why one solve of a study is not feasible, in words, for a row of ``sweep.csv``: the user constraints it
+    misses (as written in the problem file) and its physical limits, or IPOPT's reason."""
+    texts = {f"user: {q} {op} {v:g}": t for (q, op, v), t in zip(getattr(problem, "constraints", ()),
+                                                                    getattr(problem, "constraint_text", ()),
+                                                                    strict=True)}
+    users = [f"{texts.get(n, n[len('user: '):])} not met" for n, _ in sol.violated if n.startswith("user:")]
+    words = users + limit_words(sol)
+    return "; ".join(words[:count]) or sol.extra.get("reason", "")
+
+
+def _unit_of(bound_text: str) -> str:
+    m = re.match(rf"^\s*{units._NUM}\s*(.*?)\s*$", bound_text)
+    return m.group(1) if m else ""
+
+
+def _in_user_unit(value: float, unit: str) -> str:
+    return f"{units.convert(value, unit):.4g} {unit}".strip() if unit else f"{value:.4g}"
+
+
+def relaxations(problem: Any, solve: Callable[[Any], Any]) -> list[dict[str, Any]]:
+    """For each user constraint ``Q >= b`` / ``Q <= b``: the best Q any design reaches under the other
+    constraints (``solve(problem)`` gives a result with ``best``); ``==`` constraints are named only."""
+    out = []
+    for i, ((q, op, bound), text) in enumerate(zip(problem.constraints, problem.constraint_text, strict=True)):
+        _, _, bound_text = expressions.split_constraint(text)
+        unit = _unit_of(bound_text)
+        entry: dict[str, Any] = {"constraint": text, "quantity": q, "operator": op, "bound": bound, "unit": unit}
+        if op != "==":
+            others = [c for j, c in enumerate(problem.constraints) if j != i]
+            other_text = [t for j, t in enumerate(problem.constraint_text) if j != i]
+            relaxed = dataclasses.replace(problem, objective=q, sense="max" if op == ">=" else "min",
+                                          constraints=tuple(others), constraint_text=tuple(other_text),
+                                          sweep={}, pareto={}, off_design=())
+            best = solve(relaxed).best
+            if best is not None and q in best.values:
+                reach = float(best.values[q])
+                met = reach >= bound * (1 - 1e-6) if op == ">=" else reach <= bound * (1 + 1e-6)
+                entry |= {"reachable": reach, "met_alone": bool(met), "with": other_text}
+        out.append(entry)
+    return out
+
+
+def relaxation_words(entry: Mapping[str, Any]) -> str:
+    """One user constraint's line: ``range >= 500 mi cannot be met: at most 61.4 mi (with hover_endurance >=
+    10 min); nearest feasible: range >= 61.4 mi``."""
+    text, q, op, unit = entry["constraint"], entry["quantity"], entry["operator"], entry["unit"]
+    if "reachable" not in entry:
+        return f"{text}: relaxing it alone does not help (the other constraints cannot be met without it either)"
+    reach = _in_user_unit(entry["reachable"], unit)
+    others = f" (with {', '.join(entry['with'])})" if entry["with"] else ""
+    if entry["met_alone"]:
+        return f"{text}: reachable alone (up to {reach}{others}) but not together with the other constraints"
+    most = "at most" if op == ">=" else "at least"
+    return f"{text} cannot be met: {most} {reach}{others}; nearest feasible: {q} {op} {reach}"
+
+
+def explain(problem: Any, result: Any, solve: Callable[[Any], Any], system: str = "us") -> dict[str, Any]:
+    """Why ``result`` (no feasible branch) is infeasible: ``constraints`` (the user's, each with its nearest
+    feasible bound) and ``limits`` (physical limits, only where the problem without any user constraint is
+    infeasible too), each a list of lines in words; ``lines`` both together."""
+    out: dict[str, Any] = {"constraints": [], "limits": []}
+    if problem.constraints:
+        entries = relaxations(problem, solve)
+        out["constraints"] = [relaxation_words(e) for e in entries]
+        out["relaxations"] = entries
+        if any("reachable" in e for e in entries):
+            out["lines"] = out["constraints"]
+            return out
+        bare = dataclasses.replace(problem, constraints=(), constraint_text=(), sweep={}, pareto={}, off_design=())
+        unconstrained = solve(bare)
+        if unconstrained.best is not None:
+            out["lines"] = out["constraints"]
+            return out
+        result = unconstrained
+    several = len(result.solutions) > 1
+    words = [f"{s.branch}: {w}" if several else w for s in result.solutions for w in limit_words(s, system)]
+    out["limits"] = list(dict.fromkeys(words))
+    out["lines"] = out["constraints"] + [f"physical limit: {w}" for w in out["limits"]]
+    return out

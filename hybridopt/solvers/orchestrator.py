@@ -1,0 +1,439 @@
+"""Python API: solve a problem over its branches, with solvers built once and reused.
+
+>>> from hybridopt.solvers.orchestrator import solve
+>>> from hybridopt.inputs.problem import load_problem
+>>> result = solve(load_problem("problems/quickstart.yaml"))      # doctest: +SKIP
+>>> result.best["range"], result.best.status                        # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from hybridopt import architectures
+from hybridopt.components.parameters import Parameters
+from hybridopt.inputs.problem import Problem
+from hybridopt.optimizer.nlp import Solution, Solver, best_of
+from hybridopt.solvers import robust as solving
+from hybridopt.util import grids, units
+
+_CACHE: dict[tuple[Any, ...], Solver] = {}
+
+
+def clear_cache() -> None:
+    """Forget every built solver (a study that must not depend on earlier builds' starting values)."""
+    _CACHE.clear()
+
+
+def get_solver(branch: Any, options: Any, guess: Mapping[str, float] | None = None,
+               params: Parameters | None = None, architecture: str = "battery_electric") -> Solver:
+    """The (cached) solver of an architecture, branch and build options; built on first use only.
+
+    Parameter values are NLP parameters, so one build serves every parameter set, payload and bound.
+    """
+    # custom callables compare by identity; the key holds them (not their ids), so a new function can never
+    # meet a solver built for a collected one at the same address
+    key = (architecture, branch, options, options.custom_objective, tuple(c[1] for c in options.custom_constraints))
+    if key not in _CACHE:
+        kwargs = {"params": params} if params is not None else {}
+        _CACHE[key] = architectures.get(architecture).build(branch, options, guess=guess, **kwargs)
+    return _CACHE[key]
+
+
+def parameter_values(params: Parameters, payload: float | str) -> dict[str, float]:
+    """NLP parameter values (SI) for a parameter set and a payload (SI kg, or a quantity such as ``"400 lb"``)."""
+    return {**params.as_dict(), "payload_mass": units.parse_quantity(payload, "mass") if isinstance(payload, str)
+            else payload}
+
+
+@dataclass
+class ProblemResult:
+    """All branch solutions of a problem and the best one."""
+
+    problem: Problem
+    solutions: list[Solution]
+    best: Solution | None
+    speed_sweep: dict[str, list[float]] = field(default_factory=dict)
+    off_design: list[tuple[str, Solution]] = field(default_factory=list)
+    off_design_sweeps: dict[str, list[dict[str, Any]]] = field(default_factory=dict)
+    #: why no branch is feasible, in words (hybridopt.solvers.infeasibility.explain); empty for a feasible problem
+    infeasibility: dict[str, Any] = field(default_factory=dict)
+    hover_ceiling: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def status(self) -> str:
+        if self.best is not None:
+            return self.best.status
+        return "infeasible" if any(s.status == "infeasible" for s in self.solutions) else "failed"
+
+
+def _design_ranges(problem: Problem, branch: Any) -> dict[str, tuple[float, float]]:
+    """SI ranges of the branch's free design variables (those a multi-start redraws)."""
+    return {name: (spec["min"], spec["max"]) for name, spec in problem.design.items()
+            if "fixed" not in spec and name not in branch.inactive}
+
+
+def _starts(problem: Problem, branch: Any) -> list[dict[str, float]]:
+    """Design-value starts: the problem's initial values, plus ``multistart - 1`` redrawn ones."""
+    g = problem.initial(branch)
+    return [g, *solving.perturbed_starts(g, _design_ranges(problem, branch), problem.multistart - 1, seed=0)]
+
+
+def mission_solver(problem: Problem, branch: Any, mission: Any, objective: str, sense: str,
+                   options: Any = None) -> Solver:
+    """The (cached) solver of a mission flown by one branch of the problem's architecture."""
+    from hybridopt.missions import mission as mission_mod
+
+    options = options or problem.options()
+    key = ("mission", problem.architecture, branch, options, mission, objective, sense)
+    if key not in _CACHE or problem.verbose:
+        _CACHE[key] = mission_mod.build(problem.architecture, branch, options, mission, problem.params,
+                                        guess=problem.initial(branch), objective=objective, sense=sense,
+                                        verbose=problem.verbose)
+    return _CACHE[key]
+
+
+#: the mission's flight-condition parameters (hybridopt.missions.mission) and the model parameters they default to
+FLIGHT_CONDITION = {"mission.altitude": "altitude", "mission.temperature_offset": "temperature_offset",
+                    "mission.battery_temperature": "battery_temperature"}
+
+
+def flight_condition(params: Parameters, conditions: Mapping[str, float] | None = None) -> dict[str, float]:
+    """Values of a mission's flight-condition parameters: ``conditions`` (an off-design case's, SI) where given,
+    else the design condition of ``params``."""
+    given = conditions or {}
+    return {k: given.get(name, getattr(params, name)) for k, name in FLIGHT_CONDITION.items()}
+
+
+def problem_parameters(problem: Problem, payload: float | None = None) -> dict[str, float]:
+    """NLP parameter values of a problem: the model's, the design payload and, with a mission, its payload and
+    flight condition (the design condition)."""
+    pv = parameter_values(problem.params, problem.payload if payload is None else payload)
+    if problem.mission is not None:
+        pv["mission.payload"] = problem.mission_payload if problem.mission_payload is not None else pv["payload_mass"]
+        pv["mission.fuel_fraction"] = 1.0
+        pv.update(flight_condition(problem.params))
+    return pv
+
+
+def problem_solver(problem: Problem, branch: Any, options: Any = None) -> Solver:
+    """The solver of one branch of a problem (cached unless IPOPT output is asked for)."""
+    if problem.mission is not None:
+        return mission_solver(problem, branch, problem.mission, problem.objective, problem.sense, options)
+    options = options or problem.options()
+    guess = problem.initial(branch)
+    if problem.verbose:
+        return problem.arch.build(branch, options, problem.params, guess=guess, verbose=True)
+    return get_solver(branch, options, guess=guess, architecture=problem.architecture)
+
+
+def _bounds(problem: Problem, branch: Any, solver: Solver) -> dict[str, tuple[float, float]]:
+    return {k: v for k, v in problem.bounds(branch).items() if k in solver.nlp.variables}
+
+
+#: redrawn starts tried, after the problem's own, when no start of a branch succeeds (the campaign of
+#: results/reliability.md: with 3, multi-start 8 still found 5 of 316 "infeasible" problems feasible)
+RETRY_STARTS = 7
+
+
+def _start(problem: Problem, branch: Any, design: Mapping[str, float], payload: float | None = None
+           ) -> dict[str, float]:
+    """The architecture's numeric start (SI) at design values ``design``: poor at worst, never missing."""
+    return problem.arch.start_point(branch, design, problem.payload if payload is None else payload,
+                                    problem.params, problem.options())
+
+
+def _payload_walk(problem: Problem, branch: Any, solver: Solver, bounds: Mapping[str, tuple[float, float]],
+                  fraction: float = 0.5) -> Any:
+    """A fallback: solve at ``fraction`` of the design payload (where a start closes more easily), then walk the
+    payload up to the design's (:func:`solving.continuation`)."""
+    def run() -> Solution | None:
+        p0 = fraction * problem.payload
+        start = _start(problem, branch, {**problem.initial(branch), "payload_mass": p0}, p0)
+
+        def at(s: float) -> dict[str, float]:
+            pv = problem_parameters(problem, p0 + s * (problem.payload - p0))
+            if problem.mission is not None and problem.mission_payload is None:
+                pv["mission.payload"] = pv["payload_mass"]
+            return pv
+
+        return solving.continuation(solver, at, bounds, start)
+
+    return run
+
+
+def branch_of(problem: Problem, sol: Solution) -> Any:
+    """The Branch a solution of ``problem`` belongs to (its value; by name for a solution read back)."""
+    if sol.branch_value is not None:
+        return sol.branch_value
+    return next(b for b in problem.branches() if b.name == sol.branch)
+
+
+def solve_branch(problem: Problem, branch: Any) -> Solution:
+    """Solve one branch of a problem by :func:`solving.solve_robust`: the problem's start(s) (multi-start if
+    asked), each consistent with the hover sizing; where none succeeds, redrawn starts and a walk up in
+    payload."""
+    solver = problem_solver(problem, branch)
+    pv = problem_parameters(problem)
+    bounds = _bounds(problem, branch, solver)
+    starts = [_start(problem, branch, s) for s in _starts(problem, branch)]
+    redrawn = solving.perturbed_starts(problem.initial(branch), _design_ranges(problem, branch), RETRY_STARTS,
+                                       seed=1 + problem.multistart)
+    fallbacks = [*(lambda s=s: solving.attempt(solver, pv, bounds, _start(problem, branch, s)) for s in redrawn),
+                 _payload_walk(problem, branch, solver, bounds)]
+    best = solving.solve_robust(solver, pv, bounds, starts, fallbacks)
+    best.branch, best.branch_value = branch.name, branch
+    return best
+
+
+def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:
+    """:func:`solve_branch` of each branch, in order."""
+    return [solve_branch(problem, br) for br in branches]
+
+
+def _solve_branches(problem: Problem, branches: Sequence[Any], processes: int) -> list[Solution]:
+    """The branches' solutions; with ``processes`` 2, the second half solved by a forked child meanwhile
+    (:class:`hybridopt.solvers.forked.Forked`): the same builds from the same starts, so the same solutions, the
+    branches' wall time about halved on two free CPUs (the caller decides whether one is: ``hybridopt solve`` by
+    :func:`hybridopt.solvers.forked.free_cpu`). Serial where a child cannot help (one branch, IPOPT output asked for,
+    off Linux) or cannot answer."""
+    if processes < 2 or len(branches) < 2 or problem.verbose:
+        return solve_branches(problem, branches)
+    from hybridopt.solvers.forked import Forked
+
+    mine, theirs = branches[:(len(branches) + 1) // 2], branches[(len(branches) + 1) // 2:]
+    child = Forked.start(imports=(), check=False)  # the caller asked for it (hybridopt solve: on a free CPU)
+    if child is None or not child.send(solve_branches, problem, theirs):
+        return solve_branches(problem, branches)
+    try:
+        return [*solve_branches(problem, mine), *child.receive(solve_branches, problem, theirs)]
+    finally:
+        child.close()
+
+
+def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, processes: int = 1) -> ProblemResult:
+    """Solve every branch of ``problem`` and pick the best; optionally sweep speed at the best design.
+
+    A branch that no start of its own solves is retried from the other branches' solutions before it is
+    reported infeasible or failed (a feasible problem must not be called infeasible for a poor start). Where
+    no branch is feasible and ``explain``, ``infeasibility`` says why in words: each user constraint with the
+    best value the others allow (one more solve per constraint), else the physical limits met. ``processes``
+    2: half the branches solved by a forked child (the same solutions; ``hybridopt solve`` does)."""
+    branches = problem.branches()
+    sols = _solve_branches(problem, branches, processes)
+    solved = [s for s in sols if s.success]
+    if solved:
+        sols = [s if s.success else _retry_from(problem, br, s, solved) for br, s in zip(branches, sols, strict=True)]
+    best = best_of(sols)
+    res = ProblemResult(problem, sols, best)
+    if best is None and explain:
+        from hybridopt.solvers.infeasibility import explain as why
+
+        res.infeasibility = why(problem, res, lambda p: solve(p, speed_sweep=False, explain=False))
+    if best is not None and speed_sweep and problem.mission is None:
+        res.speed_sweep = performance_vs_speed(problem, best)
+    if best is not None:
+        for case in problem.off_design:
+            if case.get("sweep"):
+                res.off_design_sweeps[case["name"]] = off_design_sweep(problem, best, case)
+            else:
+                res.off_design.append((case["name"], solve_off_design(problem, best, case)))
+        if problem.rotor_limits:  # a problem about conditions: where the design can still hover
+            res.hover_ceiling = hover_ceiling(problem, best)
+    return res
+
+
+def _retry_from(problem: Problem, branch: Any, failed: Solution, solved: Sequence[Solution]) -> Solution:
+    """Re-solve a failed branch from the solved branches' values (shared unknowns by name)."""
+    solver = problem_solver(problem, branch)
+    pv, bounds = problem_parameters(problem), _bounds(problem, branch, solver)
+    starts = [{k: v for k, v in n.values.items() if k in solver.nlp.variables} for n in solved]
+    sol = solving.solve_robust(solver, pv, bounds, starts)
+    if not sol.success:
+        failed.extra["starts"] = failed.extra.get("starts", 1) + sol.extra.get("starts", 0)
+        return failed
+    sol.extra["starts"] = failed.extra.get("starts", 1) + sol.extra["starts"]
+    sol.extra["start"] = "from another branch's solution"
+    sol.branch, sol.branch_value = branch.name, branch
+    return sol
+
+
+def vertical_limit(sol: Solution) -> str:
+    """'vertical takeoff' / 'vertical landing' (with the violated limits) when a mission's hover check at takeoff
+    or landing is among the violated constraints of ``sol``; else ''."""
+    for where in ("takeoff", "landing"):
+        names = [n.split(".", 2)[2] for n, _ in sol.violated if n.startswith(f"mission.{where}.")]
+        if names:
+            return f"vertical {where} infeasible ({', '.join(names[:3])})"
+    return ""
+
+
+#: outputs recorded at each point of an off-design sweep (those the mission has)
+OFF_DESIGN_OUTPUTS = ("range", "radius", "hover_time", "takeoff_mass", "fuel_used", "mission_time",
+                      "mission.battery_charge_used")
+
+
+def off_design_sweep(problem: Problem, design: Solution, case: Mapping[str, Any]) -> list[dict[str, Any]]:
+    """An off-design mission over payloads and/or fuel fractions (full factorial), the design frozen; each
+    point warm-started from the previous one solved on one built solver, one step away (solved in snake
+    order, :mod:`hybridopt.util.grids`; the rows come back with the last name fastest)."""
+    rows, prev = [], None
+    for point in grids.snake_points(case["sweep"]):
+        c = {**case, **point}
+        sol = solve_off_design(problem, design, c, x0=prev)
+        if sol.success:
+            prev = sol
+        row = {**point, "status": sol.status, "objective": sol.objective if sol.success else math.nan,
+               "violated": "; ".join(n for n, _ in sol.violated[:3]), "limit": vertical_limit(sol)}
+        row.update({k: (sol.values[k] if sol.success else math.nan) for k in OFF_DESIGN_OUTPUTS if k in sol.values})
+        speeds = {k: sol.values[k] for k in sol.values if k.endswith(".speed") and k.startswith("mission.")}
+        row.update({k: (v if sol.success else math.nan) for k, v in speeds.items()})
+        rows.append(row)
+    return grids.raster_sorted(rows, case["sweep"])
+
+
+def solve_off_design(problem: Problem, design: Solution, case: Mapping[str, Any], x0: Solution | None = None
+                     ) -> Solution:
+    """Fly another mission with the design frozen: its sizing variables fixed at ``design``'s values, the
+    design payload as designed; only operating variables (speeds, trims, engine points) are free.
+
+    A solve that fails from ``x0`` (default: the design's own values) is retried by continuation from the
+    design's payload and full tank (:func:`_design_walk`)."""
+    branch = branch_of(problem, design)
+    # the problem's constraints bound the design, which is frozen here (and may name quantities the case's
+    # mission does not have, e.g. the design problem's cruise_speed): the case flies without them
+    solver = mission_solver(problem, branch, case["mission"], case["objective"], case["sense"],
+                            problem.options(constraints=False))
+    pv = parameter_values(problem.params, problem.payload)
+    pv["mission.payload"] = case["payload"] if case.get("payload") is not None else problem.payload
+    pv["mission.fuel_fraction"] = case.get("fuel_fraction", 1.0)
+    pv.update(flight_condition(problem.params, case.get("conditions")))  # the design stays at its own condition
+    # the design block's unknowns (variables of category "design": the sizing variables and the unknowns of
+    # its closure) are frozen at the design's values: IPOPT cannot wander off the frozen design's own solution
+    frozen = {k: (design[k], design[k]) for k in solver.nlp.in_category("design") if k in design.values}
+    from_design = {k: design.values[k] for k in solver.nlp.variables if k in design.values}
+    sol = solving.solve_robust(solver, pv, frozen, [x0 if x0 is not None else from_design],
+                               [_design_walk(solver, pv, frozen, from_design, problem.payload,
+                                             flight_condition(problem.params))])
+    sol.branch, sol.branch_value = branch.name, branch
+    return sol
+
+
+def hover_ceiling(problem: Problem, design: Solution, *, top: float = 11000.0, tolerance: float = 1.0
+                  ) -> dict[str, Any]:
+    """The highest ISA altitude [m] (at the problem's temperature offset) at which the frozen ``design`` still
+    hovers at its gross mass (design payload, full tank): bisection on the feasibility of a 1 s hover flown
+    off-design (:func:`solve_off_design`), to ``tolerance`` [m]. Returns ``altitude`` [m] (None where it cannot
+    hover even at the design altitude, ``top`` where it still hovers there) and ``limits``: the violated
+    constraints just above the ceiling (what ends the hover: the engine's throttle limit, a motor's torque cap).
+    """
+    from hybridopt.missions.mission import Mission, Segment
+
+    case = {"mission": Mission((Segment("hover", 1.0),)), "objective": "fuel_used", "sense": "min",
+            "payload": problem.payload, "fuel_fraction": 1.0}
+
+    def at(h: float, x0: Solution | None) -> Solution:
+        return solve_off_design(problem, design, {**case, "conditions": {
+            "altitude": h, "temperature_offset": problem.params.temperature_offset}}, x0=x0)
+
+    lo_h = problem.params.altitude
+    lo = at(lo_h, None)
+    if not lo.success:
+        return {"altitude": None, "limits": [n for n, _ in lo.violated[:3]], "temperature_offset":
+                problem.params.temperature_offset}
+    hi_h, hi = top, at(top, lo)
+    if hi.success:
+        return {"altitude": top, "limits": [], "temperature_offset": problem.params.temperature_offset}
+    while hi_h - lo_h > tolerance:
+        mid = 0.5 * (lo_h + hi_h)
+        s = at(mid, lo)
+        if s.success:
+            lo_h, lo = mid, s
+        else:
+            hi_h, hi = mid, s
+    return {"altitude": lo_h, "limits": sorted({n.split(".")[-1] for n, _ in hi.violated}),
+            "temperature_offset": problem.params.temperature_offset}
+
+
+def _design_walk(solver: Solver, pv: Mapping[str, float], frozen: Mapping[str, tuple[float, float]],
+                 start: Mapping[str, float], design_payload: float,
+                 design_condition: Mapping[str, float] | None = None) -> Any:
+    """A fallback for an off-design solve: continuation in payload, fuel fraction and flight condition from the
+    design's (design payload, full tank, the design condition: the design's own solution is a good start there)
+    to the case's. A start far from the design (an empty vehicle, a part-filled tank, 2000 m higher) can lead
+    IPOPT astray where the path does not (the series hybrid's mission NLP)."""
+    cond = {k: v for k, v in (design_condition or {}).items() if k in pv}  # none given: the condition is not walked
+    keys = ("mission.payload", "mission.fuel_fraction", *cond)
+    origin = {"mission.payload": design_payload, "mission.fuel_fraction": 1.0, **cond}
+    target = {k: pv[k] for k in keys}
+
+    def at(s: float) -> dict[str, float]:
+        return {**pv, **{k: origin[k] + s * (target[k] - origin[k]) for k in keys}}
+
+    def run() -> Solution | None:
+        if target == origin:
+            return None
+        sol = solving.continuation(solver, at, frozen, start, min_step=1.0 / 32)
+        if sol is not None:
+            n = sol.extra["solves"]
+            sol.extra["start"] = f"continuation in payload, fuel fraction and condition from the design's ({n} solves)"
+        return sol
+
+    return run
+
+
+def performance_vs_speed(problem: Problem, sol: Solution, speeds: Sequence[float] | None = None
+                         ) -> dict[str, list[Any]]:
+    """Range and power chain of the solved design (battery, ratio frozen) over cruise speed, warm-started
+    (primal-dual) from the optimum outwards to the first infeasible speed each way (``feasible``: solved and
+    feasible; ``solved`` False: past the feasibility edge, not solved)."""
+    branch = branch_of(problem, sol)
+    if "range" not in problem.arch.OBJECTIVES:
+        return {}
+    solver = problem_solver(problem, branch, problem.options("range", "max", constraints=False))
+    if "cruise_speed" not in solver.nlp.variables:
+        return {}
+    pv = parameter_values(problem.params, problem.payload)
+    v_opt = sol.values.get("cruise_speed", 30.0)
+    speeds = list(speeds) if speeds is not None else sorted(set(np.linspace(2.0, 1.8 * v_opt, 30).tolist()))
+    # freeze the design (every design variable but the speed) at the solution
+    fixed = {k: (sol[k], sol[k]) for k in problem.arch.DESIGN_VARIABLES
+             if k != "cruise_speed" and k in solver.nlp.variables and k in sol.values}
+    keys = list(problem.arch.SPEED_SWEEP_KEYS)
+    out: dict[str, list[Any]] = {"speed": [], **{k: [] for k in keys}, "feasible": [], "solved": []}
+    # start at the optimum and walk outwards both ways, each point warm-started (primal-dual) from its
+    # neighbour; a walk stops at its first infeasible speed (the feasibility edge): the speeds past it are
+    # marked infeasible and not solved (``solved`` False), which is where most of the sweep's iterations went
+    results: dict[float, Solution | None] = {}
+    # the optimum itself is a primal-dual start where it was solved on this very solver (no extra constraints)
+    same = solver is problem_solver(problem, branch) and sol.lam_g.size == solver._lbg.size
+    start = sol if same else {k: sol.values[k] for k in solver.nlp.variables if k in sol.values}
+    for direction in (1, -1):
+        prev: Solution | None = None
+        edge = False
+        for v in sorted((s for s in speeds if (s >= v_opt) == (direction == 1)), key=lambda s: abs(s - v_opt)):
+            if edge:
+                results[v] = None
+                continue
+            # the edge's verdict is all the sweep keeps: no numeric diagnosis of why (30 ms for the hybrid)
+            s = solving.attempt(solver, pv, {**fixed, "cruise_speed": (v, v)}, prev if prev else start,
+                                diagnose=False)
+            results[v] = s
+            if s.success:
+                prev = s
+            else:
+                edge = True
+    for v in sorted(results):
+        s = results[v]
+        ok = s is not None and s.success
+        out["speed"].append(v)
+        out["feasible"].append(ok)
+        out["solved"].append(s is not None)
+        for k in keys:
+            out[k].append(s.values.get(k, math.nan) if ok else math.nan)
+    return out
