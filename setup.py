@@ -3,7 +3,7 @@
 The problem files stay at the top level of a clone (``hybridopt solve problems/quickstart.yaml``, and other
 branches edit them there); a wheel carries a copy so that ``hybridopt problems``, ``hybridopt solve NAME`` and
 ``hybridopt validate`` work without a clone. An editable install reads the clone's folder instead
-(:func:`hybridopt.shipped.problems_dir`). Everything else is configured in pyproject.toml.
+(:func:`hybridopt.inputs.shipped.problems_dir`). Everything else is configured in pyproject.toml.
 """
 
 from pathlib import Path
