@@ -169,7 +169,7 @@ def battery_electric(accuracies: Sequence[float] = (1e-6, 1e-3), repeats: int = 
     from dataclasses import replace
 
     from hybridopt.architectures import battery_electric as be
-    from hybridopt.inputs.problem import load_problem
+    from hybridopt.inputs.loader import load_problem
     from hybridopt.reference import battery_electric as ref
     from hybridopt.solvers.orchestrator import parameter_values
 

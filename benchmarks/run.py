@@ -38,7 +38,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from hybridopt import __version__, architectures  # noqa: E402
-from hybridopt.inputs.problem import load_problem  # noqa: E402
+from hybridopt.inputs.loader import load_problem  # noqa: E402
 from hybridopt.solvers.orchestrator import parameter_values  # noqa: E402
 from hybridopt.trades import studies  # noqa: E402
 from hybridopt.util import units  # noqa: E402
@@ -442,7 +442,7 @@ sys.path.insert(0, {root!r})
 from dataclasses import replace
 from hybridopt.trades import studies
 from hybridopt.util import units
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 p = load_problem({path!r})
 p = replace(p, branch_spec={{**p.branch_spec, "drive": ("geared",)}},
             sweep={{"payload": [x * units.LB for x in range(100, 600, 5)],
@@ -474,7 +474,8 @@ def bench_refusal(repeats: int) -> dict[str, object]:
     sys.path.insert(0, str(ROOT / "tests"))
     from test_bad_input import ATTACKS  # the corpus the tests check for the message (one list of attacks)
 
-    from hybridopt.inputs.problem import ProblemError, load_problem
+    from hybridopt.inputs.loader import load_problem
+    from hybridopt.inputs.problem import ProblemError
 
     worst, label = 0.0, ""
     with tempfile.TemporaryDirectory() as tmp:

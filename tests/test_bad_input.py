@@ -20,7 +20,8 @@ import pytest
 from hybridopt.commands.main import main
 from hybridopt.components import limits
 from hybridopt.components.parameters import Parameters
-from hybridopt.inputs.problem import ProblemError, load_problem
+from hybridopt.inputs.loader import load_problem
+from hybridopt.inputs.problem import ProblemError
 from hybridopt.util import units
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -252,15 +252,15 @@ def test_pack_float_equals_casadi(sym):
 def test_report_cell_specific_energy_by_hand():
     """3.7 V x 2200 mAh / 63.33 g = 3.7 x 7920 C / 0.06333 kg = 462 719 J/kg = 128.53 Wh/kg (Table 2 cell)."""
     assert b.specific_energy() == pytest.approx(3.7 * 7920.0 / 0.06333, rel=1e-15)
-    assert units.convert(P.specific_energy, "Wh/kg") == pytest.approx(128.533, abs=5e-4)
+    assert units.convert(b.pack_specific_energy(P), "Wh/kg") == pytest.approx(128.533, abs=5e-4)
 
 
 def test_equivalent_cell_round_trips_and_scales_capacity_only():
     # the report's cell gives its own specific energy back, and its own capacity from that
     assert b.cell_capacity_for(b.specific_energy()) == pytest.approx(Q_C, rel=1e-15)
-    q = P.with_specific_energy("250 Wh/kg")
+    q = b.with_specific_energy(P, "250 Wh/kg")
     assert q.cell_capacity == pytest.approx(250 * 3600 * M_C / U_C, rel=1e-15)  # 15 404.6 C = 4279 mAh
-    assert units.convert(q.specific_energy, "Wh/kg") == pytest.approx(250.0, rel=1e-15)
+    assert units.convert(b.pack_specific_energy(q), "Wh/kg") == pytest.approx(250.0, rel=1e-15)
     assert (q.cell_voltage, q.cell_resistance, q.cell_mass) == (U_C, R_C, M_C)
     # a pack of equal mass stores 250/128.53 x the energy; its maximum power per kg is unchanged (Eq 42)
     e0, e1 = b.pack(10, 20)["energy"], b.pack(10, 20, cell_capacity=q.cell_capacity)["energy"]
@@ -269,7 +269,7 @@ def test_equivalent_cell_round_trips_and_scales_capacity_only():
 
 def test_discharge_time_scales_with_specific_energy_at_equal_power_per_kg():
     """Eq 43 per cell: t_d = Q_c / i_c, i_c set by the power per cell only, so t_d scales with Q_c."""
-    q = P.with_specific_energy(2 * P.specific_energy)
+    q = b.with_specific_energy(P, 2 * b.pack_specific_energy(P))
     t0 = b.discharge_time(5e4, 100.0)
     t1 = b.discharge_time(5e4, 100.0, cell_capacity=q.cell_capacity)
     assert t1 / t0 == pytest.approx(2.0, rel=1e-12)

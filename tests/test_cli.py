@@ -9,7 +9,9 @@ import pytest
 import yaml
 
 from hybridopt.commands.main import main
-from hybridopt.inputs.problem import ProblemError, json_schema, load_problem
+from hybridopt.inputs.loader import load_problem
+from hybridopt.inputs.problem import ProblemError
+from hybridopt.inputs.schema import json_schema
 from hybridopt.util import units
 
 ROOT = Path(__file__).resolve().parents[1]

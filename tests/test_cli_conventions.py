@@ -222,7 +222,7 @@ def test_shipped_folder_in_a_clone_is_problems():
 
 def test_the_readme_quick_start_numbers():
     """The numbers the README quotes for the two questions (its own solves, rounded as printed there)."""
-    from hybridopt.inputs.problem import load_problem
+    from hybridopt.inputs.loader import load_problem
     from hybridopt.solvers.orchestrator import solve
     from hybridopt.util import units
 

@@ -20,7 +20,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from hybridopt.commands import main as cli  # noqa: E402
-from hybridopt.inputs.problem import load_problem  # noqa: E402
+from hybridopt.inputs.loader import load_problem  # noqa: E402
 from hybridopt.output import report  # noqa: E402
 from hybridopt.output.plots import standard as plots  # noqa: E402
 from hybridopt.solvers.orchestrator import solve  # noqa: E402

@@ -10,9 +10,10 @@ from pathlib import Path
 import pytest
 
 from hybridopt.commands.main import main
+from hybridopt.inputs import map_axes
 from hybridopt.inputs.compare import Comparison, comparison_from_dict
 from hybridopt.inputs.problem import ProblemError, problem_from_dict
-from hybridopt.output import report_compare
+from hybridopt.output import report_compare, result_files
 from hybridopt.output.plots import compare as plots_compare
 from hybridopt.solvers.orchestrator import solve
 from hybridopt.trades import archmap
@@ -118,7 +119,7 @@ def test_payload_range_csv_and_plot_end_where_takeoff_becomes_infeasible(tmp_pat
     data = {**OVERLOAD, "off_design": [{"name": "pr", "mission": [{"cruise": "max"}], "objective": "range",
                                         "sweep": {"payload": {"from": "0 lb", "to": "400 lb", "points": 5}}}]}
     res = solve(problem_from_dict(data), speed_sweep=False)
-    (path,) = report_compare.write_payload_range(res, tmp_path)
+    (path,) = result_files.write_payload_range(res, tmp_path)
     rows = list(csv.reader(path.open()))
     assert rows[0][:3] == ["payload [lb]", "range [mi]", "takeoff_mass [lb]"]
     ok = [r for r in rows[1:] if r[3] == "optimal"]
@@ -138,8 +139,8 @@ def test_map_small_grid(tmp_path, monkeypatch):
     """A 2 x 2 map: every cell's per-architecture objective is the single solve at that payload and distance,
     the winner is the least gross mass, and map.csv / map.png are written with units on the axes."""
     cmp = comparison()
-    x = archmap.resolve(archmap.Ctx(), "x", cmp, "payload", {"from": "200 lb", "to": "300 lb", "points": 2})
-    y = archmap.resolve(archmap.Ctx(), "y", cmp, "mission.outbound.distance", "5mi:15mi:2")
+    x = map_axes.resolve(map_axes.Ctx(), "x", cmp, "payload", {"from": "200 lb", "to": "300 lb", "points": 2})
+    y = map_axes.resolve(map_axes.Ctx(), "y", cmp, "mission.outbound.distance", "5mi:15mi:2")
     assert y.key("ic_engine") == "mission.1.cruise.set.distance" and y.values == (5 * MI, 15 * MI)
     res = archmap.run_map(cmp, x, y, workers=1)
     assert len(res.rows) == 4 and res.points == 8
@@ -182,7 +183,7 @@ def test_cli_comparison_and_map(tmp_path, capsys):
 
 
 def test_shipped_comparison_and_map_files_load():
-    from hybridopt.inputs.problem import load_problem
+    from hybridopt.inputs.loader import load_problem
 
     for name in ("compare_400lb_30mi.yaml", "map_payload_distance.yaml"):
         cmp = load_problem(ROOT / "problems" / name)
@@ -221,7 +222,7 @@ def test_section5_comparison_equals_the_section5_files():
     the report."""
     from dataclasses import replace
 
-    from hybridopt.inputs.problem import load_problem
+    from hybridopt.inputs.loader import load_problem
 
     cmp = load_problem(ROOT / "problems" / "compare_section5.yaml")
     cmp.problems = {a: replace(p, off_design=()) for a, p in cmp.problems.items()}
@@ -237,15 +238,15 @@ def test_section5_comparison_equals_the_section5_files():
 def test_map_axes_are_checked_like_the_values_given_once():
     cmp = comparison(mission=[{"cruise": {"distance": "10 mi", "name": "outbound"}}, {"payload_change": "-300 lb"},
                               {"cruise": "5 mi"}])
-    ctx = archmap.Ctx("m.yaml")
+    ctx = map_axes.Ctx("m.yaml")
     with pytest.raises(ProblemError, match="drops more payload than is on board"):
-        archmap.resolve(ctx, "--x payload", cmp, "payload", "100lb:300lb:3")
+        map_axes.resolve(ctx, "--x payload", cmp, "payload", "100lb:300lb:3")
     with pytest.raises(ProblemError, match="must be positive|allowed"):
-        archmap.resolve(ctx, "--y", cmp, "mission.outbound.distance", "-5mi:10mi:3")
+        map_axes.resolve(ctx, "--y", cmp, "mission.outbound.distance", "-5mi:10mi:3")
     with pytest.raises(ProblemError, match="must be different"):
-        archmap.axes_from_flags(cmp, "m.yaml", [("x", "payload=300lb:400lb:2"), ("y", "payload=300lb:400lb:2")])
+        map_axes.axes_from_flags(cmp, "m.yaml", [("x", "payload=300lb:400lb:2"), ("y", "payload=300lb:400lb:2")])
     with pytest.raises(ProblemError, match="set distance"):
-        archmap.resolve(ctx, "--y", comparison(mission=[{"cruise": {"distance": "max", "name": "out"}}],
+        map_axes.resolve(ctx, "--y", comparison(mission=[{"cruise": {"distance": "max", "name": "out"}}],
                                                objective="range"), "mission.out.distance", "5mi:10mi:2")
 
 
@@ -255,7 +256,7 @@ def test_payload_endurance_csv(tmp_path):
     data = {**OVERLOAD, "off_design": [{"name": "pe", "mission": [{"hover": "max"}], "objective": "hover_time",
                                         "sweep": {"payload": [0, "300 lb", "400 lb"]}}]}
     res = solve(problem_from_dict(data), speed_sweep=False)
-    (path,) = report_compare.write_payload_range(res, tmp_path)
+    (path,) = result_files.write_payload_range(res, tmp_path)
     assert path.name == "payload_hover_time_pe.csv"
     rows = list(csv.reader(path.open()))
     assert rows[0][1] == "hover_time [min]"
@@ -281,8 +282,8 @@ def test_map_over_a_flight_condition():
     objective equals the single problem with `conditions: {altitude: ...}`; the IC engine gets heavier with
     altitude (its engine sized at hover at the lapsed power)."""
     cmp = comparison()
-    x = archmap.resolve(archmap.Ctx(), "x", cmp, "payload", ["300 lb"])
-    y = archmap.resolve(archmap.Ctx(), "y", cmp, "conditions.altitude", "0m:1500m:2")
+    x = map_axes.resolve(map_axes.Ctx(), "x", cmp, "payload", ["300 lb"])
+    y = map_axes.resolve(map_axes.Ctx(), "y", cmp, "conditions.altitude", "0m:1500m:2")
     assert y.key("ic_engine") == "conditions.altitude" and y.values == (0.0, 1500.0) and y.kind == "length"
     res = archmap.run_map(cmp, x, y, workers=1)
     low, high = res.rows
@@ -292,4 +293,4 @@ def test_map_over_a_flight_condition():
                                 "conditions": {"altitude": "1500 m"}})
     assert high["ic_engine.objective"] == pytest.approx(solve(single, speed_sweep=False).best.objective, rel=1e-6)
     with pytest.raises(ProblemError, match="temperature"):
-        archmap.resolve(archmap.Ctx(), "y", cmp, "conditions.temperature_offset", "0:20:2")
+        map_axes.resolve(map_axes.Ctx(), "y", cmp, "conditions.temperature_offset", "0:20:2")

@@ -236,7 +236,7 @@ def test_ctrl_c_stops_a_dask_study_and_keeps_the_running_chunks_rows():
 
     import distributed
 
-    from hybridopt.inputs.problem import load_problem
+    from hybridopt.inputs.loader import load_problem
     from hybridopt.trades import studies
     from hybridopt.util import units
 
@@ -260,7 +260,7 @@ def test_casadi_swallowed_sigint_raises_keyboard_interrupt():
     """A SIGINT inside IPOPT becomes a failed solve in CasADi; the solver turns it back into Ctrl-C."""
     import threading
 
-    from hybridopt.inputs.problem import load_problem
+    from hybridopt.inputs.loader import load_problem
     from hybridopt.solvers.orchestrator import problem_parameters, problem_solver
 
     p = load_problem(QUICK)

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 from hybridopt.output import result_files
 from hybridopt.solvers import forked
 from hybridopt.solvers import orchestrator as api

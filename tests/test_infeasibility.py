@@ -10,7 +10,8 @@ import pytest
 import yaml
 
 from hybridopt.commands.main import main
-from hybridopt.inputs.problem import load_problem, problem_from_dict
+from hybridopt.inputs.loader import load_problem
+from hybridopt.inputs.problem import problem_from_dict
 from hybridopt.solvers.infeasibility import limit_words
 from hybridopt.solvers.orchestrator import solve
 from hybridopt.util import units

@@ -1,5 +1,6 @@
-"""Layering rules of issue 10 for the modules split so far: plotting only in plotting code, the size limits, the
-validation package's public names, and the mission builder's flight-order bookkeeping."""
+"""Layering rules: the documented order of the sub-packages and no import cycle, every import read, inside
+functions too (issue 24); plotting only in plotting code, short functions, the validation package's public names,
+components importing only physics, and the mission builder's flight-order bookkeeping (issue 10)."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ import pytest
 
 from hybridopt.architectures import battery_electric as be
 from hybridopt.components.parameters import DeSmidt2020 as P
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 from hybridopt.missions import mission as M
 from hybridopt.solvers.orchestrator import parameter_values
 
@@ -105,7 +106,7 @@ def test_mission_state_is_carried_from_segment_to_segment():
         assert (excess > 0) == (hover > 1000.0)
 
 
-_PHYSICS_IMPORTS = {"hybridopt.util.elementary", "hybridopt.components.parameters", "hybridopt.util.units"}
+_PHYSICS_IMPORTS = {"hybridopt.util.elementary", "hybridopt.util.units"}
 
 
 @pytest.mark.parametrize("path", sorted((PACKAGE / "components").glob("*.py")), ids=lambda p: p.name)
@@ -144,3 +145,114 @@ def test_quantity_registry_is_the_one_source_of_kinds_and_dimensions():
     assert quantities.to_display(1609.344, "distance", "us") == pytest.approx((1.0, "mi"))
     assert quantities.label("payload", "mass", "si") == "payload [kg]" and quantities.label("n", "dimensionless") == "n"
     assert not hasattr(blocks, "_KINDS")
+
+
+# The layers (issue 24) ---------------------------------------------------------------------------------------
+#: the documented order of docs/architecture.md: a module imports its own folder and the folders before it only
+LAYERS = ("util", "components", "optimizer", "architectures", "reference", "missions", "inputs", "output",
+          "solvers", "trades", "validation", "hot_and_high", "commands", "__main__")
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+MODULES = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
+
+
+def _targets(node: ast.AST) -> list[str]:
+    """The package modules an import statement loads (``from a.b import c``: ``a.b.c`` where that is a module)."""
+    if isinstance(node, ast.Import):
+        return [a.name for a in node.names if a.name.split(".")[0] == "hybridopt"]
+    if isinstance(node, ast.ImportFrom) and node.level == 0 and (node.module or "").split(".")[0] == "hybridopt":
+        return [f"{node.module}.{a.name}" if f"{node.module}.{a.name}" in MODULES else node.module
+                for a in node.names]
+    return []
+
+
+def import_graph(modules: dict[str, Path] = MODULES) -> dict[str, set[tuple[str, int]]]:
+    """module -> {(imported module, line)}: every import statement of the file, inside functions too. The
+    package root is no target: lower layers read only its ``__version__``, and it imports inside functions."""
+    graph = {}
+    for name, path in modules.items():
+        graph[name] = {(t, n.lineno) for n in ast.walk(ast.parse(path.read_text())) for t in _targets(n)
+                       if t not in (name, "hybridopt")}
+    return graph
+
+
+def layer(module: str) -> int:
+    parts = module.split(".")
+    return LAYERS.index(parts[1]) if len(parts) > 1 else len(LAYERS)  # the package root: the public API, on top
+
+
+def downward(graph: dict[str, set[tuple[str, int]]]) -> list[str]:
+    """The imports that point down the order (a module importing a later layer)."""
+    return sorted(f"{m}:{line} imports {t}" for m, ts in graph.items() for t, line in ts if layer(t) > layer(m))
+
+
+def cycles(graph: dict[str, set[tuple[str, int]]]) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan, iterative)."""
+    edges = {m: sorted({t for t, _ in ts}) for m, ts in graph.items()}
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    found = []
+    for root in sorted(edges):
+        if root in index:
+            continue
+        work = [(root, iter(edges[root]))]
+        index[root] = low[root] = len(index)
+        stack.append(root)
+        while work:
+            v, it = work[-1]
+            w = next(it, None)
+            if w is None:
+                work.pop()
+                if work:
+                    low[work[-1][0]] = min(low[work[-1][0]], low[v])
+                if low[v] == index[v]:
+                    comp = []
+                    while True:
+                        x = stack.pop()
+                        comp.append(x)
+                        if x == v:
+                            break
+                    if len(comp) > 1:
+                        found.append(sorted(comp))
+            elif w not in index:
+                index[w] = low[w] = len(index)
+                stack.append(w)
+                work.append((w, iter(edges.get(w, ()))))
+            elif w in stack:
+                low[v] = min(low[v], index[w])
+    return found
+
+
+def test_every_import_points_up_the_layers():
+    assert downward(import_graph()) == []
+
+
+def test_no_import_cycle_even_through_imports_inside_functions():
+    assert cycles(import_graph()) == []
+
+
+def test_the_layer_checks_catch_a_downward_import_and_a_cycle():
+    graph = {"hybridopt.util.a": {("hybridopt.output.b", 3)}, "hybridopt.output.b": {("hybridopt.util.a", 5)},
+             "hybridopt.util.c": set()}
+    assert downward(graph) == ["hybridopt.util.a:3 imports hybridopt.output.b"]
+    assert cycles(graph) == [["hybridopt.output.b", "hybridopt.util.a"]]
+
+
+def test_every_folder_is_a_documented_layer():
+    """Each folder of the package is a layer of the order, documented in docs/architecture.md in that order,
+    with an ``__init__`` docstring that says what it holds; at most 12 modules directly in the package."""
+    folders = sorted(p.parent.name for p in PACKAGE.glob("*/__init__.py"))
+    assert set(folders) <= set(LAYERS), set(folders) - set(LAYERS)
+    for folder in folders:
+        assert ast.get_docstring(ast.parse((PACKAGE / folder / "__init__.py").read_text())), folder
+    doc = (ROOT / "docs" / "architecture.md").read_text()
+    rows = [line.split("|")[2].strip(" `/").removeprefix("hybridopt/").removesuffix(".py")
+            for line in doc.splitlines() if line.startswith("| ") and "`hybridopt/" in line]
+    assert [r for r in rows if r in LAYERS] == [x for x in LAYERS if x in rows] and set(folders) <= set(rows)
+    assert len(list(PACKAGE.glob("*.py"))) <= 12

@@ -11,7 +11,8 @@ from hybridopt.architectures import battery_electric as be
 from hybridopt.commands.main import main
 from hybridopt.components import battery
 from hybridopt.components.parameters import DeSmidt2020 as P
-from hybridopt.inputs.problem import ProblemError, load_problem
+from hybridopt.inputs.loader import load_problem
+from hybridopt.inputs.problem import ProblemError
 from hybridopt.missions import mission as M
 from hybridopt.solvers.orchestrator import parameter_values, solve
 from hybridopt.util import units

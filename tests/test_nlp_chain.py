@@ -13,7 +13,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 from hybridopt.optimizer import chain as nlp_chain
 from hybridopt.solvers import orchestrator as api
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 from hybridopt.missions.profile import mission_profile
 from hybridopt.output import report
 from hybridopt.output.plots import standard as plots

@@ -8,7 +8,7 @@ import math
 
 import pytest
 
-from hybridopt.components.gears import contact_coefficient, gear_mass_constant
+from hybridopt.components.gears import contact_coefficient, gear_mass_constant, mass_constant_of
 from hybridopt.components.parameters import DeSmidt2020, Parameters
 from hybridopt.util import units
 
@@ -87,22 +87,22 @@ def test_fit_coefficients():
 
 def test_gear_mass_constant():
     # MODEL_NOTES E7: rho_g pi kappa = 0.01123 kg/(N m); the note quotes 4 digits -> rel 1e-4
-    assert P.gear_mass_constant == pytest.approx(0.01123, rel=1e-4)
+    assert mass_constant_of(P) == pytest.approx(0.01123, rel=1e-4)
     # and by hand from E7's formula: C_p^2 / (s_fc^2 cos(phi) sin(phi)) * 3.12 * rho_g * pi (round-off, 1e-12)
     phi = math.radians(20.0)
     cp2 = 200e9 / (2 * math.pi * (1 - 0.29**2))
     by_hand = 7870 * math.pi * cp2 / ((125000 * 6894.757) ** 2 * math.cos(phi) * math.sin(phi)) * 3.12
-    assert P.gear_mass_constant == pytest.approx(by_hand, rel=1e-12)
+    assert mass_constant_of(P) == pytest.approx(by_hand, rel=1e-12)
     assert contact_coefficient() ** 2 == pytest.approx(cp2, rel=1e-12)  # Eq 34
-    assert gear_mass_constant() == pytest.approx(P.gear_mass_constant, rel=1e-15)  # same function
+    assert gear_mass_constant() == pytest.approx(mass_constant_of(P), rel=1e-15)  # same function
 
 
 def test_gear_mass_constant_follows_overrides():
     # rho_g pi kappa is linear in rho_g and in the service factor, ~ 1/s_fc^2 (exact algebra, 1e-12)
-    k = P.gear_mass_constant
-    assert P.replace(gear_density=2 * 7870.0).gear_mass_constant == pytest.approx(2 * k, rel=1e-12)
-    assert P.replace(gear_strength_modifier=2.0).gear_mass_constant == pytest.approx(k / 4, rel=1e-12)
-    assert P.replace(gear_service_factor=1.0).gear_mass_constant == pytest.approx(k / 3.12, rel=1e-12)
+    k = mass_constant_of(P)
+    assert mass_constant_of(P.replace(gear_density=2 * 7870.0)) == pytest.approx(2 * k, rel=1e-12)
+    assert mass_constant_of(P.replace(gear_strength_modifier=2.0)) == pytest.approx(k / 4, rel=1e-12)
+    assert mass_constant_of(P.replace(gear_service_factor=1.0)) == pytest.approx(k / 3.12, rel=1e-12)
 
 
 def test_replace():

@@ -14,7 +14,7 @@ import yaml
 from hybridopt.architectures import matching
 from hybridopt.architectures import series_hybrid as sh
 from hybridopt.components.parameters import DeSmidt2020 as P
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 from hybridopt.reference import series_hybrid as ref
 from hybridopt.solvers import robust as solving
 from hybridopt.solvers.orchestrator import get_solver, parameter_values

@@ -13,7 +13,7 @@ from hybridopt.architectures import series_hybrid as sh
 from hybridopt.commands.main import main
 from hybridopt.components import battery
 from hybridopt.components.parameters import DeSmidt2020 as P
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 from hybridopt.missions import mission as M
 from hybridopt.solvers.orchestrator import parameter_values, solve, solve_off_design
 from hybridopt.util import units

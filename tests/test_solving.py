@@ -14,6 +14,7 @@ from hybridopt.architectures import series_hybrid as sh
 from hybridopt.components.parameters import DeSmidt2020 as P
 from hybridopt.inputs.problem import problem_from_dict
 from hybridopt.optimizer.nlp import Solution
+from hybridopt.output.result import ProblemResult
 from hybridopt.solvers import orchestrator as api
 from hybridopt.solvers import robust as solving
 from hybridopt.util import units
@@ -203,7 +204,7 @@ def test_summary_names_the_reason_of_a_failure_that_violates_nothing():
     sol = Solution("failed", False, 1.0, "range", "distance", "max", 37, 0.01, {}, {}, {}, {}, [], [], {},
                    branch="H-type", extra={"ipopt_status": "Restoration_Failed", "starts": 5})
     sol.extra["reason"] = solving.reason(sol)
-    text = report.summary(api.ProblemResult(p, [sol], None))
+    text = report.summary(ProblemResult(p, [sol], None))
     assert "H-type: IPOPT's feasibility restoration failed at a point that meets every constraint" in text
     assert "5 starts" in text and "range =" not in text
 

@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from hybridopt.commands.main import main
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 from hybridopt.optimizer.nlp import Solver
 from hybridopt.solvers.orchestrator import solve_branch
 from hybridopt.trades import studies

@@ -5,9 +5,10 @@ from __future__ import annotations
 import pytest
 
 from hybridopt.components.parameters import DeSmidt2020
+from hybridopt.inputs.checks import architecture_parameters
 from hybridopt.inputs.problem import ProblemError, problem_from_dict
 from hybridopt.util import units
-from hybridopt.util.suggest import architecture_parameters, close_matches, did_you_mean
+from hybridopt.util.suggest import close_matches, did_you_mean
 
 BASE = {"architecture": "battery_electric", "payload": "400 lb", "design": {"battery_mass": "800 lb"},
         "branches": {"n_rotors": 4, "drive": "geared"}}

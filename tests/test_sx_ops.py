@@ -12,7 +12,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 from hybridopt.solvers import orchestrator as api
 from hybridopt.util import elementary as _math
 from hybridopt.util import sx_ops

@@ -11,13 +11,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from hybridopt.components import transmission as tr
-from hybridopt.components.gears import stage_mass
+from hybridopt.components.gears import mass_constant_of, stage_mass
 from hybridopt.components.parameters import DeSmidt2020
 from hybridopt.util.units import HP, RPM
 
 P_E = 100 * HP  # Table 4 / Figs 30-33 design input power, 745.7 W/hp
 OMEGA_E = 5000 * RPM  # design input speed
-K = DeSmidt2020.gear_mass_constant  # rho_g pi kappa = 0.01123 kg/(N m), MODEL_NOTES E7
+K = mass_constant_of(DeSmidt2020)  # rho_g pi kappa = 0.01123 kg/(N m), MODEL_NOTES E7
 S8 = math.sin(math.pi / 8)
 N_SWEEP = (0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0)  # Fig 31-33 range of n
 

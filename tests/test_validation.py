@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from hybridopt.commands.main import main
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 from hybridopt.solvers.orchestrator import solve
 from hybridopt.trades.studies import run_sweep
 from hybridopt.util import units

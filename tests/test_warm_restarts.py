@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 from hybridopt.optimizer import ipopt as nlp_ipopt
 from hybridopt.solvers import orchestrator as api
 

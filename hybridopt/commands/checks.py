@@ -190,7 +190,8 @@ def load_problems(args: argparse.Namespace) -> list[Any]:
     """The command's problem files, loaded and checked with the flags that change them (``--set``,
     ``--verbose``, ``--allow-large-sweep``); raises ``ProblemError`` or :class:`UsageError`."""
     from hybridopt.inputs import shipped
-    from hybridopt.inputs.problem import ProblemError, load_problem
+    from hybridopt.inputs.loader import load_problem
+    from hybridopt.inputs.problem import ProblemError
     from hybridopt.util.suggest import did_you_mean
 
     allow = getattr(args, "allow_large_sweep", False)

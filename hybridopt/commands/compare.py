@@ -60,6 +60,7 @@ def comparison(args: argparse.Namespace, cmp: Any) -> int:
 
 def run_map(args: argparse.Namespace, cmp: Any) -> int:
     """``hybridopt map``: the axes from the flags or the file, the map solved, summarised and written."""
+    from hybridopt.inputs import map_axes
     from hybridopt.inputs.problem import ProblemError
     from hybridopt.output import report_compare
     from hybridopt.trades import archmap
@@ -67,7 +68,7 @@ def run_map(args: argparse.Namespace, cmp: Any) -> int:
 
     con = Console(args)
     try:
-        axes = archmap.axes_from_flags(cmp, cmp.source, [(a, t) for a, t in (("x", args.x), ("y", args.y)) if t])
+        axes = map_axes.axes_from_flags(cmp, cmp.source, [(a, t) for a, t in (("x", args.x), ("y", args.y)) if t])
     except ProblemError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

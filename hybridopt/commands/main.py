@@ -169,7 +169,7 @@ def _main(argv: Sequence[str] | None) -> int:
         raise chk.UsageError("--json and --verbose exclude each other (IPOPT's log would go to stdout, where the "
                              "JSON document is)")
     if args.command == "schema":
-        from hybridopt.inputs.problem import json_schema
+        from hybridopt.inputs.schema import json_schema
 
         print(json.dumps(json_schema(), indent=2))
         return 0

@@ -8,6 +8,8 @@ current root. E4: Eq 47 is C_rate = 3600/t_d.
 from __future__ import annotations
 
 from hybridopt.components.parameters import DeSmidt2020 as _P
+from hybridopt.components.parameters import Parameters
+from hybridopt.util import units
 from hybridopt.util.elementary import Scalar, exp, fmax, sqrt, where
 
 
@@ -109,6 +111,22 @@ def cell_capacity_for(specific_energy_: Scalar, *, cell_voltage: float = _P.cell
     the report cell's; only the charge per kg (and the C-rate at a current) change.
     """
     return specific_energy_ * cell_mass / cell_voltage
+
+
+def pack_specific_energy(params: Parameters) -> float:
+    """Pack-level specific energy [J/kg] of the cells of ``params`` (:func:`specific_energy`, Eqs 38-39): 128.5
+    Wh/kg for the report's cell."""
+    return float(specific_energy(cell_voltage=params.cell_voltage, cell_capacity=params.cell_capacity,
+                                 cell_mass=params.cell_mass))
+
+
+def with_specific_energy(params: Parameters, value: float | str) -> Parameters:
+    """A copy of ``params`` whose cells store ``value`` [J/kg, or a quantity string such as ``"250 Wh/kg"``] per
+    kg of battery: the equivalent cell of :func:`cell_capacity_for` (the capacity changes; voltage, resistance
+    and mass per cell stay)."""
+    e = units.parse_quantity(value, "specific_energy") if isinstance(value, str) else float(value)
+    return params.replace(cell_capacity=float(cell_capacity_for(e, cell_voltage=params.cell_voltage,
+                                                                cell_mass=params.cell_mass)))
 
 
 def capacity_factor(temperature: Scalar, *, reference: float = _P.cell_reference_temperature,

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 
 from hybridopt.components.parameters import DeSmidt2020 as _P
+from hybridopt.components.parameters import Parameters
 from hybridopt.util.elementary import Scalar, cos, sin, sqrt
 
 
@@ -34,6 +35,16 @@ def gear_mass_constant(*, density: float = _P.gear_density, modulus: float = _P.
     cp2 = modulus / (2 * math.pi * (1 - poisson**2))
     kappa = cp2 / (contact_strength**2 * cos(pressure_angle) * sin(pressure_angle)) * service_factor
     return density * math.pi * kappa
+
+
+
+def mass_constant_of(params: Parameters) -> float:
+    """rho_g pi kappa [kg/(N m)] of :func:`gear_mass_constant` for the gear parameters of ``params`` (Eqs
+    37/77/78/99/100, MODEL_NOTES E7): 0.01123 for the report's."""
+    return float(gear_mass_constant(
+        density=params.gear_density, modulus=params.gear_modulus, poisson=params.gear_poisson,
+        contact_strength=params.gear_contact_strength * params.gear_strength_modifier,
+        pressure_angle=params.pressure_angle, service_factor=params.gear_service_factor))
 
 
 _K_GEAR = gear_mass_constant()

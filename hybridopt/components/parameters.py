@@ -194,34 +194,6 @@ class Parameters:
 
         return flight_condition(self.rho, self.altitude, self.temperature_offset, self.engine_flat_rating_altitude)
 
-    @property
-    def specific_energy(self) -> float:
-        """Pack-level specific energy [J/kg] of the cell parameters (128.5 Wh/kg for the report's cell)."""
-        from hybridopt.components.battery import specific_energy
-
-        return float(specific_energy(cell_voltage=self.cell_voltage, cell_capacity=self.cell_capacity,
-                                     cell_mass=self.cell_mass))
-
-    def with_specific_energy(self, value: float | str) -> Parameters:
-        """A copy whose cells store ``value`` [J/kg, or a quantity string such as ``"250 Wh/kg"``] per kg of
-        battery: the equivalent cell of :func:`hybridopt.components.battery.cell_capacity_for` (the capacity
-        changes; voltage, resistance and mass per cell stay)."""
-        from hybridopt.components.battery import cell_capacity_for
-
-        e = units.parse_quantity(value, "specific_energy") if isinstance(value, str) else float(value)
-        return self.replace(cell_capacity=float(cell_capacity_for(e, cell_voltage=self.cell_voltage,
-                                                                  cell_mass=self.cell_mass)))
-
-    @property
-    def gear_mass_constant(self) -> float:
-        """rho_g pi kappa [kg/(N m)] of Eqs 37/77/78/99/100 (MODEL_NOTES E7): 0.01123 for the defaults."""
-        from hybridopt.components.gears import gear_mass_constant
-
-        return gear_mass_constant(
-            density=self.gear_density, modulus=self.gear_modulus, poisson=self.gear_poisson,
-            contact_strength=self.gear_contact_strength * self.gear_strength_modifier,
-            pressure_angle=self.pressure_angle, service_factor=self.gear_service_factor)
-
 
 DeSmidt2020 = Parameters()
 """The parameter set of ARL-CR-0850 (DeSmidt 2020), Tables 2, 5, 6 and the empirical fits."""

@@ -8,6 +8,7 @@ ranges come from :mod:`hybridopt.components.limits` (quantities, design variable
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -18,7 +19,7 @@ from hybridopt.components import limits
 from hybridopt.components.limits import Range
 from hybridopt.components.parameters import Parameters
 from hybridopt.util import expressions, quantities, units
-from hybridopt.util.suggest import architecture_parameters, did_you_mean
+from hybridopt.util.suggest import did_you_mean
 
 EXAMPLE = {"mass": "'400 lb'", "speed": "'60 kt'", "time": "'10 min'", "length": "'25 mi'",
            "dimensionless": "0.2", "power": "'50 kW'", "current": "'400 A'", "angular_speed": "'5000 rpm'"}
@@ -178,7 +179,7 @@ BATTERY_KEYS = {"specific_energy": "pack-level specific energy, e.g. '250 Wh/kg'
 def battery(ctx: Ctx, data: Mapping[str, Any], params: Parameters, overrides_: dict[str, float]
             ) -> tuple[Parameters, dict[str, float]]:
     """The ``battery`` section: a battery given by its pack-level specific energy instead of cell data. The
-    equivalent cell (:meth:`hybridopt.components.parameters.Parameters.with_specific_energy`) replaces
+    equivalent cell (:func:`hybridopt.components.battery.with_specific_energy`) replaces
     ``cell_capacity``, which is then recorded with the overrides; giving both is refused."""
     sec = ctx.mapping("battery", data.get("battery"), "battery key -> value")
     ctx.known("battery", sec, BATTERY_KEYS)
@@ -188,7 +189,9 @@ def battery(ctx: Ctx, data: Mapping[str, Any], params: Parameters, overrides_: d
         raise ctx.err("battery.specific_energy", "give either battery.specific_energy or overrides.cell_capacity, "
                       "not both (the specific energy sets the cell capacity)")
     e = ctx.qty("battery.specific_energy", sec["specific_energy"], "specific_energy")
-    derived = params.with_specific_energy(e)
+    from hybridopt.components.battery import with_specific_energy
+
+    derived = with_specific_energy(params, e)
     ctx.check("battery.specific_energy", derived.cell_capacity, params.range("cell_capacity"), sec["specific_energy"],
               "C", " (as the cell capacity it gives, see docs/problem-files.md#battery)")
     return derived, {**overrides_, "cell_capacity": derived.cell_capacity}
@@ -390,3 +393,29 @@ def _names_in(text: str) -> tuple[str, ...]:
         return expressions.parse(text, quantities.AllNames()).names
     except expressions.ExpressionError:
         return ()
+
+
+@functools.cache
+def architecture_parameters(architecture: str) -> tuple[str, ...]:
+    """The model parameters some NLP of ``architecture`` depends on (every branch it allows, default options),
+    in the parameter set's order: the overrides that change its answers."""
+    from dataclasses import replace
+
+    import casadi as ca
+
+    from hybridopt import architectures
+    from hybridopt.components.parameters import DeSmidt2020
+
+    A = architectures.get(architecture)
+    used: set[str] = set()
+    for br in A.branches({k: tuple(v[0]) for k, v in A.BRANCH_KEYS.items()}):
+        # with the rotor limits posed (a problem with conditions), so their parameters count as used
+        opts = replace(A.make_options(next(iter(A.OBJECTIVES)), None, (), {}), rotor_limits=True)
+        solver = A.build(br, opts, DeSmidt2020)
+        nlp = solver.nlp
+        exprs = ca.vertcat(ca.SX(nlp.objective), *nlp._g, *[ca.SX(b) for b in nlp.param_bounds.values()])
+        used |= {str(s) for s in ca.symvar(exprs)}
+    # set under conditions:, never as overrides
+    from hybridopt.inputs.conditions import CONDITION_PARAMETERS
+
+    return tuple(n for n in DeSmidt2020.names() if n in used and n not in CONDITION_PARAMETERS)

@@ -142,7 +142,7 @@ def comparison_from_dict(data: Mapping[str, Any], *, source: str = "<dict>", lin
         if "constraints" in data:
             sub["constraints"] = _constraints(data, A, skip)
         if isinstance(data.get("overrides"), Mapping):  # applied, but a parameter its model never reads is listed
-            from hybridopt.util.suggest import architecture_parameters
+            from hybridopt.inputs.checks import architecture_parameters
 
             used = architecture_parameters(a)
             skip += [f"overrides.{k}" for k in data["overrides"] if isinstance(k, str) and k not in used]
@@ -154,7 +154,7 @@ def comparison_from_dict(data: Mapping[str, Any], *, source: str = "<dict>", lin
         ignored[a] = skip
     _check_used(ctx, ignored, archs)
     _check_shared_objective(ctx, data, problems)
-    from hybridopt.trades.archmap import map_spec
+    from hybridopt.inputs.map_axes import map_spec
 
     cmp = Comparison(name, source, output, problems, ignored)
     cmp.map = map_spec(ctx, data.get("map"), cmp) if "map" in data else {}

@@ -1,5 +1,5 @@
-"""YAML problem files: the format, its validation (file, key path, line, what is allowed), its JSON Schema,
-and the translation into NLP builds and solves.
+"""YAML problem files: the format, its validation (file, key path, line, what is allowed) and the translation into
+NLP builds and solves. A file is read by :func:`hybridopt.inputs.loader.load_problem`.
 
 Reading is in three steps: :mod:`hybridopt.inputs.safe_yaml` reads the text with resource limits and refuses
 duplicate keys; the semantic pass (:mod:`hybridopt.inputs.checks` for the plain sections,
@@ -20,14 +20,14 @@ from typing import Any
 from hybridopt import architectures
 from hybridopt.components import limits
 from hybridopt.components.parameters import DeSmidt2020, Parameters
-from hybridopt.inputs import checks, safe_yaml, studies
+from hybridopt.inputs import checks, studies
 from hybridopt.inputs import conditions as cond
 from hybridopt.inputs.checks import SOLVER_KEYS, Ctx, ProblemError
 from hybridopt.inputs.studies import sweep_dimension
 from hybridopt.util.suggest import did_you_mean
 
-__all__ = ["PARAMETER_SETS", "SOLVER_KEYS", "TOP_KEYS", "Problem", "ProblemError", "json_schema", "load_problem",
-           "problem_from_dict", "sweep_dimension"]
+__all__ = ["PARAMETER_SETS", "SOLVER_KEYS", "TOP_KEYS", "Problem", "ProblemError", "problem_from_dict",
+           "sweep_dimension"]
 
 PARAMETER_SETS: dict[str, Parameters] = {"DeSmidt2020": DeSmidt2020}
 TOP_KEYS = {
@@ -126,28 +126,6 @@ class Problem:
         return g
 
 
-def load_problem(path: str | Path, *, allow_large_sweep: bool = False) -> Any:
-    """Read and validate a YAML problem file; raise :class:`ProblemError` on any bad input. A file whose
-    ``architecture`` is a list or ``all`` gives a :class:`hybridopt.inputs.compare.Comparison`.
-
-    ``allow_large_sweep`` confirms a sweep, off-design sweep or Pareto front above
-    :data:`hybridopt.components.limits.MAX_SWEEP_POINTS` points (the CLI's ``--allow-large-sweep``).
-    """
-    path = Path(path)
-    try:
-        data, node = safe_yaml.load(safe_yaml.read_text(path))
-        lines = safe_yaml.line_index(node)
-    except safe_yaml.YamlInputError as e:
-        raise ProblemError(str(path), e.key, e.message, e.line) from None
-    from hybridopt.inputs.compare import comparison_from_dict, is_comparison
-
-    if is_comparison(data):
-        return comparison_from_dict(data, source=str(path), lines=lines, default_output=f"out/{path.stem}",
-                                    allow_large_sweep=allow_large_sweep)
-    return problem_from_dict(data, source=str(path), lines=lines, default_output=f"out/{path.stem}",
-                             allow_large_sweep=allow_large_sweep)
-
-
 def _architecture(ctx: Ctx, data: Mapping[str, Any]) -> tuple[str, ModuleType, Parameters, dict[str, float]]:
     arch = data.get("architecture")
     if arch is None:
@@ -177,7 +155,7 @@ def _mission(ctx: Ctx, data: Mapping[str, Any], payload: float, mission_payload:
     with: the mission payload, else the design payload or each swept one (the design mission carries it)."""
     if "mission" not in data:
         return None
-    from hybridopt.missions.mission import parse_mission  # only for a problem with a mission
+    from hybridopt.inputs.mission_parse import parse_mission  # only for a problem with a mission
 
     mission = parse_mission(data["mission"], ctx.err, ctx.qty)
     carried = [mission_payload] if mission_payload is not None else sweep.get("payload", [payload])
@@ -223,10 +201,3 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         mission=mission, mission_payload=mission_payload,
         off_design=studies.off_design(ctx, data, payload, params, vertical),
         conditions=conditions)
-
-
-def json_schema() -> dict[str, Any]:
-    """JSON Schema (draft 2020-12) of the problem-file format (see :func:`hybridopt.inputs.schema.json_schema`)."""
-    from hybridopt.inputs.schema import json_schema as schema
-
-    return schema()

@@ -15,11 +15,18 @@ from typing import Any
 
 from hybridopt.components import limits
 from hybridopt.components.parameters import Parameters
-from hybridopt.inputs.checks import Ctx, design_value, flag, parameter_dimension, parameter_value
+from hybridopt.inputs.checks import (
+    Ctx,
+    architecture_parameters,
+    design_value,
+    flag,
+    parameter_dimension,
+    parameter_value,
+)
 from hybridopt.inputs.conditions import CONDITION_PARAMETERS, SWEEP_NAMES
 from hybridopt.inputs.conditions import parse as parse_conditions
 from hybridopt.inputs.conditions import read_value as read_condition
-from hybridopt.util.suggest import architecture_parameters, did_you_mean
+from hybridopt.util.suggest import did_you_mean
 
 CONFIRM = " (confirm a larger study with --allow-large-sweep)"
 OFF_DESIGN_KEYS = ("name", "mission", "payload", "fuel_fraction", "objective", "sweep", "conditions",
@@ -162,6 +169,7 @@ def _off_sweep(ctx: Ctx, key: str, sec: Any) -> dict[str, list[float]]:
 def off_design_case(ctx: Ctx, i: int, od: Any, design_payload: float, params: Parameters,
                     vertical: bool = True) -> dict[str, Any]:
     """One off-design case: its mission, payload (>= 0; default the design payload), fuel fraction, objective."""
+    from hybridopt.inputs.mission_parse import parse_mission
     from hybridopt.missions import mission as mission_mod
 
     key = f"off_design[{i}]"
@@ -173,7 +181,7 @@ def off_design_case(ctx: Ctx, i: int, od: Any, design_payload: float, params: Pa
         raise ctx.err(key, f"unknown key(s) {sorted(map(str, unknown))}; {did_you_mean(first, OFF_DESIGN_KEYS)}"
                       f"allowed: {', '.join(OFF_DESIGN_KEYS)}")
     osweep = _off_sweep(ctx, key, od.get("sweep"))
-    m = mission_mod.parse_mission(od["mission"], lambda k, msg: ctx.err(f"{key}.{k}", msg), ctx.qty)
+    m = parse_mission(od["mission"], lambda k, msg: ctx.err(f"{key}.{k}", msg), ctx.qty)
     if flag(ctx, od, "vertical_takeoff_landing", vertical, f"{key}."):
         m = replace(m, vertical=mission_mod.VERTICAL)
     o = od.get("objective", m.objectives[3] if len(m.objectives) > 3 else "mission_time")

@@ -17,7 +17,7 @@ design variables) is the same NLP with other parameter values and bounds: no reb
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -466,13 +466,6 @@ def _register(nlp: NLP, tag: str, pt: Mapping[str, Any], A: Any) -> None:
     for k, v in pt.items():
         if v is not None and not isinstance(v, float | int):
             nlp.output(f"{tag}.{k}", v, kind_of(k))
-
-
-def parse_mission(items: Sequence[Any], err: Any, qty: Any) -> Mission:
-    """A mission from its problem-file form (:func:`hybridopt.inputs.mission_parse.parse_mission`)."""
-    from hybridopt.inputs import mission_parse
-
-    return mission_parse.parse_mission(items, err, qty)
 
 
 VERTICAL = ("takeoff", "landing")

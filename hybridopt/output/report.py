@@ -6,10 +6,14 @@ from collections.abc import Mapping
 from typing import Any
 
 from hybridopt.optimizer.nlp import Solution
-from hybridopt.output.result_files import (  # noqa: F401 (the result files' writers and readers, re-exported)
+from hybridopt.output.result import (  # noqa: F401 (read_result re-exported with the result files' readers)
+    branch_of,
     mass_rows,
-    parameter_unit,
     read_result,
+    vertical_limit,
+)
+from hybridopt.output.result_files import (  # noqa: F401 (the result files' writers and readers, re-exported)
+    parameter_unit,
     read_sensitivity,
     read_study,
     result_dict,
@@ -20,7 +24,6 @@ from hybridopt.output.result_files import (  # noqa: F401 (the result files' wri
     write_sensitivity,
     write_study,
 )
-from hybridopt.solvers.orchestrator import branch_of, vertical_limit
 from hybridopt.util.quantities import fmt, kind_of, to_display
 
 _fmt = fmt  # one number format for the summary and the plots (the registry's)
@@ -55,7 +58,7 @@ def _q(v: float, kind: str, system: str) -> str:
 
 
 def summary(result: Any, system: str = "us") -> str:
-    """A readable multi-section summary of a :class:`~hybridopt.solvers.orchestrator.ProblemResult`."""
+    """A readable multi-section summary of a :class:`~hybridopt.output.result.ProblemResult`."""
     p = result.problem
     lines = [f"hybridopt: {p.name} ({p.architecture}, payload {_q(p.payload, 'mass', system)}, "
              f"objective: {p.sense} {p.objective})"]

@@ -12,10 +12,10 @@ from typing import Any
 import yaml
 
 from hybridopt.output import report, yaml_text
+from hybridopt.output.result import OK
 from hybridopt.util.files import make_folder, write_text_atomic
 from hybridopt.util.quantities import display_unit, label, to_display
 
-OK = ("optimal", "acceptable")
 TABLE = (("gross_mass", "gross"), ("empty_mass", "empty"), ("battery_mass", "battery"), ("fuel_mass", "fuel"),
          ("mission.battery_charge_used", "charge used"), ("fuel_used", "fuel used"), ("mission_time", "time"))
 
@@ -108,42 +108,6 @@ def comparison_dict(res: Any) -> dict[str, Any]:
             "comparison": entries}
 
 
-def payload_range_rows(result: Any, case_name: str) -> tuple[list[dict[str, Any]], str]:
-    """(rows, case objective) of an off-design payload sweep of ``result``: payload, the objective, status and
-    the limit that ends it (a vertical takeoff that the design's limits forbid)."""
-    case = next(c for c in result.problem.off_design if c["name"] == case_name)
-    rows = result.off_design_sweeps[case_name]
-    return rows, case["objective"]
-
-
-def write_payload_range(result: Any, folder: Path, system: str = "us") -> list[Path]:
-    """``payload_<objective>_<case>.csv`` for every off-design sweep over payload (units in the headers) and
-    the standard payload-range (payload-endurance) plot."""
-    from hybridopt.util.quantities import kind_of
-
-    out = []
-    for name, rows in result.off_design_sweeps.items():
-        case = next(c for c in result.problem.off_design if c["name"] == name)
-        if "payload" not in case["sweep"]:
-            continue
-        obj = case["objective"]
-        kind = kind_of(obj)
-        cols = ["payload"] + [k for k in ("fuel_fraction",) if k in case["sweep"]]
-        buf = io.StringIO()
-        w = csv.writer(buf)
-        w.writerow([label(c, "mass" if c == "payload" else "dimensionless", system) for c in cols]
-                   + [label(obj, kind, system), "takeoff_mass" + f" [{display_unit('mass', system)}]", "status",
-                      "limit"])
-        for r in rows:
-            ok = r["status"] in OK
-            w.writerow([f"{to_display(r[c], 'mass' if c == 'payload' else 'dimensionless', system)[0]:.6g}"
-                        for c in cols]
-                       + [f"{to_display(r['objective'], kind, system)[0]:.6g}" if ok else "",
-                          f"{to_display(r.get('takeoff_mass', math.nan), 'mass', system)[0]:.6g}" if ok else "",
-                          r["status"], r.get("limit") or ("" if ok else r.get("violated", ""))])
-        stem = f"payload_{obj}_" + "".join(ch if ch.isalnum() else "_" for ch in name).strip("_")
-        out.append(write_text_atomic(folder / f"{stem}.csv", buf.getvalue()))
-    return out
 
 
 def write_comparison(res: Any, folder: str | Path, *, plots: bool = True, system: str = "us") -> list[Path]:
@@ -164,14 +128,12 @@ def write_comparison(res: Any, folder: str | Path, *, plots: bool = True, system
 
 def map_summary(result: Any, system: str = "us") -> str:
     """Where each architecture wins on the map, and the cells none can fly."""
-    from hybridopt.trades.archmap import verdict
-
     cmp, x, y = result.comparison, result.x, result.y
     lines = [f"hybridopt map: {cmp.name}, {cmp.sense} {cmp.objective} over {x.name} x {y.name} "
              f"({len(x.values)} x {len(y.values)} cells, {result.points} solves in {result.wall_time:.1f} s, "
              f"{result.points / max(result.wall_time, 1e-9):.1f} points/s)"
              + (" - INTERRUPTED" if result.interrupted else "")]
-    for arch, n, (x0, x1), (y0, y1) in verdict(result):
+    for arch, n, (x0, x1), (y0, y1) in result.verdict():
         ux, uy = display_unit(x.kind, system), display_unit(y.kind, system)
         def d(v: float, kind: str) -> str:
             return report._fmt(to_display(v, kind, system)[0])

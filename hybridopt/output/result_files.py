@@ -22,7 +22,7 @@ from hybridopt.components.parameters import Parameters
 from hybridopt.missions.profile import FIELDS, mission_profile
 from hybridopt.output import yaml_text
 from hybridopt.output.provenance import provenance as _provenance
-from hybridopt.solvers.orchestrator import branch_of
+from hybridopt.output.result import OK, branch_of, mass_rows
 from hybridopt.util import units
 from hybridopt.util.files import make_folder, write_text_atomic
 from hybridopt.util.quantities import (
@@ -220,17 +220,6 @@ def solution_dict(sol: Any, params: Parameters, system: str = "us") -> dict[str,
     }
 
 
-def mass_rows(values: dict[str, float], mass_items: list[tuple[str, str, bool]], n_rotors: int
-              ) -> list[dict[str, Any]]:
-    """The mass breakdown (SI): item, output name, count (rotors for a per-rotor item, else 1), mass of one
-    and the total; the one source of "total of N" vs "each" for the summary, the plot and the result file."""
-    out = []
-    for item, name, per_rotor in mass_items:
-        if name in values:
-            n = n_rotors if per_rotor else 1
-            out.append({"item": item, "name": name, "count": n, "each": values[name], "total": n * values[name]})
-    return out
-
 
 def _profile_dict(rows: list[dict[str, Any]], system: str) -> list[dict[str, Any]]:
     return [{k: (quantity(v, FIELDS[k], system) if k in FIELDS else v) for k, v in r.items()} for r in rows]
@@ -312,8 +301,6 @@ def write_result(result: Any, folder: str | Path, *, plots: bool = True, system:
     folder = make_folder(folder)
     data = result_dict(result, system, provenance)
     written = [write_text_atomic(folder / "result.yaml", _yaml_text(data))]
-    from hybridopt.output.report_compare import write_payload_range
-
     if result.best is not None:  # the payload-range (payload-endurance) CSV of every off-design payload sweep
         written += write_payload_range(result, folder, system)
     if plots and result.best is not None:
@@ -398,11 +385,31 @@ def read_study(folder: str | Path) -> tuple[dict[str, Any], list[dict[str, Any]]
     return meta, rows
 
 
-def read_result(folder: str | Path) -> dict[str, Any]:
-    """``result.yaml`` of ``folder`` as written (display units); see :func:`si_of` for its values in SI."""
-    return yaml.safe_load((Path(folder) / "result.yaml").read_text())
+def write_payload_range(result: Any, folder: Path, system: str = "us") -> list[Path]:
+    """``payload_<objective>_<case>.csv`` for every off-design sweep over payload (units in the headers) and
+    the standard payload-range (payload-endurance) plot."""
+    from hybridopt.util.quantities import kind_of
 
-
-def si_of(entries: dict[str, Any]) -> dict[str, float]:
-    """SI values by name of a ``{name: {value, unit}}`` section (or of bare SI numbers: the older files)."""
-    return {k: si_value(v) for k, v in entries.items()}
+    out = []
+    for name, rows in result.off_design_sweeps.items():
+        case = next(c for c in result.problem.off_design if c["name"] == name)
+        if "payload" not in case["sweep"]:
+            continue
+        obj = case["objective"]
+        kind = kind_of(obj)
+        cols = ["payload"] + [k for k in ("fuel_fraction",) if k in case["sweep"]]
+        buf = io.StringIO()
+        w = csv.writer(buf)
+        w.writerow([label(c, "mass" if c == "payload" else "dimensionless", system) for c in cols]
+                   + [label(obj, kind, system), "takeoff_mass" + f" [{display_unit('mass', system)}]", "status",
+                      "limit"])
+        for r in rows:
+            ok = r["status"] in OK
+            w.writerow([f"{to_display(r[c], 'mass' if c == 'payload' else 'dimensionless', system)[0]:.6g}"
+                        for c in cols]
+                       + [f"{to_display(r['objective'], kind, system)[0]:.6g}" if ok else "",
+                          f"{to_display(r.get('takeoff_mass', math.nan), 'mass', system)[0]:.6g}" if ok else "",
+                          r["status"], r.get("limit") or ("" if ok else r.get("violated", ""))])
+        stem = f"payload_{obj}_" + "".join(ch if ch.isalnum() else "_" for ch in name).strip("_")
+        out.append(write_text_atomic(folder / f"{stem}.csv", buf.getvalue()))
+    return out

@@ -1,16 +1,12 @@
-"""Python API: solve a problem over its branches, with solvers built once and reused.
-
->>> from hybridopt.solvers.orchestrator import solve
->>> from hybridopt.inputs.problem import load_problem
->>> result = solve(load_problem("problems/quickstart.yaml"))      # doctest: +SKIP
->>> result.best["range"], result.best.status                        # doctest: +SKIP
+"""The solve of a problem: its solvers built once and cached, its parameter values, every branch solved by the
+robust strategy, off-design missions, the hover ceiling and the speed sweep. The public entry point is
+:func:`hybridopt.solve`.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -19,6 +15,7 @@ from hybridopt import architectures
 from hybridopt.components.parameters import Parameters
 from hybridopt.inputs.problem import Problem
 from hybridopt.optimizer.nlp import Solution, Solver, best_of
+from hybridopt.output.result import ProblemResult, branch_of, vertical_limit
 from hybridopt.solvers import robust as solving
 from hybridopt.util import grids, units
 
@@ -49,27 +46,6 @@ def parameter_values(params: Parameters, payload: float | str) -> dict[str, floa
     """NLP parameter values (SI) for a parameter set and a payload (SI kg, or a quantity such as ``"400 lb"``)."""
     return {**params.as_dict(), "payload_mass": units.parse_quantity(payload, "mass") if isinstance(payload, str)
             else payload}
-
-
-@dataclass
-class ProblemResult:
-    """All branch solutions of a problem and the best one."""
-
-    problem: Problem
-    solutions: list[Solution]
-    best: Solution | None
-    speed_sweep: dict[str, list[float]] = field(default_factory=dict)
-    off_design: list[tuple[str, Solution]] = field(default_factory=list)
-    off_design_sweeps: dict[str, list[dict[str, Any]]] = field(default_factory=dict)
-    #: why no branch is feasible, in words (hybridopt.solvers.infeasibility.explain); empty for a feasible problem
-    infeasibility: dict[str, Any] = field(default_factory=dict)
-    hover_ceiling: dict[str, Any] = field(default_factory=dict)
-
-    @property
-    def status(self) -> str:
-        if self.best is not None:
-            return self.best.status
-        return "infeasible" if any(s.status == "infeasible" for s in self.solutions) else "failed"
 
 
 def _design_ranges(problem: Problem, branch: Any) -> dict[str, tuple[float, float]]:
@@ -167,13 +143,6 @@ def _payload_walk(problem: Problem, branch: Any, solver: Solver, bounds: Mapping
     return run
 
 
-def branch_of(problem: Problem, sol: Solution) -> Any:
-    """The Branch a solution of ``problem`` belongs to (its value; by name for a solution read back)."""
-    if sol.branch_value is not None:
-        return sol.branch_value
-    return next(b for b in problem.branches() if b.name == sol.branch)
-
-
 def solve_branch(problem: Problem, branch: Any) -> Solution:
     """Solve one branch of a problem by :func:`solving.solve_robust`: the problem's start(s) (multi-start if
     asked), each consistent with the hover sizing; where none succeeds, redrawn starts and a walk up in
@@ -261,16 +230,6 @@ def _retry_from(problem: Problem, branch: Any, failed: Solution, solved: Sequenc
     sol.extra["start"] = "from another branch's solution"
     sol.branch, sol.branch_value = branch.name, branch
     return sol
-
-
-def vertical_limit(sol: Solution) -> str:
-    """'vertical takeoff' / 'vertical landing' (with the violated limits) when a mission's hover check at takeoff
-    or landing is among the violated constraints of ``sol``; else ''."""
-    for where in ("takeoff", "landing"):
-        names = [n.split(".", 2)[2] for n, _ in sol.violated if n.startswith(f"mission.{where}.")]
-        if names:
-            return f"vertical {where} infeasible ({', '.join(names[:3])})"
-    return ""
 
 
 #: outputs recorded at each point of an off-design sweep (those the mission has)

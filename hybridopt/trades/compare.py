@@ -8,13 +8,14 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from hybridopt.solvers.orchestrator import ProblemResult, solve
+from hybridopt.output.result import ProblemResult
+from hybridopt.solvers.orchestrator import solve
 from hybridopt.trades.archmap import winner
 
 
 @dataclass
 class ComparisonResult:
-    """Each architecture's :class:`~hybridopt.solvers.orchestrator.ProblemResult`, the winner and its margin [%]."""
+    """Each architecture's :class:`~hybridopt.output.result.ProblemResult`, the winner and its margin [%]."""
 
     comparison: Any
     results: dict[str, ProblemResult]

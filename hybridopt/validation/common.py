@@ -14,7 +14,8 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt.inputs.problem import Problem, load_problem
+from hybridopt.inputs.loader import load_problem
+from hybridopt.inputs.problem import Problem
 from hybridopt.trades.studies import StudyResult as SweepResult
 from hybridopt.trades.studies import run_sweep
 from hybridopt.util import units

@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from hybridopt.components.parameters import DeSmidt2020
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 from hybridopt.output.plots import validation as vplots
 from hybridopt.solvers.orchestrator import solve
 from hybridopt.util import units

@@ -11,7 +11,8 @@ from typing import Any
 import numpy as np
 
 from hybridopt.architectures import matching
-from hybridopt.inputs.problem import Problem, load_problem
+from hybridopt.inputs.loader import load_problem
+from hybridopt.inputs.problem import Problem
 from hybridopt.output.plots import standard as plots
 from hybridopt.output.plots import validation as vplots
 from hybridopt.output.plots.matching import figure_48_50

@@ -13,7 +13,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from hybridopt.inputs.problem import load_problem
+from hybridopt.inputs.loader import load_problem
 from hybridopt.solvers.orchestrator import solve
 from hybridopt.util import units
 

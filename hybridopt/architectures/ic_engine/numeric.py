@@ -22,7 +22,7 @@ from hybridopt.architectures.ic_engine.model import (
     hover_point,
     node_masses,
 )
-from hybridopt.components import engine, transmission
+from hybridopt.components import engine, gears, transmission
 from hybridopt.components.parameters import DeSmidt2020, Parameters
 from hybridopt.util import units
 from hybridopt.util.numerics import fixed_point
@@ -61,7 +61,7 @@ def close_design(fuel_mass: float, payload_mass: float, ratio: float, branch: Br
         else:
             sp = transmission.minimum_mass_split(ratio, float(h["engine_power"]), float(h["engine_speed"]),
                                                  branch.layout, ratio_min=P.stage_ratio_min,
-                                                 ratio_max=P.stage_ratio_max, k_gear=P.gear_mass_constant,
+                                                 ratio_max=P.stage_ratio_max, k_gear=gears.mass_constant_of(P),
                                                  n_starts=1)
             split_cache.append(sp)
         if not sp.success:

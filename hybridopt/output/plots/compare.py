@@ -13,8 +13,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hybridopt.output.plots.standard import STYLE  # noqa: E402
-from hybridopt.solvers.orchestrator import branch_of  # noqa: E402
+from hybridopt.output.plots.style import STYLE  # noqa: E402
+from hybridopt.output.result import branch_of  # noqa: E402
 from hybridopt.util.files import save_figure_atomic  # noqa: E402
 from hybridopt.util.quantities import display_unit, label, to_display  # noqa: E402
 

@@ -14,9 +14,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from cycler import cycler  # noqa: E402
 
-from hybridopt.solvers.orchestrator import branch_of  # noqa: E402
+from hybridopt.output.plots.style import STYLE  # noqa: E402
+from hybridopt.output.result import branch_of  # noqa: E402
 from hybridopt.util.files import save_figure_atomic  # noqa: E402
 from hybridopt.util.quantities import (  # noqa: E402
     axis_label,
@@ -29,13 +29,6 @@ from hybridopt.util.quantities import (  # noqa: E402
     words,
 )
 
-#: line styles, markers and colours that cycle together, so that curves stay apart when printed in grey
-_CYCLE = cycler(color=["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#17becf", "#7f7f7f"],
-                linestyle=["-", "--", ":", "-.", (0, (5, 1, 1, 1)), (0, (3, 1, 1, 1, 1, 1)), (0, (1, 1)),
-                           (0, (8, 2))],
-                marker=["o", "s", "^", "D", "v", "P", "X", "h"])  # no star: it marks an optimum
-STYLE = {"figure.dpi": 110, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9, "axes.titlesize": 10,
-         "axes.prop_cycle": _CYCLE, "lines.markersize": 3.5}
 #: how an optimum and an infeasible point are drawn (black and shape: readable in grey)
 OPTIMUM = {"marker": "*", "ms": 13, "color": "k", "mfc": "gold", "ls": "none", "zorder": 5}
 INFEASIBLE = {"marker": "x", "ms": 6, "ls": "none", "mew": 1.2}
@@ -62,7 +55,7 @@ def mass_breakdown(values: Any, path: Path, mass_items: list[tuple[str, str, boo
 
     ``values``: SI values by name (a :class:`~hybridopt.optimizer.nlp.Solution`'s ``values``).
     """
-    from hybridopt.output.result_files import mass_rows
+    from hybridopt.output.result import mass_rows
 
     rows = mass_rows(values, mass_items, n_rotors)
     unit = display_unit("mass", system)
@@ -165,7 +158,7 @@ def result_plots(folder: Path, formats: tuple[str, ...] = ("png",)) -> list[Path
     from the older files of bare SI values."""
     from hybridopt import architectures
     from hybridopt.output.plots.mission import mission_profile_plot
-    from hybridopt.output.result_files import read_result, si_of
+    from hybridopt.output.result import read_result, si_of
 
     data = read_result(folder)
     if data.get("best_branch") is None:

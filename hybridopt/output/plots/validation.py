@@ -18,7 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from hybridopt.output.plots.standard import STYLE  # noqa: E402
+from hybridopt.output.plots.style import STYLE  # noqa: E402
 from hybridopt.util.files import save_figure_atomic  # noqa: E402
 
 Series = tuple[str, Sequence[float], Sequence[float]]
