@@ -176,6 +176,11 @@ def solve_branch(problem: Problem, branch: Any) -> Solution:
     """Solve one branch of a problem by :func:`solving.solve_robust`: the problem's start(s) (multi-start if
     asked), each consistent with the hover sizing; where none succeeds, redrawn starts and a walk up in
     payload."""
+    from hybridopt.problem_safety import branch_reason, infeasible_solution, with_controllability
+
+    reason = branch_reason(problem, branch)
+    if reason:  # no design of this branch can meet a requirement: said without a solve
+        return infeasible_solution(problem, branch, reason)
     solver = problem_solver(problem, branch)
     pv = problem_parameters(problem)
     bounds = _bounds(problem, branch, solver)
@@ -186,7 +191,7 @@ def solve_branch(problem: Problem, branch: Any) -> Solution:
                  _payload_walk(problem, branch, solver, bounds)]
     best = solving.solve_robust(solver, pv, bounds, starts, fallbacks)
     best.branch, best.branch_value = branch.name, branch
-    return best
+    return with_controllability(problem, branch, best)
 
 
 def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:

@@ -20,6 +20,7 @@ from typing import Any
 from hybridopt import architectures, limits, safe_yaml
 from hybridopt import conditions as cond
 from hybridopt import problem_checks as checks
+from hybridopt import problem_safety as safety
 from hybridopt import problem_studies as studies
 from hybridopt.parameters import DeSmidt2020, Parameters
 from hybridopt.problem_checks import SOLVER_KEYS, Ctx, ProblemError
@@ -60,6 +61,10 @@ TOP_KEYS = {
            "names: payload, a parameter, a design variable, mission.<segment name>.distance|duration",
     "vertical_takeoff_landing": "true (default) or false: every mission takes off at its takeoff mass and lands at "
                                 "its landing mass vertically, checked as hovers against the design's limits",
+    "safety": "failure requirements {rotor_out: true | [rotors], control_margin: 5 %, engine_out: {hover: 2 min, "
+              "descend_from: 150 m}} (docs/safety.md)",
+    "sizing": "drive and battery margins {thrust_to_weight: 1.6, climb_rate: 2 m/s} at the design mass "
+              "(docs/safety.md)",
 }
 
 
@@ -89,6 +94,7 @@ class Problem:
     mission_payload: float | None = None
     off_design: tuple[dict[str, Any], ...] = ()
     conditions: dict[str, float] = field(default_factory=dict)  # the given design condition (SI: m, K)
+    requirements: Any = None  # failures.Requirements of safety: and sizing: (None: the report's hover sizing)
 
     @property
     def arch(self) -> ModuleType:
@@ -99,6 +105,8 @@ class Problem:
         """NLP build options of this problem (optionally with another objective and without constraints)."""
         opts = self.arch.make_options(objective or self.objective, sense if objective else (sense or self.sense),
                                       self.constraints if constraints else (), self.variants)
+        if self.requirements is not None and hasattr(opts, "requirements"):  # an architecture posing them
+            opts = replace(opts, requirements=self.requirements)
         return replace(opts, rotor_limits=True) if self.rotor_limits else opts
 
     @property
@@ -200,6 +208,7 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
     payload = _payload(ctx, data)
     design = checks.design(ctx, data, A)
     branch_spec = checks.branches(ctx, data, A, design)
+    safety.check_spins(ctx, branch_spec)
     sweep = studies.sweep(ctx, data.get("sweep"), params, A)
     mission_payload = studies.mission_payload(ctx, data, data.get("mission"))
     vertical = checks.flag(ctx, data, "vertical_takeoff_landing", True)
@@ -222,7 +231,7 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         overrides=overrides, sweep=sweep, pareto=studies.pareto(ctx, data.get("pareto"), A, bool(sweep)),
         mission=mission, mission_payload=mission_payload,
         off_design=studies.off_design(ctx, data, payload, params, vertical),
-        conditions=conditions)
+        conditions=conditions, requirements=safety.requirements(ctx, data, arch))
 
 
 def json_schema() -> dict[str, Any]:

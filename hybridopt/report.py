@@ -90,6 +90,9 @@ def summary(result: Any, system: str = "us") -> str:
     if p.mission is not None:
         lines += mission_lines(best, p.mission, system)
     lines += _off_design_lines(result, system)
+    from hybridopt.problem_safety import summary_lines  # rotor-out margins and requirements (issue 28)
+
+    lines += summary_lines(result)
     if best.active:
         obj_v, obj_u = to_display(1.0, best.objective_kind, system)
         lines.append(f"active constraints (d objective / d limit, {obj_u or 'objective'} per SI unit of the limit):")

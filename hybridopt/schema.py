@@ -12,6 +12,8 @@ from hybridopt import architectures, limits
 from hybridopt.conditions import CONDITION_KEYS
 from hybridopt.parameters import DeSmidt2020
 from hybridopt.problem import PARAMETER_SETS, TOP_KEYS
+from hybridopt.problem_safety import SPIN_VALUES
+from hybridopt.problem_safety import safety_schema as _safety
 
 
 def json_schema() -> dict[str, Any]:
@@ -76,6 +78,7 @@ def json_schema() -> dict[str, Any]:
                         "payload": {"anyOf": [{"type": "array", "items": quantity}, {"type": "object"}]},
                         "fuel_fraction": {"anyOf": [{"type": "array", "items": {"type": "number"}},
                                                     {"type": "object"}]}}}}}},
+            **_safety(quantity),
             "pareto": {"type": "object", "description": TOP_KEYS["pareto"], "required": ["versus"],
                        "additionalProperties": False, "properties": {
                            "versus": {"type": "string"}, "sense": {"enum": ["max", "min"]},
@@ -89,6 +92,9 @@ def json_schema() -> dict[str, Any]:
 
 
 def _one_or_list(allowed: tuple[Any, ...]) -> dict[str, Any]:
+    if allowed is SPIN_VALUES:  # a pattern, not a list (hybridopt.problem_safety)
+        one = {"type": "string", "pattern": "^(standard|[PNpn]{4,8})$"}
+        return {"anyOf": [one, {"type": "array", "items": one, "minItems": 1}]}
     return {"anyOf": [{"enum": list(allowed)}, {"type": "array", "items": {"enum": list(allowed)}, "minItems": 1}]}
 
 

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from hybridopt import architectures
-from hybridopt.architectures import DesignVariable, blocks
+from hybridopt.architectures import DesignVariable, blocks, failures
 from hybridopt.components import battery, structure
 from hybridopt.flight import fly_point
 from hybridopt.nlp import NLP, Solver
@@ -43,7 +43,8 @@ DESIGN_VARIABLES = {
 #: the variables that define the sized vehicle (frozen for off-design missions)
 SIZING_VARIABLES = ("battery_mass", "gear_ratio")
 #: problem-file branch keys: allowed values and defaults
-BRANCH_KEYS = {"n_rotors": ((4, 6, 8), (4,)), "drive": (("geared", "direct"), ("geared", "direct"))}
+BRANCH_KEYS = {"n_rotors": ((4, 6, 8), (4,)), "drive": (("geared", "direct"), ("geared", "direct")),
+               "spin": (failures.SPIN_VALUES, (failures.SPIN_STANDARD,))}
 #: quantities usable in constraints and objectives, with their dimension
 QUANTITIES = dimensions_of((  # dimensions from the quantity registry
     "range", "hover_endurance", "gross_mass", "empty_mass", "battery_mass", "cruise_speed", "gear_ratio",
@@ -71,14 +72,16 @@ MASS_ITEMS = [("rotors", "rotor_mass", True), ("motors", "motor_mass", True), ("
 
 @dataclass(frozen=True)
 class Branch:
-    """A discrete configuration: rotor count and direct drive vs geared."""
+    """A discrete configuration: rotor count, direct drive vs geared, and the rotors' spin pattern."""
 
     n_rotors: int = 4
     geared: bool = True
+    spin: str = failures.SPIN_STANDARD  # or a P/N pattern, one letter per rotor (components/rotor_layout)
 
     @property
     def name(self) -> str:
-        return f"N_r={self.n_rotors}, {'geared' if self.geared else 'direct drive'}"
+        spin = "" if self.spin == failures.SPIN_STANDARD else f", spin {self.spin}"
+        return f"N_r={self.n_rotors}, {'geared' if self.geared else 'direct drive'}{spin}"
 
     @property
     def inactive(self) -> frozenset[str]:
@@ -92,22 +95,31 @@ class Options(blocks.BaseOptions):
     """What to build: objective, extra constraints and model variants (MODEL_NOTES V1, V6, V7)."""
 
     cap_cruise_motor_torque: bool = True  # V7: False
+    requirements: Any = None  # failures.Requirements: rotor-out and thrust margins (issue 28; None: hover sizing)
 
 
 # pure physics composition (floats or symbols) -------------------------------------------------------------
 def design_point(gross_mass: Any, battery_mass: Any, payload_mass: Any, ratio: Any, branch: Branch,
-                 P: Any) -> dict[str, Any]:
+                 P: Any, thrust_ratio: Any = None) -> dict[str, Any]:
     """Hover sizing of every component at an assumed gross mass (Fig 3 body; Eqs 1, 16-28, 37, 45-53).
 
     Returns component masses, hover operating point and ``mass_sum`` (the right side of Eq 1); the design
-    is closed when ``mass_sum == gross_mass``.
+    is closed when ``mass_sum == gross_mass``. ``thrust_ratio`` tau (None: the report's hover sizing): the
+    drives are sized for every rotor at tau times its hover thrust (:func:`failures.sized_electric_drive`).
     """
     N = branch.n_rotors
     hov = blocks.hover_rotor(gross_mass, N, P)
     eta = P.gear_efficiency if branch.geared else P.unit_ratio_efficiency
-    drive = blocks.electric_drive(hov["rotor_torque"], hov["rotor_speed"], ratio, eta, N, P)
-    tq_max = drive["motor_torque"]
-    sz = blocks.electric_drive_sizing(tq_max, drive["motor_speed"], ratio, branch.geared, drive["esc_output_power"], P)
+    if thrust_ratio is None:
+        drive = blocks.electric_drive(hov["rotor_torque"], hov["rotor_speed"], ratio, eta, N, P)
+        tq_max = drive["motor_torque"]
+        sz = blocks.electric_drive_sizing(tq_max, drive["motor_speed"], ratio, branch.geared, drive["esc_output_power"],
+                                          P)
+        hover_el, margin = sz, {}
+    else:
+        s = failures.sized_electric_drive(hov, ratio, eta, branch.geared, N, P, thrust_ratio)
+        drive, sz, hover_el, tq_max = s["drive"], s["sizing"], s["hover_electrics"], s["max_thrust.motor_torque"]
+        margin = {k: v for k, v in s.items() if k.startswith("max_thrust.")}
     m_m, k_m, m_gb, m_esc = sz["motor_mass"], sz["motor_torque_constant"], sz["gearbox_mass"], sz["esc_mass"]
     per_rotor = hov["rotor_mass"] + m_gb + m_m
     carried = N * per_rotor + m_esc + payload_mass + battery_mass
@@ -121,10 +133,11 @@ def design_point(gross_mass: Any, battery_mass: Any, payload_mass: Any, ratio: A
         "motor_kv": 1 / k_m, "gear_efficiency": eta,
         "hover.rotor_speed": hov["rotor_speed"], "hover.rotor_torque": hov["rotor_torque"],
         "hover.rotor_power": hov["rotor_power"], "hover.thrust": hov["thrust"],
-        "hover.motor_speed": drive["motor_speed"], "hover.motor_torque": tq_max,
-        "hover.motor_current": sz["motor_current"], "hover.motor_voltage": sz["motor_voltage"],
+        "hover.motor_speed": drive["motor_speed"], "hover.motor_torque": drive["motor_torque"],
+        "hover.motor_current": hover_el["motor_current"], "hover.motor_voltage": hover_el["motor_voltage"],
         "hover.motor_efficiency": drive["motor_efficiency"],
         "hover.esc_output_power": drive["esc_output_power"], "hover.battery_power": drive["esc_input_power"],
+        **margin,
     }
 
 
@@ -244,7 +257,9 @@ def design_block(nlp: NLP, branch: Branch, options: Options, params: Parameters,
     else:
         n = 1.0
         nlp.output("gear_ratio", n + 0 * m)
-    d = design_point(m, m_b, m_p, n, branch, P)
+    req = options.requirements
+    tau = failures.thrust_ratio_block(nlp, branch, req) if req is not None and req.sizes_thrust else None
+    d = design_point(m, m_b, m_p, n, branch, P, thrust_ratio=tau)
     nlp.equal("closure", m - d["mass_sum"], scale=gs["gross_mass"], doc="gross mass = sum of components (Eq 1)")
     for k, v in d.items():
         if k != "mass_sum":
@@ -258,6 +273,9 @@ def design_block(nlp: NLP, branch: Branch, options: Options, params: Parameters,
     nlp.output("hover_endurance", hb["discharge_time"], "time", "hover endurance at the design point")
     nlp.output("hover.c_rate", hb["c_rate"], "c_rate")
     d = {**d, "gross_mass": m, "battery_mass": m_b, "gear_ratio": n, "payload_mass": m_p, "fuel_capacity": 0.0}
+    if tau is not None:
+        d["thrust_ratio"] = tau
+        failures.electric_requirements_block(nlp, branch, req, d, m_b, P, gs["hover.cell_current"])
     return P, d, gs
 
 
@@ -350,7 +368,9 @@ def branches(spec: Mapping[str, Sequence[Any]] | None = None) -> list[Branch]:
     spec = spec or {}
     n_rotors = spec.get("n_rotors", BRANCH_KEYS["n_rotors"][1])
     drive = spec.get("drive", BRANCH_KEYS["drive"][1])
-    return [Branch(int(nr), d == "geared") for nr in n_rotors for d in drive]
+    spins = spec.get("spin", BRANCH_KEYS["spin"][1])
+    return [Branch(int(nr), d == "geared", sp) for nr in n_rotors for sp in failures.spins_for(int(nr), spins)
+            for d in drive]
 
 
 def make_options(objective: str = "range", sense: str | None = None,

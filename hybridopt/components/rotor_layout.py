@@ -223,12 +223,7 @@ def control_margin(B: np.ndarray, f_max: Sequence[float], weight: float, *, fail
             c[i + 1] = sign * extents[i]
             ts.append(max_along(B, f_lim, G, c).t)
         axis[name] = -math.inf if None in ts else min(ts)
-    worst: tuple[float, tuple[int, int, int] | None, np.ndarray | None] = (math.inf, None, None)
-    for corner in product((1, -1), repeat=3):
-        res = max_along(B, f_lim, G, np.concatenate([[0.0], np.array(corner) * extents]))
-        t = -math.inf if res.t is None else res.t
-        if t < worst[0]:
-            worst = (t, corner, res.thrusts)
+    worst = box_margin(B, f_lim, G, extents)
     if math.isfinite(worst[0]):
         low = min(axis.values())
         limiting = _and([a for a in AXES if axis[a] <= low + 1e-9])
@@ -250,6 +245,22 @@ def _hover_blocker(B: np.ndarray, f_lim: np.ndarray, G: np.ndarray) -> str:
         if max_along(B_free, f_lim, G, np.zeros(4)).t is not None:
             freed.append(name)
     return _and(freed) if freed else "the hover with zero roll, pitch and yaw together"
+
+
+def box_margin(B: np.ndarray, f_lim: np.ndarray, G: np.ndarray, extents: np.ndarray
+               ) -> tuple[float, tuple[int, int, int] | None, np.ndarray | None]:
+    """(margin, limiting corner, allocation there): the smallest of the eight corner LPs (-inf: one has none).
+
+    B (4 x N), f_lim [N] the thrust limits (0 at a failed rotor), G the required [T, L, M, N], extents the
+    moment half-widths a_L, a_M, a_N [N m] the corners are fractions of.
+    """
+    worst: tuple[float, tuple[int, int, int] | None, np.ndarray | None] = (math.inf, None, None)
+    for corner in product((1, -1), repeat=3):
+        res = max_along(B, f_lim, G, np.concatenate([[0.0], np.array(corner) * extents]))
+        t = -math.inf if res.t is None else res.t
+        if t < worst[0]:
+            worst = (t, corner, res.thrusts)
+    return worst
 
 
 def failure_margins(n_rotors: int, thrust_ratio: float, *, spin: str | None = None,
