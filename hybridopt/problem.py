@@ -222,6 +222,8 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
     variants = checks.variants(ctx, data, A)
     checks.variant_quantities(ctx, A, variants, objective, cons, design)
     multistart, verbose = checks.solver(ctx, data)
+    requirements = safety.requirements(ctx, data, arch)
+    design = safety.adjusted_design(design, requirements, mission)
     return Problem(
         name=checks.text_key(ctx, data, "name", Path(source).stem, "a string"), architecture=arch, params=params,
         payload=payload, design=design, branch_spec=branch_spec, objective=objective, sense=sense,
@@ -231,7 +233,7 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         overrides=overrides, sweep=sweep, pareto=studies.pareto(ctx, data.get("pareto"), A, bool(sweep)),
         mission=mission, mission_payload=mission_payload,
         off_design=studies.off_design(ctx, data, payload, params, vertical),
-        conditions=conditions, requirements=safety.requirements(ctx, data, arch))
+        conditions=conditions, requirements=requirements)
 
 
 def json_schema() -> dict[str, Any]:

@@ -37,11 +37,13 @@ SIZING_KEYS = {
 #: which requirement keys each architecture poses (the others: bad input naming the key)
 SUPPORTED = {
     "battery_electric": {"rotor_out", "control_margin", "thrust_to_weight", "climb_rate"},
-    "series_hybrid": {"rotor_out", "control_margin", "thrust_to_weight", "climb_rate", "engine_out"},
+    "series_hybrid": {"rotor_out", "control_margin", "thrust_to_weight", "engine_out"},
     "ic_engine": {"engine_out"},
 }
 _WHY_NOT = {
     ("battery_electric", "engine_out"): "a battery-electric vehicle has no engine",
+    ("series_hybrid", "climb_rate"): "not posed for series_hybrid (its climb power split between generator and "
+                                     "battery is not modelled); use thrust_to_weight",
     ("ic_engine", "rotor_out"): "not modelled for ic_engine (one engine drives every rotor through a transmission; "
                                 "its rotor-out allocation by collective pitch is not posed)",
 }
@@ -50,7 +52,7 @@ _WHY_NOT = {
 def _not_for(ctx: Ctx, arch: str, key: str, path: str) -> None:
     if key not in SUPPORTED.get(arch, set()):
         why = _WHY_NOT.get((arch, key), f"not available for {arch}")
-        raise ctx.err(path, f"{why}; {key} is posed for "
+        raise ctx.err(path, f"{why}; {key} applies to "
                       f"{', '.join(a for a, keys in SUPPORTED.items() if key in keys)}")
 
 
@@ -118,7 +120,39 @@ def branch_reason(problem: Any, branch: Any) -> str:
     if req.engine_out and problem.architecture == "ic_engine":
         return ("engine out: the IC engine vehicle has one engine driving every rotor and no battery, so nothing "
                 "carries the emergency segment (no engine-out capability)")
+    if req.engine_out and problem.design.get("battery_power_fraction", {}).get("fixed") == 0.0:
+        return ("engine out: battery_power_fraction is fixed at 0 (no battery), so nothing carries the emergency "
+                "segment; free it (design.battery_power_fraction) to size the battery for it")
     return failures.infeasible_reason(branch, req)
+
+
+#: starting values where an engine-out requirement needs a battery (the report's hybrid starts without one)
+ENGINE_OUT_START = {"battery_power_fraction": 0.3, "hover_time": 480.0}
+
+
+#: the hybrid's battery design time t_h when a mission leaves it at its default box [0, 0] (D10): free up to this
+ENGINE_OUT_HOVER_TIME_MAX = 3600.0
+
+
+def adjusted_design(design: dict[str, dict[str, Any]], req: failures.Requirements | None, mission: Any
+                    ) -> dict[str, dict[str, Any]]:
+    """The design section with a free battery share and hover time started at least at ENGINE_OUT_START (within
+    their bounds): a start without a battery has an infinite cell power in the engine-out rows. With a mission the
+    hybrid's ``hover_time`` is only the battery's design time (D10): left at its default box [0, 0] it would cap
+    the battery at 6 min of its share, so it is freed up to ENGINE_OUT_HOVER_TIME_MAX (without a mission it is the
+    range problem's hover segment and stays as given)."""
+    if req is None or not req.engine_out:
+        return design
+    out = dict(design)
+    ht = design.get("hover_time")
+    if mission is not None and ht is not None and "fixed" not in ht and ht["min"] == ht["max"] == 0.0:
+        out["hover_time"] = {**ht, "max": ENGINE_OUT_HOVER_TIME_MAX}
+    for name, value in ENGINE_OUT_START.items():
+        spec = out.get(name)
+        if spec is not None and "fixed" not in spec:
+            start = max(spec.get("initial") or 0.0, value)
+            out[name] = {**spec, "initial": min(max(start, spec["min"]), spec["max"])}
+    return out
 
 
 def infeasible_solution(problem: Any, branch: Any, reason: str) -> Any:
@@ -160,6 +194,11 @@ def summary_lines(result: Any) -> list[str]:
             margin = "none" if f["margin"] is None else f"{f['margin']:.1%}"
             why = f["reason"].split(": ", 1)[-1]  # the reason without its "rotor i out" lead
             lines.append(f"    rotor {f['rotor']} out: margin {margin:>6}" + ("" if f["held"] else f"  ({why})"))
+    if best is not None and "engine_out.discharge_time" in best.values:
+        v = best.values
+        lines.append(f"  engine out: the battery alone hovers {v['engine_out.discharge_time'] / 60:.3g} min at the "
+                     f"design mass (segment {v['engine_out.segment_time'] / 60:.3g} min), C-rate "
+                     f"{v['engine_out.c_rate']:.3g} 1/h")
     for s in result.solutions:
         if not s.success and s.extra.get("reason") and s.iterations == 0:
             lines.append(f"  {s.branch}: {s.extra['reason']}")

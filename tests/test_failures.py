@@ -152,3 +152,39 @@ def test_schema_accepts_exactly_the_issue_keys() -> None:
                 {"branches": {"n_rotors": 6, "spin": "PPXNPN"}}):
         with pytest.raises(jsonschema.ValidationError):
             jsonschema.validate({**base, **bad}, schema)
+
+
+def _hybrid(**extra):
+    data = {"architecture": "series_hybrid", "payload": "400 lb",
+            "design": {"fuel_mass": "15 lb", "gear_ratio_I": 2.0, "gear_ratio_II": 0.3},
+            "branches": {"n_rotors": 4, "stage_I": "geared", "stage_II": "geared"}, "mission": [{"cruise": "max"}],
+            "objective": "range", "safety": {"engine_out": {"hover": "2 min", "descend_from": "150 m"}}, **extra}
+    return pr.problem_from_dict(data)
+
+
+def test_hybrid_engine_out_battery_carries_the_segment() -> None:
+    p = _hybrid()
+    sol = api.solve_branch(p, p.branches()[0])
+    assert sol.success
+    t_eo = 120.0 + 150.0 / failures.ENGINE_OUT_DESCENT_RATE
+    assert sol["engine_out.segment_time"] == pytest.approx(t_eo)
+    assert sol["engine_out.discharge_time"] >= t_eo - 1e-6  # energy row satisfied
+    assert sol["engine_out.c_rate"] == pytest.approx(P.c_rate_max, rel=1e-6)  # the C-rate row active
+    assert "engine_out.c_rate" in {n for n, _ in sol.active}
+    assert sol["battery_mass"] > 10.0 and sol["battery_power_fraction"] > 0.1  # the "no battery" family is out
+    # the battery alone delivers the whole hover power at the design mass: Eq 41 at the cell current
+    i = sol["engine_out.cell_current"]
+    p_cell = sol["hover.esc_input_power"] * P.cell_mass / sol["battery_mass"]
+    assert P.cell_voltage * i - P.cell_resistance * i**2 == pytest.approx(p_cell, rel=1e-8)
+
+
+def test_engine_out_without_a_battery_or_an_engine_is_said() -> None:
+    p = _hybrid(design={"fuel_mass": "15 lb", "gear_ratio_I": 2.0, "gear_ratio_II": 0.3,
+                        "battery_power_fraction": 0})
+    sol = api.solve_branch(p, p.branches()[0])
+    assert sol.status == "infeasible" and "battery_power_fraction is fixed at 0" in sol.extra["reason"]
+    ic = pr.problem_from_dict({"architecture": "ic_engine", "payload": "400 lb", "design": {"fuel_mass": "15 lb"},
+                               "safety": {"engine_out": {"hover": "2 min"}}})
+    res = api.solve(ic, speed_sweep=False, explain=False)
+    assert res.best is None and res.status == "infeasible"
+    assert all("no engine-out capability" in s.extra["reason"] for s in res.solutions)

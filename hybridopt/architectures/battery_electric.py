@@ -275,7 +275,7 @@ def design_block(nlp: NLP, branch: Branch, options: Options, params: Parameters,
     d = {**d, "gross_mass": m, "battery_mass": m_b, "gear_ratio": n, "payload_mass": m_p, "fuel_capacity": 0.0}
     if tau is not None:
         d["thrust_ratio"] = tau
-        failures.electric_requirements_block(nlp, branch, req, d, m_b, P, gs["hover.cell_current"])
+        failures.requirements_block(nlp, branch, req, d, m_b, P, guess_current=gs["hover.cell_current"])
     return P, d, gs
 
 

@@ -262,35 +262,74 @@ def rotor_power(u: Any, hover: Mapping[str, Any], ratio: Any, eta: Any, P: Any) 
                                  P)["esc_input_power"]
 
 
-def electric_requirements_block(nlp: NLP, branch: Any, req: Requirements, d: Mapping[str, Any], battery_mass: Any,
-                                P: Any, guess_current: float) -> None:
+#: the emergency descent after an engine failure: its rate [m/s], flown at the hover power (conservative: a slow
+#: descent needs a little less; 2 m/s stays far below the vortex-ring onset of these disk loadings)
+ENGINE_OUT_DESCENT_RATE = 2.0
+
+
+def requirements_block(nlp: NLP, branch: Any, req: Requirements, d: Mapping[str, Any], battery_mass: Any, P: Any,
+                       *, supply: Any = None, guess_current: float = 20.0) -> None:
     """The rows of the requirements on a design whose every rotor has its own electric drive.
 
     d: the design quantities (``thrust_ratio``, ``max_thrust.*``, ``hover.rotor_torque``, ``hover.rotor_speed``,
-    ``gear_ratio``, ``gear_efficiency``) [SI]. Rows: the motor current at the maximum thrust within i_m,max
-    (Table 2); with ``thrust_to_weight`` the battery's power, C-rate and current with every rotor at that thrust
-    (``thrust_to_weight.*``, :func:`blocks.battery_block`); with ``rotor_out`` the allocations
-    (:func:`allocation_block`) and the zero-moment hover's battery power within U_c^2/(4 R_c) per cell (Eq 42).
+    ``gear_ratio``, ``gear_efficiency``, ``hover.esc_input_power``) [SI]; battery_mass [kg]; supply [W]: the
+    power another source delivers beside the battery (the hybrid's generator at its hover rating), None for a
+    battery only. Rows: the motor current at the maximum thrust within i_m,max (Table 2); with
+    ``thrust_to_weight`` the power of every rotor at that thrust (battery only: its discharge with C-rate and
+    current, :func:`blocks.battery_block`; with a generator: the battery's share within its power limit
+    U_c^2/(4 R_c) per cell, Eq 42); with ``rotor_out`` the allocations (:func:`allocation_block`) and the
+    zero-moment hover's power within the same limit; with ``engine_out`` :func:`engine_out_block`.
     """
     from hybridopt.architectures import blocks
 
+    if req.engine_out:
+        engine_out_block(nlp, req, d["hover.esc_input_power"], battery_mass, P, guess_current)
+    if not req.sizes_thrust:
+        return
     tau = d["thrust_ratio"]
     nlp.bound("max_thrust.motor_current_limit", P.motor_current_max - d["max_thrust.motor_current"], lb=0.0,
               scale=100.0, doc="motor current at the maximum thrust <= i_m,max (Table 2)")
     hover = {"rotor_torque": d["hover.rotor_torque"], "rotor_speed": d["hover.rotor_speed"]}
     ratio, eta, n = d["gear_ratio"], d["gear_efficiency"], branch.n_rotors
+    # the battery's power limit times its cells: finite at a battery mass of 0 (the hybrid's gamma = 0 family)
+    battery_max = P.cell_voltage**2 / (4 * P.cell_resistance) * battery_mass / P.cell_mass
+    other = 0.0 if supply is None else supply
+    scale = 1e5  # W: the order of these vehicles' hover power
     if req.thrust_to_weight > 1.0:
         power = n * rotor_power(req.thrust_to_weight, hover, ratio, eta, P)
-        bb = blocks.battery_block(nlp, "thrust_to_weight", power, battery_mass, P, guess_current)
-        nlp.output("thrust_to_weight.battery_power", power, "power")
-        nlp.output("thrust_to_weight.c_rate", bb["c_rate"], "c_rate")
-    limit = P.cell_voltage**2 / (4 * P.cell_resistance)
+        nlp.output("thrust_to_weight.power", power, "power")
+        if supply is None:
+            bb = blocks.battery_block(nlp, "thrust_to_weight", power, battery_mass, P, guess_current)
+            nlp.output("thrust_to_weight.c_rate", bb["c_rate"], "c_rate")
+        else:
+            nlp.bound("thrust_to_weight.battery_power", battery_max + other - power, lb=0.0, scale=scale,
+                      doc="every rotor at thrust_to_weight: generator + battery power limit")
 
     def hover_power(u: list[Any]) -> tuple[float, float, Any, float]:
         p = sum(rotor_power(x, hover, ratio, eta, P) for x in u if not isinstance(x, float))
-        return 0.0, math.inf, limit - p * P.cell_mass / battery_mass, 10.0
+        return 0.0, math.inf, battery_max + other - p, scale
 
     allocation_block(nlp, branch, req, tau, hover_power)
+
+
+def engine_out_block(nlp: NLP, req: Requirements, hover_power: Any, battery_mass: Any, P: Any,
+                     guess_current: float) -> None:
+    """The battery alone carries the emergency segment after an engine failure at the design gross mass.
+
+    hover_power [W]: the ESC input power of the hover at the design mass and condition (all of it, from the
+    battery). The segment lasts t_eo = engine_out_hover + engine_out_descent / ENGINE_OUT_DESCENT_RATE [s] at that
+    power. Rows (:func:`blocks.battery_block` at ``engine_out``): the cell current of Eq 41 on its lower root,
+    the C-rate (Eq 47-48) at that current, and ``engine_out.energy``: the discharge time Q_c/i_c >= t_eo.
+    """
+    from hybridopt.architectures import blocks
+
+    t_eo = req.engine_out_hover + req.engine_out_descent / ENGINE_OUT_DESCENT_RATE
+    bb = blocks.battery_block(nlp, "engine_out", hover_power, battery_mass + 1e-9, P, guess_current)
+    nlp.bound("engine_out.energy", bb["discharge_time"] - t_eo, lb=0.0, scale=max(t_eo, 1.0),
+              doc="the battery alone carries the engine-out segment (hover and descent at hover power)")
+    nlp.output("engine_out.discharge_time", bb["discharge_time"], "time")
+    nlp.output("engine_out.c_rate", bb["c_rate"], "c_rate")
+    nlp.output("engine_out.segment_time", t_eo + 0 * bb["discharge_time"], "time")
 
 
 def spins_for(n_rotors: int, spins: Any) -> list[str]:

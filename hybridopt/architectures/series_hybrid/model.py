@@ -12,7 +12,7 @@ from typing import Any
 
 from hybridopt import units
 from hybridopt._math import sqrt
-from hybridopt.architectures import DesignVariable, blocks, matching
+from hybridopt.architectures import DesignVariable, blocks, failures, matching
 from hybridopt.components import battery, engine, fuel, structure
 from hybridopt.flight import node_masses
 from hybridopt.quantities import dimensions_of, kind_of  # noqa: F401 (kind_of: re-exported)
@@ -46,7 +46,8 @@ SIZING_VARIABLES = ("fuel_mass", "gear_ratio_I", "gear_ratio_II", "battery_power
 #: Fig 28): frozen with them off-design, so that a mission far from the design point (an empty vehicle) cannot
 #: problem-file branch keys: allowed values and defaults
 BRANCH_KEYS = {"n_rotors": ((4, 6, 8), (4,)), "stage_I": (("geared", "direct"), ("geared", "direct")),
-               "stage_II": (("geared", "direct"), ("geared", "direct"))}
+               "stage_II": (("geared", "direct"), ("geared", "direct")),
+               "spin": (failures.SPIN_VALUES, (failures.SPIN_STANDARD,))}
 #: quantities usable in constraints and objectives, with their dimension
 QUANTITIES = dimensions_of((  # dimensions from the quantity registry
     "range", "hover_endurance", "gross_mass", "empty_mass", "fuel_mass", "battery_mass", "engine_mass",
@@ -110,6 +111,7 @@ class Branch:
     n_rotors: int = 4
     stage_I: str = "geared"
     stage_II: str = "geared"
+    spin: str = failures.SPIN_STANDARD  # or a P/N pattern, one letter per rotor (components/rotor_layout)
 
     def __post_init__(self) -> None:
         for s in (self.stage_I, self.stage_II):
@@ -126,7 +128,8 @@ class Branch:
 
     @property
     def name(self) -> str:
-        return f"N_r={self.n_rotors}, I {self.stage_I}, II {self.stage_II}"
+        spin = "" if self.spin == failures.SPIN_STANDARD else f", spin {self.spin}"
+        return f"N_r={self.n_rotors}, I {self.stage_I}, II {self.stage_II}{spin}"
 
     @property
     def inactive(self) -> frozenset[str]:
@@ -145,6 +148,7 @@ class Options(blocks.BaseOptions):
     cruise_speed_schedule: str = "single"  # or "per_node"
     fuel_nodes: int = 5
     generator_speed_rule: str = "free"  # "min_egg": the report's Fig 47 choice, as an NLP equality
+    requirements: Any = None  # failures.Requirements: rotor-out, engine-out, thrust margins (issue 28)
 
 
 # pure physics composition (floats or symbols) -------------------------------------------------------------
@@ -180,7 +184,7 @@ def battery_time(hover_time: Any, P: Any) -> Any:
 
 def design_point(gross_mass: Any, fuel_mass: Any, payload_mass: Any, ratio_I: Any, ratio_II: Any, gamma: Any,
                  hover_time: Any, generator_speed: Any, generator_torque: Any, displacement: Any, branch: Branch,
-                 P: Any, hover: Mapping[str, Any] | None = None) -> dict[str, Any]:
+                 P: Any, hover: Mapping[str, Any] | None = None, thrust_ratio: Any = None) -> dict[str, Any]:
     """Every component sized at the hover design point, given the subsystem sizing unknowns (Fig 43 body).
 
     Inputs: gross mass m [kg], fuel m_f,0 [kg], payload [kg], ratios n_gb,I, n_gb,II, gamma_bpf, hover time
@@ -192,6 +196,8 @@ def design_point(gross_mass: Any, fuel_mass: Any, payload_mass: Any, ratio_I: An
 
     ``hover_endurance`` = m_f,0 / mdot_f,h: hover time on the full fuel load at the design point with the
     battery supplying its share gamma; with gamma > 0 the battery itself lasts only ``hover.battery_time``.
+    ``thrust_ratio`` tau (None: hover sizing): motors, stage-II gearboxes and ESC sized for every rotor at tau
+    times its hover thrust (:func:`failures.sized_electric_drive`).
     """
     N = branch.n_rotors
     hov = hover if hover is not None else hover_point(gross_mass, ratio_II, gamma, branch, P)
@@ -199,8 +205,15 @@ def design_point(gross_mass: Any, fuel_mass: Any, payload_mass: Any, ratio_I: An
     st = matching.stage_one(generator_torque, generator_speed, ratio_I, eta1)
     sub = matching.subsystem_masses(generator_torque, st["engine_torque"], displacement, ratio_I, branch.geared_I, P)
     gen = matching.generator_point(generator_torque, generator_speed, sub["generator_torque_constant"], P)
-    tq_m = hov["motor_torque"]
-    sz = blocks.electric_drive_sizing(tq_m, hov["motor_speed"], ratio_II, branch.geared_II, hov["esc_output_power"], P)
+    if thrust_ratio is None:
+        tq_m = hov["motor_torque"]
+        sz = blocks.electric_drive_sizing(tq_m, hov["motor_speed"], ratio_II, branch.geared_II, hov["esc_output_power"],
+                                          P)
+        hover_el, margin = sz, {}
+    else:
+        s = failures.sized_electric_drive(hov, ratio_II, eta2, branch.geared_II, N, P, thrust_ratio)
+        sz, hover_el, tq_m = s["sizing"], s["hover_electrics"], s["max_thrust.motor_torque"]
+        margin = {k: v for k, v in s.items() if k.startswith("max_thrust.")}
     m_m, k_m, m_gb2, m_esc = sz["motor_mass"], sz["motor_torque_constant"], sz["gearbox_mass"], sz["esc_mass"]
     t_b = battery_time(hover_time, P)
     m_b = battery.minimum_mass(hov["battery_power"], t_b, cell_voltage=P.cell_voltage,
@@ -233,8 +246,8 @@ def design_point(gross_mass: Any, fuel_mass: Any, payload_mass: Any, ratio_I: An
         "engine_stroke": engine.stroke(displacement, stroke_bore=P.stroke_bore, n_cylinders=P.n_cylinders),
         "hover.rotor_speed": hov["rotor_speed"], "hover.rotor_torque": hov["rotor_torque"],
         "hover.rotor_power": hov["rotor_power"], "hover.thrust": hov["thrust"],
-        "hover.motor_speed": hov["motor_speed"], "hover.motor_torque": tq_m,
-        "hover.motor_current": sz["motor_current"], "hover.motor_voltage": sz["motor_voltage"],
+        "hover.motor_speed": hov["motor_speed"], "hover.motor_torque": hov["motor_torque"],
+        "hover.motor_current": hover_el["motor_current"], "hover.motor_voltage": hover_el["motor_voltage"],
         "hover.motor_efficiency": hov["motor_efficiency"], "hover.esc_output_power": hov["esc_output_power"],
         "hover.esc_input_power": hov["esc_input_power"], "hover.battery_power": hov["battery_power"],
         "hover.generator_power": hov["generator_power"], "hover.generator_speed": generator_speed,
@@ -247,6 +260,7 @@ def design_point(gross_mass: Any, fuel_mass: Any, payload_mass: Any, ratio_I: An
         "hover_endurance": fuel_mass / mdot,
         "residual.generator_power": gen["generator_power"] - hov["generator_power"],
         "residual.engine_sizing": engine.sizing_residual(displacement, tq_e, om_e, P.throttle_hover, **kw),
+        **margin,
     }
 
 
@@ -287,7 +301,9 @@ def generator_engine_point(design: Mapping[str, Any], generator_torque: Any, gen
 def branches(spec: Mapping[str, Sequence[Any]] | None = None) -> list[Branch]:
     """The discrete branches: ``{"n_rotors": [4, 8], "stage_I": ["geared", "direct"], "stage_II": [...]}``."""
     spec = spec or {}
-    return [Branch(int(nr), s1, s2) for nr in spec.get("n_rotors", BRANCH_KEYS["n_rotors"][1])
+    spins = spec.get("spin", BRANCH_KEYS["spin"][1])
+    return [Branch(int(nr), s1, s2, sp) for nr in spec.get("n_rotors", BRANCH_KEYS["n_rotors"][1])
+            for sp in failures.spins_for(int(nr), spins)
             for s1 in spec.get("stage_I", BRANCH_KEYS["stage_I"][1])
             for s2 in spec.get("stage_II", BRANCH_KEYS["stage_II"][1])]
 

@@ -10,7 +10,7 @@ from typing import Any
 import casadi as ca
 
 from hybridopt import architectures
-from hybridopt.architectures import blocks, matching
+from hybridopt.architectures import blocks, failures, matching
 from hybridopt.architectures.series_hybrid.model import (
     DESIGN_VARIABLES,
     NAME,
@@ -134,7 +134,9 @@ def design_block(nlp: NLP, branch: Branch, options: Options, params: Parameters,
                   scale=0.01, doc="Fig 47: the hover generator speed of least m_egg (Eq 114 stationary)")
     elif options.generator_speed_rule != "free":
         raise ValueError(f"generator_speed_rule must be 'free' or 'min_egg', got {options.generator_speed_rule!r}")
-    d = design_point(m, m_f0, m_p, n1, n2, gamma, t_h, om_g, tq_g, v_disp, branch, P, hover=hov)
+    req = options.requirements
+    tau = failures.thrust_ratio_block(nlp, branch, req) if req is not None and req.sizes_thrust else None
+    d = design_point(m, m_f0, m_p, n1, n2, gamma, t_h, om_g, tq_g, v_disp, branch, P, hover=hov, thrust_ratio=tau)
     nlp.equal("closure", m - d["mass_sum"], scale=gs["gross_mass"], doc="gross mass = sum of components (Eq 88)")
     nlp.equal("hover.generator_power", d["residual.generator_power"], scale=p_scale,
               doc="generator delivers (1 - gamma) P_esc,in,h (Eqs 107, 109)")
@@ -150,6 +152,10 @@ def design_block(nlp: NLP, branch: Branch, options: Options, params: Parameters,
     d = {**d, "gross_mass": m, "fuel_mass": m_f0, "fuel_capacity": m_f0, "payload_mass": m_p, "gear_ratio_I": n1,
          "gear_ratio_II": n2, "battery_power_fraction": gamma, "hover_time": t_h, "generator_speed": om_g,
          "engine_displacement": v_disp}
+    if req is not None:
+        failures.requirements_block(nlp, branch, req, {**d, "thrust_ratio": tau, "gear_ratio": n2,
+                                                       "gear_efficiency": d["gear_efficiency_II"]},
+                                    d["battery_mass"], P, supply=d["hover.generator_power"])
     return P, d, gs
 
 
