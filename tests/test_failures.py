@@ -188,3 +188,14 @@ def test_engine_out_without_a_battery_or_an_engine_is_said() -> None:
     res = api.solve(ic, speed_sweep=False, explain=False)
     assert res.best is None and res.status == "infeasible"
     assert all("no engine-out capability" in s.extra["reason"] for s in res.solutions)
+
+
+def test_climb_rate_sizing_matches_the_numeric_climb() -> None:
+    p = _problem(branches={"n_rotors": 4, "drive": "geared"}, sizing={"climb_rate": "2 m/s"})
+    br = p.branches()[0]
+    sol = api.solve_branch(p, br)
+    assert sol.success and "climb_sizing.motor_torque_sized" in {n for n, _ in sol.active}
+    # the independent numeric vertical trim of the sized design at 2 m/s needs exactly its torque limit
+    assert _climb_torque_ratio(dict(sol.values.items()), br, 2.0) == pytest.approx(1.0, abs=1e-8)
+    assert sol["thrust_ratio"] == pytest.approx(sol["motor_torque_max"] / sol["hover.motor_torque"], rel=1e-9)
+    assert 1.0 < sol["thrust_ratio"] < 1.2

@@ -276,7 +276,25 @@ def design_block(nlp: NLP, branch: Branch, options: Options, params: Parameters,
     if tau is not None:
         d["thrust_ratio"] = tau
         failures.requirements_block(nlp, branch, req, d, m_b, P, guess_current=gs["hover.cell_current"])
+        if req.climb_rate > 0.0:
+            _climb_sizing(nlp, d, branch, options, P, params, g0, gs, req.climb_rate)
     return P, d, gs
+
+
+def _climb_sizing(nlp: NLP, d: Mapping[str, Any], branch: Branch, options: Options, P: Any, params: Parameters,
+                  g0: Mapping[str, float], gs: Mapping[str, float], climb_rate: float) -> None:
+    """``sizing.climb_rate``: a vertical climb at the design mass and condition (:func:`point_block` at a vertical
+    point, axial momentum theory) within the motor torque the drives are sized for and the battery's limits."""
+    Pv = blocks.at_condition(P, vertical=True)
+    start = design_guess(branch, {**g0, "battery_mass": g0["battery_mass"]}, params, options)
+    guess = point_guess(start, start["gross_mass"], 0.0, branch, params, options)
+    c = point_block(nlp, "climb_sizing", d, d["gross_mass"], climb_rate, "hover", branch, options, Pv, guess)
+    nlp.bound("climb_sizing.motor_torque_sized", d["motor_torque_max"] - c["motor_torque"], lb=0.0,
+              scale=guess["motor_torque_max"], doc="climb motor torque <= the maximum the motors are sized for")
+    cb = blocks.battery_block(nlp, "climb_sizing", c["battery_power"], d["battery_mass"], P, gs["hover.cell_current"])
+    for k in ("motor_torque", "motor_current", "battery_power"):
+        nlp.output(f"climb_sizing.{k}", c[k], kind_of(k))
+    nlp.output("climb_sizing.c_rate", cb["c_rate"], "c_rate")
 
 
 def point_block(nlp: NLP, tag: str, d: Mapping[str, Any], mass: Any, speed: Any, mode: str, branch: Branch,
