@@ -51,13 +51,19 @@ def test_margin_is_independent_of_arm_yaw_coefficient_and_weight() -> None:
 
 
 def test_symmetric_failures_share_their_margin() -> None:
-    assert rl.symmetric_failures(6) == [[1, 2, 3, 4, 5, 6]]
+    assert rl.symmetric_failures(4) == [[1, 2, 3, 4]]
+    assert rl.symmetric_failures(6) == [[1, 4], [2, 3, 5, 6]]  # roll and pitch half-widths differ: no 90 deg
     assert rl.symmetric_failures(6, "PPNNPN") == [[1, 4], [2, 3], [5, 6]]
-    assert rl.symmetric_failures(8) == [list(range(1, 9))]
-    margins = rl.failure_margins(6, 1.8, spin="PPNNPN")
-    for group in rl.symmetric_failures(6, "PPNNPN"):
-        first = margins[group[0] - 1].margin
-        assert all(margins[i - 1].margin == pytest.approx(first, abs=1e-8) for i in group)
+    # a 45 degree rotation is no symmetry of the body-axis moment box: two classes, two margins
+    assert rl.symmetric_failures(8) == [[1, 3, 5, 7], [2, 4, 6, 8]]
+    for n, spin in [(6, None), (6, "PPNNPN"), (8, None), (8, "PPNNPPNN")]:
+        for ratio in (1.6, 1.8, 2.4):
+            margins = rl.failure_margins(n, ratio, spin=spin)
+            for group in rl.symmetric_failures(n, spin):
+                first = margins[group[0] - 1].margin
+                assert all(margins[i - 1].margin == pytest.approx(first, abs=1e-8) for i in group)
+    octo = rl.failure_margins(8, 1.5)
+    assert octo[0].margin != pytest.approx(octo[1].margin, abs=1e-3)
 
 
 def _scipy_max_along(B, f_max, G, c):

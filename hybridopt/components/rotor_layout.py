@@ -32,7 +32,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 from itertools import product
-from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -276,27 +275,55 @@ def failure_margins(n_rotors: int, thrust_ratio: float, *, spin: str | None = No
     return [control_margin(B, f_max, weight, failed=i, required=required) for i in range(1, n_rotors + 1)]
 
 
-def symmetric_failures(n_rotors: int, spin: str | None = None) -> list[list[int]]:
-    """Classes of single-rotor failures that the layout's symmetries map onto one another (1-based).
+#: the signed permutations of the body axes (x, y): the rotations by multiples of 90 degrees and the mirror
+#: images about the axes and the diagonals; the candidate symmetries of the moment box
+_AXIS_MAPS = [np.array(m, dtype=float) for m in (
+    ((1, 0), (0, 1)), ((0, -1), (1, 0)), ((-1, 0), (0, -1)), ((0, 1), (-1, 0)),
+    ((1, 0), (0, -1)), ((-1, 0), (0, 1)), ((0, 1), (1, 0)), ((0, -1), (-1, 0)))]
 
-    A rotation of the layout by ``2 pi j/N`` maps rotor ``i`` to ``i + j``; it is a symmetry if it keeps the
-    spin pattern (possibly with every spin reversed: the mirror image of a yaw moment). Mirror reflections
-    about an arm or between two arms likewise. One failure per class is enough to check.
+
+def symmetric_failures(n_rotors: int, spin: str | None = None) -> list[list[int]]:
+    """Classes of single-rotor failures with equal control margins by symmetry (1-based rotor numbers).
+
+    A map of the body axes (a rotation by a multiple of 90 degrees or a mirror image about an axis or a
+    diagonal) is a symmetry of the failure problem if it maps the arms onto arms, keeps the spin pattern up to
+    a reversal of every spin (a yaw moment's mirror image: the moment box is symmetric in yaw) and maps the
+    roll/pitch box onto itself (a map that swaps roll and pitch only where a_L = a_M). A rotation by one arm
+    of an octocopter (45 degrees) is not one: the box's corners are in the body axes. One failure per class is
+    enough to check.
     """
     s = spin_signs(n_rotors, spin)
-    maps: list[Any] = [lambda i, j=j: (i + j) % n_rotors for j in range(n_rotors)]
-    maps += [lambda i, j=j: (j - i) % n_rotors for j in range(n_rotors)]
-    sym = []
-    for m in maps:
-        image = tuple(s[m(i)] for i in range(n_rotors))
-        if image == s or image == tuple(-x for x in s):
-            sym.append(m)
+    phi = arm_angles(n_rotors)
+    pos = np.c_[np.cos(phi), np.sin(phi)]
+    extents = moment_extents(effectiveness_matrix(phi, 1.0, s, 1.0), np.ones(n_rotors))
+    perms = []
+    for R in _AXIS_MAPS:
+        if R[0, 0] == 0 and abs(extents[0] - extents[1]) > 1e-9 * max(extents[:2]):
+            continue  # swaps roll and pitch, whose half-widths differ
+        image = pos @ R.T
+        match = [int(np.argmin(np.linalg.norm(pos - q, axis=1))) for q in image]
+        if any(np.linalg.norm(pos[j] - q) > 1e-9 for j, q in zip(match, image, strict=True)):
+            continue
+        mapped = tuple(s[match[i]] for i in range(n_rotors))
+        if mapped == s or mapped == tuple(-x for x in s):
+            perms.append(match)
     classes: list[list[int]] = []
     seen: set[int] = set()
     for i in range(n_rotors):
-        if i in seen:
-            continue
-        orbit = sorted({m(i) for m in sym})
-        seen.update(orbit)
-        classes.append([k + 1 for k in orbit])
+        if i not in seen:
+            orbit = _orbit(i, perms)
+            seen.update(orbit)
+            classes.append([k + 1 for k in sorted(orbit)])
     return classes
+
+
+def _orbit(i: int, perms: Sequence[Sequence[int]]) -> set[int]:
+    """The rotors that the permutations ``perms`` (and their compositions) map rotor ``i`` to."""
+    orbit, todo = {i}, [i]
+    while todo:
+        k = todo.pop()
+        for m in perms:
+            if m[k] not in orbit:
+                orbit.add(m[k])
+                todo.append(m[k])
+    return orbit
