@@ -141,6 +141,10 @@ def comparison_from_dict(data: Mapping[str, Any], *, source: str = "<dict>", lin
                 sub[key] = part
         if "constraints" in data:
             sub["constraints"] = _constraints(data, A, skip)
+        if "safety" in data or "sizing" in data:  # issue 28: what an architecture cannot have is listed
+            from hybridopt.problem_safety import for_architecture
+
+            sub = {k: v for k, v in sub.items() if k not in ("safety", "sizing")} | for_architecture(data, a, skip)
         if isinstance(data.get("overrides"), Mapping):  # applied, but a parameter its model never reads is listed
             from hybridopt.suggest import architecture_parameters
 

@@ -221,3 +221,19 @@ def safety_schema(quantity: Mapping[str, Any]) -> dict[str, Any]:
         "sizing": {"type": "object", "additionalProperties": False, "description": TOP_KEYS["sizing"],
                    "properties": {k: {**quantity, "description": v} for k, v in SIZING_KEYS.items()}},
     }
+
+
+def for_architecture(data: Mapping[str, Any], arch: str, skip: list[str]) -> dict[str, Any]:
+    """A comparison's ``safety`` and ``sizing`` sections for one architecture: the keys it cannot have are left
+    out and listed in ``skip`` (``safety.engine_out`` for battery-electric: it has no engine to lose)."""
+    out: dict[str, Any] = {}
+    for section in ("safety", "sizing"):
+        given = data.get(section)
+        if not isinstance(given, Mapping):
+            continue
+        kept = {k: v for k, v in given.items() if k in SUPPORTED.get(arch, set()) or k not in {
+            *SAFETY_KEYS, *SIZING_KEYS}}
+        skip += [f"{section}.{k}" for k in given if k not in kept]
+        if kept:
+            out[section] = kept
+    return out

@@ -199,3 +199,16 @@ def test_climb_rate_sizing_matches_the_numeric_climb() -> None:
     assert _climb_torque_ratio(dict(sol.values.items()), br, 2.0) == pytest.approx(1.0, abs=1e-8)
     assert sol["thrust_ratio"] == pytest.approx(sol["motor_torque_max"] / sol["hover.motor_torque"], rel=1e-9)
     assert 1.0 < sol["thrust_ratio"] < 1.2
+
+
+def test_comparison_lists_what_an_architecture_cannot_have() -> None:
+    from hybridopt.problem_compare import comparison_from_dict
+
+    cmp = comparison_from_dict({"architecture": "all", "payload": "400 lb", "mission": [{"cruise": "max"}],
+                                "safety": {"rotor_out": True, "engine_out": {"hover": "2 min"}},
+                                "sizing": {"thrust_to_weight": 1.5}})
+    assert cmp.ignored["battery_electric"] == ["safety.engine_out"]
+    assert cmp.ignored["ic_engine"] == ["safety.rotor_out", "sizing.thrust_to_weight"]
+    assert cmp.problems["series_hybrid"].requirements == failures.Requirements(
+        rotor_out=True, thrust_to_weight=1.5, engine_out_hover=120.0)
+    assert cmp.problems["ic_engine"].requirements == failures.Requirements(engine_out_hover=120.0)
