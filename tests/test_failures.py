@@ -146,12 +146,12 @@ def test_schema_accepts_exactly_the_issue_keys() -> None:
             "safety": {"rotor_out": True, "control_margin": "5 %", "engine_out": {"hover": "2 min",
                                                                                    "descend_from": "150 m"}},
             "sizing": {"thrust_to_weight": 1.6, "climb_rate": "2 m/s"}}
-    jsonschema.validate(base, schema)
+    validator = jsonschema.Draft202012Validator(schema)
+    validator.validate(base)
     for bad in ({"safety": {"rotorout": True}}, {"sizing": {"thrust_weight": 1.6}},
                 {"safety": {"engine_out": {"hover": "2 min", "land": True}}},
                 {"branches": {"n_rotors": 6, "spin": "PPXNPN"}}):
-        with pytest.raises(jsonschema.ValidationError):
-            jsonschema.validate({**base, **bad}, schema)
+        assert not validator.is_valid({**base, **bad})
 
 
 def _hybrid(**extra):

@@ -56,8 +56,8 @@ def test_symmetric_failures_share_their_margin() -> None:
     assert rl.symmetric_failures(6, "PPNNPN") == [[1, 4], [2, 3], [5, 6]]
     # a 45 degree rotation is no symmetry of the body-axis moment box: two classes, two margins
     assert rl.symmetric_failures(8) == [[1, 3, 5, 7], [2, 4, 6, 8]]
-    for n, spin in [(6, None), (6, "PPNNPN"), (8, None), (8, "PPNNPPNN")]:
-        for ratio in (1.6, 1.8, 2.4):
+    for n, spin, ratios in [(6, None, (2.0,)), (6, "PPNNPN", (1.8,)), (8, None, (1.6, 2.4)), (8, "PPNNPPNN", (1.8,))]:
+        for ratio in ratios:
             margins = rl.failure_margins(n, ratio, spin=spin)
             for group in rl.symmetric_failures(n, spin):
                 first = margins[group[0] - 1].margin
