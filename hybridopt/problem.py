@@ -223,6 +223,7 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
     checks.variant_quantities(ctx, A, variants, objective, cons, design)
     multistart, verbose = checks.solver(ctx, data)
     requirements = safety.requirements(ctx, data, arch)
+    safety.check_rotor_numbers(ctx, requirements, branch_spec)
     design = safety.adjusted_design(design, requirements, mission)
     return Problem(
         name=checks.text_key(ctx, data, "name", Path(source).stem, "a string"), architecture=arch, params=params,

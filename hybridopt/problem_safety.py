@@ -80,8 +80,9 @@ def requirements(ctx: Ctx, data: Mapping[str, Any], arch: str) -> failures.Requi
     if "rotor_out" in safety:
         kw["rotor_out"] = _rotor_out(ctx, safety["rotor_out"])
     if "control_margin" in safety:
+        # > 0: a hover held with no margin is on the boundary of the attainable set, not controllable (Du et al.)
         kw["control_margin"] = ctx.value("safety.control_margin", safety["control_margin"], "dimensionless",
-                                         Range(0.0, 0.5))
+                                         Range(0.0, 0.5, lo_open=True))
     if "engine_out" in safety:
         eo = ctx.mapping("safety.engine_out", safety["engine_out"], f"keys {list(ENGINE_OUT_KEYS)}")
         ctx.known("safety.engine_out", eo, ENGINE_OUT_KEYS)
@@ -97,6 +98,16 @@ def requirements(ctx: Ctx, data: Mapping[str, Any], arch: str) -> failures.Requi
         kw["climb_rate"] = ctx.value("sizing.climb_rate", sizing["climb_rate"], "speed", Range(0.0, 20.0, True))
     req = failures.Requirements(**kw)
     return req if (req.sizes_thrust or req.engine_out) else None
+
+
+def check_rotor_numbers(ctx: Ctx, req: failures.Requirements | None, branch_spec: Mapping[str, tuple[Any, ...]]
+                        ) -> None:
+    """A listed rotor-out case names a rotor of the largest rotor count (a larger number is a typo, not a case)."""
+    if req is None or not isinstance(req.rotor_out, tuple):
+        return
+    most = max(branch_spec.get("n_rotors", (0,)))
+    if max(req.rotor_out) > most:
+        raise ctx.err("safety.rotor_out", f"rotor {max(req.rotor_out)} does not exist: n_rotors is at most {most}")
 
 
 def check_spins(ctx: Ctx, branch_spec: Mapping[str, tuple[Any, ...]]) -> None:

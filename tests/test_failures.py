@@ -121,6 +121,8 @@ def test_thrust_to_weight_sizes_a_design_that_climbs() -> None:
     ({"safety": {"rotor_out": "yes"}}, "safety.rotor_out", "true, false or a list"),
     ({"safety": {"rotor_out": [0, 2]}}, "safety.rotor_out", "numbered 1 to N_r"),
     ({"safety": {"rotor_outs": True}}, "safety.rotor_outs", "unknown key"),
+    ({"safety": {"rotor_out": [1, 7]}}, "safety.rotor_out", "rotor 7 does not exist"),
+    ({"safety": {"rotor_out": True, "control_margin": 0}}, "safety.control_margin", "must be in"),
     ({"sizing": {"thrust_to_weight": 5}}, "sizing.thrust_to_weight", "must be in"),
     ({"sizing": {"climb_rate": 2}}, "sizing.climb_rate", "speed"),
     ({"branches": {"n_rotors": 6, "spin": "PPNN"}}, "branches.spin", "4 letters"),
