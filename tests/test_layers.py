@@ -150,7 +150,7 @@ def test_quantity_registry_is_the_one_source_of_kinds_and_dimensions():
 # The layers (issue 24) ---------------------------------------------------------------------------------------
 #: the documented order of docs/architecture.md: a module imports its own folder and the folders before it only
 LAYERS = ("util", "components", "optimizer", "architectures", "reference", "missions", "inputs", "output",
-          "solvers", "trades", "validation", "hot_and_high", "commands", "__main__")
+          "solvers", "trades", "validation", "hot_and_high", "safety_study", "commands", "__main__")
 
 
 def _module_name(path: Path) -> str:
