@@ -2,7 +2,8 @@
 transmission | match`` (also ``python -m hybridopt``).
 
 Exit status: 0 solved; 1 infeasible or failed (the result file says why); 2 bad input (one message, no
-traceback, nothing written); 130 interrupted (the points solved so far are written).
+traceback, nothing written); 130 interrupted (the points solved so far are written); 143 / 129 the same,
+stopped by SIGTERM / SIGHUP.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from typing import Any
 
 import hybridopt
 from hybridopt import cli_checks as chk
-from hybridopt import cli_compare, interrupts, limits, units
+from hybridopt import cli_compare, interrupts, limits, termination, units
 from hybridopt.cli_output import Console, folder_for, notice_overwrite
 
 EPILOG = """examples:
@@ -142,6 +143,14 @@ def _other_commands(sub: Any) -> None:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``hybridopt`` console script."""
+    with termination.handled():  # SIGTERM and SIGHUP stop a run as Ctrl-C does (exit 143, 129)
+        code = _main_guarded(argv)
+        if code == 130 and termination.received() is not None:  # a study stopped and wrote its points
+            print(termination.message(True), file=sys.stderr)
+        return termination.exit_code(code)
+
+
+def _main_guarded(argv: Sequence[str] | None) -> int:
     from hybridopt.outputs import OutputError
 
     try:
@@ -157,6 +166,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:  # Ctrl-C outside a study (studies keep and write their points themselves)
+        if termination.received() is not None:  # SIGTERM/SIGHUP: nothing was written
+            print(termination.message(False), file=sys.stderr)
+            return termination.exit_code(130)
         print("interrupted", file=sys.stderr)
         return 130
 

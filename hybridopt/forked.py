@@ -29,6 +29,8 @@ import time
 from collections.abc import Callable, Iterator
 from typing import Any
 
+from hybridopt import termination
+
 #: this process's ends of its live children's pipes (a later child closes its copies)
 _PARENT_FDS: set[int] = set()
 
@@ -113,6 +115,7 @@ class Forked:
                 stream.flush()
         # SIGINT held over the fork: a Ctrl-C at that instant reaches the child once its handler is installed
         mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        parent = os.getpid()
         try:
             pid = os.fork()
         except OSError:
@@ -126,6 +129,7 @@ class Forked:
             # code: a second `interrupted`, a second test session's report)
             try:
                 signal.signal(signal.SIGINT, signal.default_int_handler)  # Ctrl-C: the atomic writes clean up
+                termination.die_with_parent(parent, signal.SIGINT)  # a killed parent: the same clean-up
                 for fd in _PARENT_FDS:  # another child's pipe ends: its EOF must not wait for this process
                     with contextlib.suppress(OSError):
                         os.close(fd)

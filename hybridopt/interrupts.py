@@ -15,6 +15,8 @@ import threading
 from collections.abc import Iterator
 from typing import Any
 
+from hybridopt import termination
+
 try:  # the C module: signal.signal's enum conversions cost tens of microseconds, twice per solve
     import _signal as _sig
 except ImportError:  # pragma: no cover (another Python implementation)
@@ -25,13 +27,18 @@ _SIGINT = int(signal.SIGINT)
 
 
 class _Hit:
-    """Whether a SIGINT arrived while the guard was active."""
+    """Whether a SIGINT (or a SIGTERM/SIGHUP under :func:`hybridopt.termination.handled`) arrived while the guard
+    was active."""
+
+    __slots__ = ("hit", "_terms")
 
     def __init__(self) -> None:
         self.hit = False
+        self._terms = termination.count()
 
     def __bool__(self) -> bool:
-        return self.hit
+        # a SIGTERM inside IPOPT when SIGINT is ignored (no guard handler): CasADi swallowed its interrupt too
+        return self.hit or termination.count() != self._terms
 
 
 class guard:  # noqa: N801 (used as a function: ``with guard() as hit``)

@@ -13,6 +13,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import IO, Any
 
+from hybridopt.termination import remove_stale_temps, temp_name
+
 
 class OutputError(OSError):
     """An output folder or file that cannot be created or written (bad ``--output``, full disk, ...)."""
@@ -30,7 +32,7 @@ def _open_temp(folder: Path, name: str) -> tuple[Path, IO[bytes]]:
     (and any default ACL) exactly as for a plain ``open(..., 'w')``; ``tempfile.mkstemp`` would force 0o600."""
     flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0) | getattr(os, "O_BINARY", 0)
     for _ in range(100):
-        tmp = folder / f".{name}.{os.urandom(6).hex()}.tmp"  # secrets.token_hex: the same bytes, without hmac
+        tmp = folder / temp_name(name)  # the writer's host and pid: a killed run's file is found as stale
         try:
             fd = os.open(tmp, flags, 0o666)
         except FileExistsError:
@@ -193,10 +195,12 @@ def check_output_file(path: str | Path) -> Path:
 
 
 def make_folder(path: str | Path) -> Path:
-    """Create the output folder (and parents) if missing; an :class:`OutputError` names it on failure."""
+    """Create the output folder (and parents) if missing; an :class:`OutputError` names it on failure. The
+    temporary files a killed run left in it are removed (:func:`hybridopt.termination.remove_stale_temps`)."""
     path = Path(path)
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise OutputError(e.errno, f"output folder {path}: {_describe(e)}") from None
+    remove_stale_temps(path)
     return path

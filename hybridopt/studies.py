@@ -18,7 +18,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any, TextIO
 
-from hybridopt import grids, interrupts, solving
+from hybridopt import grids, interrupts, solving, termination
 from hybridopt.api import _bounds, problem_parameters, problem_solver, solve_branch
 from hybridopt.architectures.blocks import epsilon_parameter
 from hybridopt.conditions import SWEEP_NAMES
@@ -168,10 +168,12 @@ _STOP: Any = None  # the stop event of a local worker process (set by _init_work
 _DONE: Any = None  # the points-solved counter shared by a local study's workers (the parent's progress line)
 
 
-def _init_worker(stop: Any, done: Any) -> None:
-    """Initializer of local worker processes: ignore SIGINT (the parent stops the study), keep the study's stop
-    event and points counter."""
+def _init_worker(stop: Any, done: Any, parent: int | None = None) -> None:
+    """Initializer of local worker processes: ignore SIGINT (the parent stops the study), die with the parent
+    ``parent`` whatever ends it (``kill -9`` included), keep the study's stop event and points counter."""
     global _STOP, _DONE
+    if parent is not None:
+        termination.die_with_parent(parent)
     interrupts.ignore_in_worker()
     _STOP, _DONE = stop, done
 
@@ -285,7 +287,7 @@ def _run_local(workers: int, jobs: list[tuple[Any, ...]], progress: Progress | N
     ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
     stop, done = ctx.Event(), ctx.Value("l", 0)
     ex = ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_init_worker,
-                             initargs=(stop, done))
+                             initargs=(stop, done, os.getpid()))
     futures: list[Any] = []
 
     def abandon() -> None:  # chunks still running after the grace time: their workers are stuck in one solve
