@@ -20,7 +20,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from hybridopt import grids
+from hybridopt import grids, sizes
 from hybridopt.conditions import SWEEP_NAMES
 from hybridopt.conditions import read_value as read_condition
 from hybridopt.problem_checks import Ctx, design_value, parameter_value
@@ -133,10 +133,15 @@ def resolve(ctx: Ctx, key: str, cmp: Any, name: str, spec: Any) -> Axis:
     return Axis(name, tuple(keys), kind, tuple(values))
 
 
-def check_axes(ctx: Ctx, axes: Mapping[str, Axis]) -> None:
-    """Two different axes (one name on both would leave one value per cell)."""
+def check_axes(ctx: Ctx, axes: Mapping[str, Axis], cmp: Any = None, key: str = "map") -> None:
+    """Two different axes (one name on both would leave one value per cell), and their grid within the study
+    cap (:mod:`hybridopt.sizes`: the product of the axes, however given; one row per cell and per branch of
+    each architecture of ``cmp``)."""
     if "x" in axes and "y" in axes and axes["x"].name == axes["y"].name:
         raise ctx.err("map", f"x and y must be different quantities, both are {axes['x'].name!r}")
+    if "x" in axes and "y" in axes:
+        rows = 1 + (sum(len(p.branches()) for p in cmp.problems.values()) if cmp is not None else 0)
+        sizes.check(ctx, key, [len(axes["x"].values), len(axes["y"].values)], rows, "cells")
 
 
 def map_spec(ctx: Ctx, sec: Any, cmp: Any) -> dict[str, Axis]:
@@ -150,9 +155,7 @@ def map_spec(ctx: Ctx, sec: Any, cmp: Any) -> dict[str, Axis]:
             raise ctx.err(f"map.{ax}", "must be one NAME: {from, to, points} (or a list of values)")
         name, spec = next(iter(a.items()))
         out[ax] = resolve(ctx, f"map.{ax}.{name}", cmp, str(name), spec)
-    check_axes(ctx, out)
-    if len(out["x"].values) * len(out["y"].values) > 100_000 and not ctx.allow_large_sweep:
-        raise ctx.err("map", "more than 100000 cells (confirm with --allow-large-sweep)")
+    check_axes(ctx, out, cmp, "map")
     return out
 
 
@@ -248,14 +251,16 @@ def verdict(result: MapResult) -> list[tuple[str, int, tuple[float, float], tupl
     return out
 
 
-def axes_from_flags(cmp: Any, source: str, flags: Sequence[tuple[str, str]]) -> dict[str, Axis]:
-    """The axes of ``--x NAME=from:to:N`` / ``--y ...`` (``flags``: (axis, text)); raises ProblemError."""
-    ctx = Ctx(source, {}, False)
+def axes_from_flags(cmp: Any, source: str, flags: Sequence[tuple[str, str]], allow_large_sweep: bool = False
+                    ) -> dict[str, Axis]:
+    """The axes of ``--x NAME=from:to:N`` / ``--y ...`` (``flags``: (axis, text)) with the file's others; the
+    grid within the study cap unless ``allow_large_sweep``; raises ProblemError."""
+    ctx = Ctx(source, {}, allow_large_sweep)
     out = dict(cmp.map)
     for ax, text in flags:
         if "=" not in text:
             raise ctx.err(f"--{ax}", f"write NAME=from:to:points, e.g. payload=100lb:500lb:5, got {text!r}")
         name, spec = text.split("=", 1)
         out[ax] = resolve(ctx, f"--{ax} {name.strip()}", cmp, name.strip(), spec.strip())
-    check_axes(ctx, out)
+    check_axes(ctx, out, cmp, " ".join(f"--{ax}" for ax, _ in flags) or "map")
     return out

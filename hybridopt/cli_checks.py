@@ -15,7 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any, NoReturn
 
-from hybridopt import limits, units
+from hybridopt import limits, sizes, units
 
 FORMATS = ("png", "pdf", "svg")
 
@@ -167,9 +167,9 @@ def with_sweep(problem: Any, sets: list[str], allow_large: bool = False) -> Any:
 
 def check_pareto(args: argparse.Namespace, problems: list[Any]) -> None:
     """``--versus`` names quantities of every file's architecture; ``--points`` within the study cap."""
-    cap = None if args.allow_large_sweep else limits.MAX_SWEEP_POINTS
-    if args.points is not None and cap is not None and args.points > cap:
-        _fail(f"--points: at most {cap} (confirm a larger front with --allow-large-sweep), got {args.points}")
+    big = None if args.allow_large_sweep or args.points is None else sizes.refusal([args.points])
+    if big is not None:
+        _fail(f"--points: {big}")
     if args.versus is None:
         return
     names = [v.strip() for v in args.versus.split(",")]

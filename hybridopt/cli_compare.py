@@ -64,7 +64,8 @@ def run_map(args: argparse.Namespace, cmp: Any) -> int:
 
     con = Console(args)
     try:
-        axes = archmap.axes_from_flags(cmp, cmp.source, [(a, t) for a, t in (("x", args.x), ("y", args.y)) if t])
+        axes = archmap.axes_from_flags(cmp, cmp.source, [(a, t) for a, t in (("x", args.x), ("y", args.y)) if t],
+                                       args.allow_large_sweep)
     except ProblemError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -7,13 +7,13 @@ range, a parameter against its physical range, a payload as a positive mass), an
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import replace
 from types import ModuleType
 from typing import Any
 
 from hybridopt import limits
+from hybridopt import sizes as sizes_mod
 from hybridopt.conditions import CONDITION_PARAMETERS, SWEEP_NAMES
 from hybridopt.conditions import parse as parse_conditions
 from hybridopt.conditions import read_value as read_condition
@@ -51,8 +51,7 @@ def axis(ctx: Ctx, key: str, spec: Any, one: Callable[[str, Any], float]) -> lis
     checked (the admissible ranges are intervals, so every value between them is admissible too).
     """
     if isinstance(spec, list) and spec:
-        if point_cap(ctx) is not None and len(spec) > limits.MAX_SWEEP_POINTS:
-            raise ctx.err(key, f"{len(spec)} values; at most {limits.MAX_SWEEP_POINTS}{CONFIRM}")
+        sizes_mod.check(ctx, key, [len(spec)], what="values")
         return [one(f"{key}[{i}]", v) for i, v in enumerate(spec)]
     if isinstance(spec, Mapping) and set(spec) == {"from", "to", "points"}:
         n = ctx.integer(f"{key}.points", spec["points"], 2, point_cap(ctx), CONFIRM)
@@ -62,10 +61,7 @@ def axis(ctx: Ctx, key: str, spec: Any, one: Callable[[str, Any], float]) -> lis
 
 
 def _check_size(ctx: Ctx, key: str, sizes: Sequence[int]) -> None:
-    total = math.prod(sizes)
-    if point_cap(ctx) is not None and total > limits.MAX_SWEEP_POINTS:
-        raise ctx.err(key, f"{' x '.join(map(str, sizes))} = {total} points; at most {limits.MAX_SWEEP_POINTS}"
-                           f"{CONFIRM}")
+    sizes_mod.check(ctx, key, sizes)
 
 
 def sweep_reader(ctx: Ctx, key: str, name: str, params: Parameters, arch: ModuleType
