@@ -69,19 +69,25 @@ def design_conditions(ctx: Any, data: Mapping[str, Any], params: Parameters, ove
     return parse(ctx, "conditions", data["conditions"], params)
 
 
-def segment_conditions(ctx_err: Any, key: str, spec: Mapping[str, Any]) -> tuple[float | None, float | None]:
-    """(altitude [m], temperature offset [K]) of one mission segment, None where the segment gives none."""
+def segment_conditions(ctx_err: Any, key: str, spec: Mapping[str, Any], altitude_key: str = "altitude"
+                       ) -> tuple[float | None, float | None]:
+    """(altitude [m], temperature offset [K]) of one mission segment, None where the segment gives none; a
+    bare non-zero number is refused (:func:`hybridopt.units.quantity_with_unit`). ``altitude_key``: the name the
+    file gives the altitude (``to`` of a climb or descent), used in the messages."""
     alt = dt = None
-    try:
-        if "altitude" in spec:
-            alt = units.parse_quantity(spec["altitude"], "length")
-        if "temperature_offset" in spec:
+    if "altitude" in spec:
+        try:
+            alt = units.quantity_with_unit(spec["altitude"], "length", f"{key}.{altitude_key}")
+        except units.UnitError as e:
+            raise ctx_err(f"{key}.{altitude_key}", str(e)) from None
+    if "temperature_offset" in spec:
+        try:
             dt = units.parse_temperature(spec["temperature_offset"], difference=True)
-    except units.UnitError as e:
-        raise ctx_err(key, str(e)) from None
+        except units.UnitError as e:
+            raise ctx_err(f"{key}.temperature_offset", str(e)) from None
     rng = Parameters.range("altitude")
     if alt is not None and alt not in rng:
-        raise ctx_err(f"{key}.altitude", f"must be in {rng.text('m')}, got {spec['altitude']!r}")
+        raise ctx_err(f"{key}.{altitude_key}", f"must be in {rng.text('m')}, got {spec['altitude']!r}")
     rng_t = Parameters.range("temperature_offset")
     if dt is not None and dt not in rng_t:
         raise ctx_err(f"{key}.temperature_offset", f"must be in {rng_t.text('K')}, got {spec['temperature_offset']!r}")

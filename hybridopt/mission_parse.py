@@ -43,9 +43,9 @@ def _cruise(key: str, spec: Any, err: Any, qty: Any) -> Segment:
         from hybridopt import units
 
         try:  # negative: a tailwind
-            wind = units.parse_quantity(spec["headwind"], "speed")
+            wind = units.quantity_with_unit(spec["headwind"], "speed", f"{key}.cruise.headwind")
         except units.UnitError as e:
-            raise err(f"{key}.cruise.headwind", f"{e} (e.g. '10 kt'; negative for a tailwind)") from None
+            raise err(f"{key}.cruise.headwind", f"{e}; negative for a tailwind") from None
         if not abs(wind) < 100.0:
             raise err(f"{key}.cruise.headwind", f"must be a speed in (-100 m/s, 100 m/s), got {spec['headwind']!r}")
         if speed is not None and speed <= wind:
@@ -55,10 +55,11 @@ def _cruise(key: str, spec: Any, err: Any, qty: Any) -> Segment:
                    **_own_conditions(f"{key}.cruise", spec, err))
 
 
-def _own_conditions(key: str, spec: Mapping[str, Any], err: Any) -> dict[str, float | None]:
+def _own_conditions(key: str, spec: Mapping[str, Any], err: Any, altitude_key: str = "altitude"
+                    ) -> dict[str, float | None]:
     from hybridopt.conditions import segment_conditions
 
-    alt, dt = segment_conditions(err, key, spec)
+    alt, dt = segment_conditions(err, key, spec, altitude_key)
     return {"altitude": alt, "temperature_offset": dt}
 
 
@@ -69,7 +70,7 @@ def _vertical(key: str, kind: str, spec: Any, err: Any, qty: Any) -> Segment:
         raise err(f"{key}.{kind}", f"must be a mapping with 'to' (an altitude) and 'rate' (a vertical speed), e.g. "
                   f"{{to: {'1500' if kind == 'climb' else '0'} m, rate: 2 m/s}}")
     _check_keys(f"{key}.{kind}", spec, allowed, err)
-    to, _ = _own_conditions(f"{key}.{kind}", {"altitude": spec["to"]}, err).values()
+    to, _ = _own_conditions(f"{key}.{kind}", {"altitude": spec["to"]}, err, "to").values()
     dt = _own_conditions(f"{key}.{kind}", spec, err)["temperature_offset"]
     return Segment(kind, to=to, rate=qty(f"{key}.{kind}.rate", spec["rate"], "speed"), temperature_offset=dt,
                    name=str(spec.get("name", "")))
@@ -128,6 +129,7 @@ def parse_mission(items: Sequence[Any], err: Any, qty: Any) -> Mission:
             segs.append(_payload_change(key, spec, err))
         else:
             segs.append(_reserve(key, spec, err, qty))
-    if not any(s.kind in ("hover", "cruise", "climb", "descend") for s in segs):
-        raise err("mission", "has no flight segment; allowed: a list with at least one hover or cruise segment")
+    if not any(s.kind in ("hover", "cruise") for s in segs):  # climbs and descents alone carry no mission
+        raise err("mission", "has no flight segment (hover or cruise); allowed: a list with at least one hover or cruise "
+                  "segment (climb and descend only move between altitudes)")
     return Mission(tuple(segs))

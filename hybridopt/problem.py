@@ -17,7 +17,7 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any
 
-from hybridopt import architectures, limits, safe_yaml
+from hybridopt import architectures, limits, mission_checks, safe_yaml
 from hybridopt import conditions as cond
 from hybridopt import problem_checks as checks
 from hybridopt import problem_studies as studies
@@ -204,6 +204,8 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
     mission_payload = studies.mission_payload(ctx, data, data.get("mission"))
     vertical = checks.flag(ctx, data, "vertical_takeoff_landing", True)
     mission = _mission(ctx, data, payload, mission_payload, sweep)
+    if mission is not None:  # climbs up, descents down, descent rates on the model's curve
+        mission_checks.check(ctx, "mission", mission, params, payload, sweep.get("conditions.altitude"))
     if mission is not None and vertical:
         from hybridopt.mission import design_checks
 

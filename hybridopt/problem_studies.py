@@ -12,7 +12,7 @@ from dataclasses import replace
 from types import ModuleType
 from typing import Any
 
-from hybridopt import limits
+from hybridopt import limits, mission_checks
 from hybridopt import sizes as sizes_mod
 from hybridopt.conditions import CONDITION_PARAMETERS, SWEEP_NAMES
 from hybridopt.conditions import parse as parse_conditions
@@ -179,11 +179,11 @@ def off_design_case(ctx: Ctx, i: int, od: Any, design_payload: float, params: Pa
     payload = ctx.qty(f"{key}.payload", od["payload"], "mass", positive=False) if "payload" in od else None
     carried = osweep.get("payload") or [design_payload if payload is None else payload]
     check_payload_on_board(ctx, f"{key}.mission", m, carried)
+    conds = parse_conditions(ctx, f"{key}.conditions", od["conditions"], params) if "conditions" in od else {}
+    mission_checks.check(ctx, f"{key}.mission", m, params.replace(**conds) if conds else params, design_payload)
     return {"name": str(od.get("name", f"off-design {i + 1}")), "mission": m, "objective": o,
             "sense": mission_mod.MISSION_OBJECTIVES.get(o, ("max",))[0], "payload": payload,
-            "fuel_fraction": ff, "sweep": osweep,
-            "conditions": parse_conditions(ctx, f"{key}.conditions", od["conditions"], params)
-            if "conditions" in od else {}}
+            "fuel_fraction": ff, "sweep": osweep, "conditions": conds}
 
 
 def off_design(ctx: Ctx, data: Mapping[str, Any], design_payload: float, params: Parameters,

@@ -9,6 +9,7 @@ from __future__ import annotations
 import functools
 import math
 import re
+from typing import Any
 
 from hybridopt.suggest import did_you_mean
 
@@ -195,15 +196,46 @@ def needs_unit_message(key: str, dimension: str, value: float, unit: str | None 
     noun = _NOUNS.get(dimension, "")
     # a positional last word names its parent (design.battery_mass.min -> "battery mass"); a generic one is
     # named with it (mission[0].cruise.distance -> "cruise distance")
-    if parts[-1] in ("min", "max", "initial", "from", "to", "value") and len(parts) > 1:
-        parts = parts[:-1]
-    generic = parts[-1] in ("distance", "duration", "time", "speed")
-    words = " ".join(parts[-2:] if generic and len(parts) > 1 else parts[-1:]).replace("_", " ")
-    if noun and noun.split()[0] not in words and not (dimension == "length" and "radius" in words):
+    if parts[-1] == "to" and len(parts) > 1 and parts[-2] in ("climb", "descend"):  # the altitude reached
+        parts = [*parts[:-1], "altitude"]
+        words = " ".join(parts[-2:]).replace("_", " ")
+    else:
+        if parts[-1] in ("min", "max", "initial", "from", "to", "value") and len(parts) > 1:
+            parts = parts[:-1]
+        generic = parts[-1] in ("distance", "duration", "time", "speed")
+        words = " ".join(parts[-2:] if generic and len(parts) > 1 else parts[-1:]).replace("_", " ")
+    # a length named as a position (an altitude, a height, a radius) is not a "distance"
+    positional = dimension == "length" and any(w in words for w in ("radius", "altitude", "height"))
+    if noun and noun.split()[0] not in words and not positional:
         words = f"{words} {noun}"
-    example = unit or EXAMPLE_UNITS.get(dimension, "")
-    return (f"{words} needs a unit, e.g. `{value:g} {example}` ({_article(dimension)} "
-            f"{dimension.replace('_', ' ')}; a bare number is read only for dimensionless values and 0)")
+    example = unit or ("m" if positional and "radius" not in words else EXAMPLE_UNITS.get(dimension, ""))
+    what = dimension.replace("_", " ")
+    if dimension == "angular_speed" and example.replace(" ", "") in ("1/h", "1/s", "1/min"):
+        what = "rate per unit of time"  # a C-rate shares 1/s with an angular speed; it is not one
+    return (f"{words} needs a unit, e.g. `{value:g} {example}` ({_article(what)} "
+            f"{what}; a bare number is read only for dimensionless values and 0)")
+
+
+def quantity_with_unit(value: Any, dimension: str, key: str, unit: str | None = None) -> float:
+    """SI value of a dimensional quantity given in a problem file or a flag: a string with its unit, or 0 (the
+    same in every unit); a bare non-zero number is refused with :func:`needs_unit_message` (is ``10`` a headwind
+    of 10 m/s or 10 kt?). The one rule of every dimensional value (:meth:`hybridopt.problem_checks.Ctx.number`
+    applies it too). ``key`` names the value in the message; raises :class:`UnitError`."""
+    if isinstance(value, bool):
+        raise UnitError(f"expected a {dimension.replace('_', ' ')} with a unit, got {value!r}")
+    if isinstance(value, int | float) or (isinstance(value, str) and _plain(value) is not None):
+        v = float(value) if isinstance(value, int | float) else _plain(value)
+        if v is not None and v != 0 and math.isfinite(v):
+            raise UnitError(needs_unit_message(key, dimension, v, unit))
+        return math.nan if v is None else v  # 0, or nan/inf: the caller's range check refuses those
+    return parse_quantity(value, dimension)
+
+
+def _plain(text: str) -> float | None:
+    try:
+        return float(text)
+    except ValueError:
+        return None
 
 
 def _article(word: str) -> str:
