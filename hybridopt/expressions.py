@@ -14,6 +14,7 @@ from __future__ import annotations
 import ast
 import math
 import re
+import unicodedata
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -167,15 +168,66 @@ def parse(text: str, dimensions: Mapping[str, str]) -> Expression:
         raise ExpressionError(f"an expression must be a non-empty string, got {text!r}")
     if len(text) > _MAX_LENGTH:
         raise ExpressionError(f"an expression is at most {_MAX_LENGTH} characters")
+    if not text.isascii():  # Python's parser folds names by NFKC: 'ｒａｎｇｅ' would be read as 'range'
+        odd = next(c for c in text if not c.isascii())
+        folded = unicodedata.normalize("NFKC", text)
+        hint = f" (it reads {folded.strip()!r} only after Unicode normalisation)" if folded.isascii() else ""
+        raise ExpressionError(f"{text.strip()!r} holds the non-ASCII character {odd!r} (U+{ord(odd):04X}){hint}; "
+                              "allowed: ASCII names, numbers and operators")
     try:
         tree = ast.parse(text.strip(), mode="eval")
     except SyntaxError as e:
         raise ExpressionError(f"cannot read {text!r} as an expression ({e.msg})") from None
     names: list[str] = []
     dim = _check(tree.body, dimensions, names, text.strip())
+    _check_evaluable(tree.body, text.strip())
     lone = _dotted(tree.body)
     return Expression(text.strip(), tuple(dict.fromkeys(names)), dim, tree,
                       single=dimensions[lone] if lone is not None else "")
+
+
+def _fold(node: ast.AST) -> float | None:
+    """The value of a subtree of constants alone (numbers, operators, functions; None where it names a
+    quantity); raises :class:`ArithmeticError` or :class:`ValueError` where it cannot be evaluated."""
+    if isinstance(node, ast.Constant):
+        return float(node.value)
+    if isinstance(node, ast.UnaryOp):
+        v = _fold(node.operand)
+        return None if v is None else (-v if isinstance(node.op, ast.USub) else v)
+    if isinstance(node, ast.BinOp):
+        a, b = _fold(node.left), _fold(node.right)
+        if a is None or b is None:
+            return None
+        return float({ast.Add: a + b, ast.Sub: a - b, ast.Mult: a * b}[type(node.op)]) if not isinstance(
+            node.op, ast.Div | ast.Pow) else (a / b if isinstance(node.op, ast.Div) else float(a**b))
+    if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
+        v = _fold(node.args[0])
+        return None if v is None else (math.sqrt(v) if node.func.id == "sqrt" else abs(v))
+    return None
+
+
+def _post_order(node: ast.AST) -> list[ast.AST]:
+    return [n for child in ast.iter_child_nodes(node) for n in _post_order(child)] + [node]
+
+
+def _check_evaluable(node: ast.AST, text: str) -> None:
+    """Refuse an expression that cannot be evaluated whatever the quantities' values: a constant part that is
+    not a finite real number (``1e400``, ``2 ** 5000``, ``sqrt(-1)``) or a division by a constant zero
+    (``range / 0``, ``range / (1 - 1)``)."""
+    for sub in _post_order(node):  # the innermost offending part is named
+        try:
+            v = _fold(sub)
+            if isinstance(sub, ast.BinOp) and isinstance(sub.op, ast.Div) and _fold(sub.right) == 0:
+                raise ZeroDivisionError
+        except ZeroDivisionError:
+            raise ExpressionError(f"{ast.unparse(sub)!r} divides by zero in {text!r}; allowed: a divisor that is "
+                                  "not a constant zero") from None
+        except (ArithmeticError, ValueError, TypeError):  # overflow, sqrt of a negative, a complex power
+            v = math.nan
+        if v is not None and not (isinstance(v, float) and math.isfinite(v)):
+            what = "a number beyond the float range" if isinstance(sub, ast.Constant) else repr(ast.unparse(sub))
+            raise ExpressionError(f"{what} is not a finite real number in {text!r}; allowed: finite constants "
+                                  "(magnitude at most about 1.8e308)")
 
 
 def split_constraint(text: str) -> tuple[str, str, str]:
