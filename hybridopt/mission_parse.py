@@ -130,6 +130,6 @@ def parse_mission(items: Sequence[Any], err: Any, qty: Any) -> Mission:
         else:
             segs.append(_reserve(key, spec, err, qty))
     if not any(s.kind in ("hover", "cruise") for s in segs):  # climbs and descents alone carry no mission
-        raise err("mission", "has no flight segment (hover or cruise); allowed: a list with at least one hover or cruise "
-                  "segment (climb and descend only move between altitudes)")
+        raise err("mission", "has no flight segment (hover or cruise); allowed: a list with at least one hover "
+                  "or cruise segment (climb and descend only move between altitudes)")
     return Mission(tuple(segs))
