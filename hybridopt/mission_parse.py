@@ -85,7 +85,7 @@ def _payload_change(key: str, spec: Any, err: Any) -> Segment:
     if isinstance(spec, bool) or not isinstance(spec, int | float | str):
         raise err(f"{key}.payload_change", f"expected a mass {hint}, got {spec!r}")
     try:
-        dm = units.parse_quantity(spec, "mass")
+        dm = units.quantity_with_unit(spec, "mass", f"{key}.payload_change")
     except (units.UnitError, OverflowError) as e:
         raise err(f"{key}.payload_change", f"{e} {hint}") from None
     if not abs(dm) <= limits.cap("mass"):  # also refuses nan

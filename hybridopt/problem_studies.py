@@ -169,7 +169,9 @@ def off_design_case(ctx: Ctx, i: int, od: Any, design_payload: float, params: Pa
         raise ctx.err(key, f"unknown key(s) {sorted(map(str, unknown))}; {did_you_mean(first, OFF_DESIGN_KEYS)}"
                       f"allowed: {', '.join(OFF_DESIGN_KEYS)}")
     osweep = _off_sweep(ctx, key, od.get("sweep"))
-    m = mission_mod.parse_mission(od["mission"], lambda k, msg: ctx.err(f"{key}.{k}", msg), ctx.qty)
+    # every message names the case's own key (a bare cruise here is not the design mission's mission[0])
+    m = mission_mod.parse_mission(od["mission"], lambda k, msg: ctx.err(f"{key}.{k}", msg),
+                                  lambda k, *a, **kw: ctx.qty(f"{key}.{k}", *a, **kw))
     if flag(ctx, od, "vertical_takeoff_landing", vertical, f"{key}."):
         m = replace(m, vertical=mission_mod.VERTICAL)
     o = od.get("objective", m.objectives[3] if len(m.objectives) > 3 else "mission_time")
