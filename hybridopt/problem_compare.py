@@ -15,7 +15,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from hybridopt import architectures
+from hybridopt import architectures, endurance
 from hybridopt.problem_checks import Ctx, ProblemError
 
 #: sections that may be keyed by architecture (a key naming an architecture holds that architecture's entries)
@@ -154,6 +154,7 @@ def comparison_from_dict(data: Mapping[str, Any], *, source: str = "<dict>", lin
         ignored[a] = skip
     _check_used(ctx, ignored, archs)
     _check_shared_objective(ctx, data, problems)
+    endurance.check_comparison(ctx, problems)  # hover_endurance must count every architecture's energy alike
     from hybridopt.archmap import map_spec
 
     cmp = Comparison(name, source, output, problems, ignored)
