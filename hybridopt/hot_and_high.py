@@ -50,6 +50,7 @@ def run(folder: Path) -> list[dict[str, Any]]:
         sl = res.best
         ceiling = res.hover_ceiling or {"altitude": None, "limits": []}
         flown = dict(res.off_design)
+        margin = _torque_margin(sl, res.problem.params)
         sized_data = {k: v for k, v in data.items() if k != "off_design"}
         for name, cond in [(SEA_LEVEL, {"altitude": "0 m"})] + [(c["name"], c["conditions"]) for c in cases]:
             sized = sl if name == SEA_LEVEL else solve(problem_from_dict({**sized_data, "conditions": cond}),
@@ -62,9 +63,38 @@ def run(folder: Path) -> list[dict[str, Any]]:
                 "sized_note": "" if sized is not None else "no feasible design",
                 "flown_range": fl["range"] if fl is not None and fl.success else math.nan,
                 "flown_note": "" if fl is not None and fl.success else (_why(fl) if fl is not None else "not solved"),
-                "ceiling": ceiling,
+                "ceiling": ceiling, "torque_margin": margin,
             })
     return rows
+
+
+def _torque_margin(sol: Any, params: Any) -> float:
+    """The engine's torque margin in the design hover, TQ_e(Omega_e,h, beta = 1) / TQ_e,h - 1 [-] (Eqs 66/67 at
+    full throttle over the torque at the sizing throttle; NaN without an engine or a solution)."""
+    if sol is None or "hover.engine_torque" not in sol.values or "engine_displacement" not in sol.values:
+        return math.nan
+    from hybridopt.architectures.blocks import engine_kwargs
+    from hybridopt.components import engine
+    from hybridopt.parameters import Parameters
+
+    kw = engine_kwargs(params if params is not None else Parameters())
+    full = engine.torque(sol["hover.engine_speed"], 1.0, sol["engine_displacement"], **kw)
+    return float(full / sol["hover.engine_torque"] - 1.0)
+
+
+def _range_change(rows: Sequence[dict[str, Any]], arch: str, cond: str) -> float:
+    """Relative change of ``arch``'s range sized at ``cond`` against sea level [%] (NaN where either is missing)."""
+    got = {r["condition"]: r["sized_range"] for r in rows if r["architecture"] == arch}
+    a, b = got.get(cond, math.nan), got.get(SEA_LEVEL, math.nan)
+    return 100.0 * (a / b - 1.0) if math.isfinite(a) and math.isfinite(b) and b else math.nan
+
+
+def _pct_span(values: Sequence[float]) -> str:
+    ok = sorted(v for v in values if math.isfinite(v))
+    if not ok:
+        return "an unknown"
+    lo, hi = ok[0], ok[-1]
+    return f"{lo:.1f} %" if abs(hi - lo) < 0.05 else f"{lo:.1f}-{hi:.1f} %"
 
 
 def _mi(v: float) -> str:
@@ -104,20 +134,25 @@ def markdown(rows: Sequence[dict[str, Any]]) -> str:
         h = "cannot hover above sea level" if not c["altitude"] else f"{c['altitude']:.0f} m"
         by = f", limited by {', '.join(c['limits'])}" if c["limits"] else ""
         out.append(f"- {arch.replace('_', '-')}: {h}{by}")
+    margins = _pct_span([r["torque_margin"] for r in rows if r["condition"] == SEA_LEVEL])
+    cold_cond = next((c for c in conds if "-20" in c), None)
+    cold = (f"{_range_change(rows, 'battery_electric', cold_cond):+.0f} %" if cold_cond is not None
+            and math.isfinite(_range_change(rows, "battery_electric", cold_cond)) else "an unknown amount")
     out += ["", "Reading the table. The report's sizing rule fixes the rotor (and the engine) by the hover at the",
             "design density, so a design sized higher up has larger rotors and a larger engine: it is not a",
             "candidate of the sea-level problem, and the sea-level design flown at altitude can out-range the",
             "design sized there (less parasite drag in thinner air, a smaller vehicle) as long as its limits hold.",
-            "The limits that end a hover: the piston engine's throttle (sized at 0.95, it keeps a 5 % margin that",
-            "its Gagg-Farrar lapse and the thinner air's hover power use up); the series hybrid's battery C-rate",
+            "The limits that end a hover: the piston engine's throttle (sized at throttle 0.95, it keeps a torque",
+            f"margin of {margins} at its design hover speed, Eqs 66/67 at full throttle, that its Gagg-Farrar lapse",
+            "and the thinner air's hover power use up); the series hybrid's battery C-rate",
             "(its small battery is sized at the C-rate limit by its share of the design hover, so any rise of the",
             "hover power exceeds it); for the battery-electric rotor the advancing-tip Mach limit (0.95): a",
             "fixed-pitch rotor's hover torque does not depend on the density, it spins faster in thin air, and the",
             "report's motor model has no voltage or speed limit (a real motor's K_v and pack voltage would end the",
             "hover lower). In cruise the series hybrid's engine carries the whole power (battery off, Eq 108) and is",
             "already at full throttle at sea level, so any lapse leaves it short (the violated map-torque equality",
-            "at full throttle, named engine_torque). The -20 degC day costs the battery-electric design about a",
-            "third of its range (35 % capacity loss, three times the cell resistance). Every flight takes off and",
+            "at full throttle, named engine_torque). The -20 degC day changes the battery-electric design's range,",
+            f"sized there, by {cold} (35 % capacity loss, three times the cell resistance). Every flight takes off and",
             "lands vertically (a hover check at its takeoff and landing masses, at the flight's condition): a",
             "sea-level design that cannot hover at a condition cannot fly there at all, whatever its cruise could",
             "do - hence the infeasible sea-level designs above their hover ceilings (the limits named in the",
@@ -128,10 +163,26 @@ def markdown(rows: Sequence[dict[str, Any]]) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m hybridopt.hot_and_high", description=__doc__.splitlines()[0])
-    ap.add_argument("--problems", default="problems", help="folder of hot_and_high_*.yaml (default problems)")
+    from hybridopt.shipped import problems_dir
+
+    ap.add_argument("--problems", default=None, help="folder of hot_and_high_*.yaml (default: the shipped "
+                    "problems, also outside a clone)")
     ap.add_argument("--output", default="results", help="output folder (default results)")
     args = ap.parse_args(argv)
-    rows = run(Path(args.problems))
+    folder_in = Path(args.problems) if args.problems is not None else problems_dir()
+    missing = [a for a in ARCHITECTURES if not (folder_in / f"hot_and_high_{a}.yaml").is_file()]
+    if missing:
+        print(f"error: --problems {folder_in}: no hot_and_high_{missing[0]}.yaml there; allowed: a folder holding "
+              f"hot_and_high_<architecture>.yaml for {', '.join(ARCHITECTURES)}", file=sys.stderr)
+        return 2
+    from hybridopt.outputs import OutputError, check_output_folder
+
+    try:
+        check_output_folder(args.output)  # before the solves: a bad --output must not cost the run
+    except OutputError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    rows = run(folder_in)
     folder = make_folder(args.output)
     from hybridopt.plots_conditions import hot_and_high_figure
 

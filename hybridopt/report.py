@@ -191,8 +191,10 @@ def mission_lines(sol: Solution, mission: Any, system: str = "us") -> list[str]:
         if seg.kind == "reserve":
             parts.append(f"keeps {100 * seg.energy_fraction:.0f} % of the energy")
         if sol.values.get(f"{tag}.altitude") or sol.values.get(f"{tag}.temperature_offset") or seg.headwind:
-            parts.append(f"at {_fmt(sol[f'{tag}.altitude'])} m ISA{sol[f'{tag}.temperature_offset']:+g} K"
-                         + (f", headwind {_fmt(seg.headwind)} m/s" if seg.headwind else ""))
+            h, hu = to_display(sol[f"{tag}.altitude"], "length", system)  # the run's units (--units us: ft, kt)
+            w, wu = to_display(seg.headwind, "speed", system)
+            parts.append(f"at {_fmt(h)} {hu} ISA{sol[f'{tag}.temperature_offset']:+g} K"
+                         + (f", headwind {_fmt(w)} {wu}" if seg.headwind else ""))
         if seg.kind == "cruise" and seg.speed is not None:
             v, u = to_display(seg.speed, "speed", system)
             parts.insert(0, f"speed {_fmt(v)} {u} (fixed)")
