@@ -308,6 +308,8 @@ def parse_temperature(text: str | float | int, *, difference: bool) -> float:
     ``20`` K, degC or degF?), except a difference of 0. Raises :class:`UnitError` naming the allowed units."""
     if isinstance(text, bool):
         raise UnitError(f"expected a temperature, got {text!r}")
+    if isinstance(text, str) and _plain(text) is not None:  # the command line's '0' is the file's 0
+        text = _plain(text)  # type: ignore[assignment]
     if isinstance(text, int | float):
         if difference and text == 0:
             return 0.0

@@ -5,10 +5,14 @@ the line. The corpus is loaded in process (fast); a sample goes through the comm
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 from test_bad_input import BE, run_cli, write
 
 from hybridopt.problem import ProblemError, load_problem
+
+ROOT = Path(__file__).resolve().parents[1]
 
 OBJ = "objective: gross_mass\n"
 
@@ -395,3 +399,23 @@ def test_a_sample_through_the_command_is_exit_2_one_line_nothing_written(tmp_pat
     p = write(tmp_path, text)
     err = run_cli(tmp_path, monkeypatch, capsys, ["solve", str(p), "--output", str(tmp_path / "never")])
     assert f"{p}, line {line}: {key}: " in err and msg in err, err
+
+
+_MAP = str(ROOT / "problems" / "map_payload_distance.yaml")
+_QUICK = str(ROOT / "problems" / "quickstart.yaml")
+FLAGS = [
+    (["sweep", _QUICK, "--set", "conditions.altitude=100,200"], "conditions.altitude[0]: altitude needs a unit"),
+    (["sweep", _QUICK, "--set", "conditions.temperature_offset=0:20:3"], "temperature_offset.to: a temperature difference needs a unit, e.g. `20 K`"),
+    (["sweep", _QUICK, "--set", "conditions.battery_temperature=-20,0"], "battery_temperature[0]: a temperature needs a unit, e.g. `-20 degC`"),
+    (["sweep", _QUICK, "--set", "payload=100:400:3"], "payload.from: payload mass needs a unit"),
+    (["map", _MAP, "--x", "payload=100:500:5"], "--x payload.from: --x payload mass needs a unit"),
+    (["map", _MAP, "--y", "mission.outbound.distance=5:60:4"], "--y mission.outbound.distance.from:"),
+    (["map", _MAP, "--y", "conditions.altitude=0 m:1000:4"], "--y conditions.altitude.to: altitude needs a unit"),
+    (["map", _MAP, "--x", "payload=100lb:500lb"], "write NAME=from:to:points"),
+]
+
+
+@pytest.mark.parametrize("argv,msg", FLAGS, ids=[" ".join(a[2:]) for a, _ in FLAGS])
+def test_flag_values_follow_the_same_unit_rule(tmp_path, monkeypatch, capsys, argv, msg):
+    err = run_cli(tmp_path, monkeypatch, capsys, [*argv, "--output", str(tmp_path / "never")])
+    assert msg in err, err
