@@ -134,7 +134,7 @@ def markdown(rows: Sequence[dict[str, Any]]) -> str:
         h = "cannot hover above sea level" if not c["altitude"] else f"{c['altitude']:.0f} m"
         by = f", limited by {', '.join(c['limits'])}" if c["limits"] else ""
         out.append(f"- {arch.replace('_', '-')}: {h}{by}")
-    margins = _pct_span([r["torque_margin"] for r in rows if r["condition"] == SEA_LEVEL])
+    margins = _pct_span([100.0 * r["torque_margin"] for r in rows if r["condition"] == SEA_LEVEL])
     cold_cond = next((c for c in conds if "-20" in c), None)
     cold = (f"{_range_change(rows, 'battery_electric', cold_cond):+.0f} %" if cold_cond is not None
             and math.isfinite(_range_change(rows, "battery_electric", cold_cond)) else "an unknown amount")
