@@ -47,8 +47,12 @@ class Parameters:
     # rotor operating limits at every point (defaults far from any point of the report's problems)
     tip_mach_max: float = _p(0.95, "-", "Leishman 2006 Sec 5.4 / 7.2", "advancing-tip Mach number limit",
                              valid=Range(0.3, 2.0))
-    blade_loading_max: float = _p(0.2, "-", "Leishman 2006 Sec 5.4 (stall C_T/sigma ~0.12-0.14)",
-                                  "blade loading limit C_T/sigma", valid=Range(0.01, 1.0))
+    # 0.2 is a hover bound (blade-element mean lift coefficient 6 C_T/sigma = 1.2), above the forward-flight
+    # stall onset 0.12-0.14 the same section gives; not lowered: the battery-electric hot-and-high designs cruise
+    # at 0.121-0.133 (issue 27), so 0.12 would move those results (0.14 would not bind them)
+    blade_loading_max: float = _p(0.2, "-", "Leishman 2006 Sec 5.4 (forward-flight stall C_T/sigma ~0.12-0.14 is "
+                                  "lower: give 0.14 for it)", "blade loading limit C_T/sigma (a hover bound)",
+                                  valid=Range(0.01, 1.0))
     # rotor and airframe
     lift_slope: float = _p(5.7, "1/rad", "Tables 2/5/6", "blade lift-curve slope a_L")
     cd0: float = _p(0.008, "-", "Tables 2/5/6", "blade profile drag coefficient C_d0")

@@ -405,8 +405,10 @@ _MAP = str(ROOT / "problems" / "map_payload_distance.yaml")
 _QUICK = str(ROOT / "problems" / "quickstart.yaml")
 FLAGS = [
     (["sweep", _QUICK, "--set", "conditions.altitude=100,200"], "conditions.altitude[0]: altitude needs a unit"),
-    (["sweep", _QUICK, "--set", "conditions.temperature_offset=0:20:3"], "temperature_offset.to: a temperature difference needs a unit, e.g. `20 K`"),
-    (["sweep", _QUICK, "--set", "conditions.battery_temperature=-20,0"], "battery_temperature[0]: a temperature needs a unit, e.g. `-20 degC`"),
+    (["sweep", _QUICK, "--set", "conditions.temperature_offset=0:20:3"],
+     "temperature_offset.to: a temperature difference needs a unit, e.g. `20 K`"),
+    (["sweep", _QUICK, "--set", "conditions.battery_temperature=-20,0"],
+     "battery_temperature[0]: a temperature needs a unit, e.g. `-20 degC`"),
     (["sweep", _QUICK, "--set", "payload=100:400:3"], "payload.from: payload mass needs a unit"),
     (["map", _MAP, "--x", "payload=100:500:5"], "--x payload.from: --x payload mass needs a unit"),
     (["map", _MAP, "--y", "mission.outbound.distance=5:60:4"], "--y mission.outbound.distance.from:"),
