@@ -3,9 +3,6 @@ study runnable outside a clone."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
-
 import pytest
 
 from hybridopt import units
@@ -66,15 +63,18 @@ def test_mission_summary_shows_altitude_and_headwind_in_the_runs_units():
     assert "at 500 m ISA+0 K, headwind -5.144 m/s" in si, si  # 10 kt = 5.1444 m/s
 
 
-def test_hot_and_high_refuses_a_folder_without_its_problems_and_finds_its_own_outside_a_clone(tmp_path):
-    r = subprocess.run([sys.executable, "-m", "hybridopt.hot_and_high", "--problems", str(tmp_path), "--output",
-                        str(tmp_path / "o")], capture_output=True, text=True, timeout=120, cwd=tmp_path)
-    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "hot_and_high_battery_electric.yaml" in r.stderr
+def test_hot_and_high_refuses_a_folder_without_its_problems_and_finds_its_own_outside_a_clone(tmp_path, monkeypatch,
+                                                                                             capsys):
+    from hybridopt import hot_and_high
     from hybridopt.shipped import problems_dir
 
-    assert all((problems_dir() / f"hot_and_high_{a}.yaml").is_file()  # the default, whatever the working folder
-               for a in ("battery_electric", "ic_engine", "series_hybrid"))
+    monkeypatch.chdir(tmp_path)  # no problems/ folder here: the default must be the shipped one
+    assert hot_and_high.main(["--problems", str(tmp_path), "--output", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "hot_and_high_battery_electric.yaml" in err
+    assert all((problems_dir() / f"hot_and_high_{a}.yaml").is_file() for a in hot_and_high.ARCHITECTURES)
     (tmp_path / "f").write_text("a file")  # an unwritable --output: refused after the problems were found
-    r = subprocess.run([sys.executable, "-m", "hybridopt.hot_and_high", "--output", str(tmp_path / "f" / "x")],
-                       capture_output=True, text=True, timeout=120, cwd=tmp_path)
-    assert r.returncode == 2 and "output folder" in r.stderr and ".yaml" not in r.stderr, r.stderr
+    assert hot_and_high.main(["--output", str(tmp_path / "f" / "x")]) == 2
+    err = capsys.readouterr().err
+    assert "output folder" in err and ".yaml" not in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f"]  # nothing written

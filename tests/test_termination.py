@@ -103,15 +103,16 @@ def _signal_parent(command: str, sig: int, out: Path, after_points: int = 3
 
 
 @LINUX
-@pytest.mark.parametrize("command", sorted(RUNS))
-def test_sigterm_writes_the_finished_points_stops_the_workers_exits_143(command, tmp_path):
+@pytest.mark.parametrize("command,sig", [("sweep", signal.SIGTERM), ("map", signal.SIGTERM),
+                                         ("sweep", signal.SIGHUP)], ids=["sweep-TERM", "map-TERM", "sweep-HUP"])
+def test_sigterm_writes_the_finished_points_stops_the_workers_exits_143(command, sig, tmp_path):
     out = tmp_path / "o"
-    proc, stdout, stderr, left = _signal_parent(command, signal.SIGTERM, out)
-    assert left == [], f"processes of the run alive 5 s after SIGTERM: {left}"
-    assert proc.returncode == 143, stderr
+    proc, stdout, stderr, left = _signal_parent(command, sig, out)
+    assert left == [], f"processes of the run alive 5 s after {signal.Signals(sig).name}: {left}"
+    assert proc.returncode == 128 + sig, stderr  # 143 (SIGTERM), 129 (SIGHUP)
     assert "Traceback" not in stderr
     last = [line for line in stderr.replace("\r", "\n").splitlines() if line.strip()][-1]
-    assert last == "stopped by SIGTERM: the points solved so far are written", stderr
+    assert last == f"stopped by {signal.Signals(sig).name}: the points solved so far are written", stderr
     assert "INTERRUPTED" in stdout
     if command == "sweep":
         with open(out / "sweep.csv", newline="") as f:
