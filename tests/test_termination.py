@@ -104,7 +104,8 @@ def _signal_parent(command: str, sig: int, out: Path, after_points: int = 3
 
 @LINUX
 @pytest.mark.parametrize("command,sig", [("sweep", signal.SIGTERM), ("map", signal.SIGTERM),
-                                         ("sweep", signal.SIGHUP)], ids=["sweep-TERM", "map-TERM", "sweep-HUP"])
+                                         pytest.param("sweep", signal.SIGHUP, marks=pytest.mark.slow)],
+                         ids=["sweep-TERM", "map-TERM", "sweep-HUP"])  # SIGHUP's fast test: the plain solve's
 def test_sigterm_writes_the_finished_points_stops_the_workers_exits_143(command, sig, tmp_path):
     out = tmp_path / "o"
     proc, stdout, stderr, left = _signal_parent(command, sig, out)
