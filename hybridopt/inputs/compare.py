@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from hybridopt import architectures
+from hybridopt.inputs import endurance
 from hybridopt.inputs.checks import Ctx, ProblemError
 
 #: sections that may be keyed by architecture (a key naming an architecture holds that architecture's entries)
@@ -158,6 +159,7 @@ def comparison_from_dict(data: Mapping[str, Any], *, source: str = "<dict>", lin
         ignored[a] = skip
     _check_used(ctx, ignored, archs)
     _check_shared_objective(ctx, data, problems)
+    endurance.check_comparison(ctx, problems)  # hover_endurance must count every architecture's energy alike
     from hybridopt.inputs.map_axes import map_spec
 
     cmp = Comparison(name, source, output, problems, ignored)

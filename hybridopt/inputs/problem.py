@@ -20,7 +20,7 @@ from typing import Any
 from hybridopt import architectures
 from hybridopt.components import limits
 from hybridopt.components.parameters import DeSmidt2020, Parameters
-from hybridopt.inputs import checks, safety, studies
+from hybridopt.inputs import checks, mission_checks, safety, studies
 from hybridopt.inputs import conditions as cond
 from hybridopt.inputs.checks import SOLVER_KEYS, Ctx, ProblemError
 from hybridopt.inputs.studies import sweep_dimension
@@ -190,6 +190,8 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
     mission_payload = studies.mission_payload(ctx, data, data.get("mission"))
     vertical = checks.flag(ctx, data, "vertical_takeoff_landing", True)
     mission = _mission(ctx, data, payload, mission_payload, sweep)
+    if mission is not None:  # climbs up, descents down, descent rates on the model's curve
+        mission_checks.check(ctx, "mission", mission, params, payload, sweep.get("conditions.altitude"))
     if mission is not None and vertical:
         from hybridopt.missions.mission import design_checks
 

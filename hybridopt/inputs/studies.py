@@ -7,7 +7,6 @@ range, a parameter against its physical range, a payload as a positive mass), an
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import replace
 from types import ModuleType
@@ -15,6 +14,8 @@ from typing import Any
 
 from hybridopt.components import limits
 from hybridopt.components.parameters import Parameters
+from hybridopt.inputs import mission_checks
+from hybridopt.inputs import sizes as sizes_mod
 from hybridopt.inputs.checks import (
     Ctx,
     architecture_parameters,
@@ -58,8 +59,7 @@ def axis(ctx: Ctx, key: str, spec: Any, one: Callable[[str, Any], float]) -> lis
     checked (the admissible ranges are intervals, so every value between them is admissible too).
     """
     if isinstance(spec, list) and spec:
-        if point_cap(ctx) is not None and len(spec) > limits.MAX_SWEEP_POINTS:
-            raise ctx.err(key, f"{len(spec)} values; at most {limits.MAX_SWEEP_POINTS}{CONFIRM}")
+        sizes_mod.check(ctx, key, [len(spec)], what="values")
         return [one(f"{key}[{i}]", v) for i, v in enumerate(spec)]
     if isinstance(spec, Mapping) and set(spec) == {"from", "to", "points"}:
         n = ctx.integer(f"{key}.points", spec["points"], 2, point_cap(ctx), CONFIRM)
@@ -69,10 +69,7 @@ def axis(ctx: Ctx, key: str, spec: Any, one: Callable[[str, Any], float]) -> lis
 
 
 def _check_size(ctx: Ctx, key: str, sizes: Sequence[int]) -> None:
-    total = math.prod(sizes)
-    if point_cap(ctx) is not None and total > limits.MAX_SWEEP_POINTS:
-        raise ctx.err(key, f"{' x '.join(map(str, sizes))} = {total} points; at most {limits.MAX_SWEEP_POINTS}"
-                           f"{CONFIRM}")
+    sizes_mod.check(ctx, key, sizes)
 
 
 def sweep_reader(ctx: Ctx, key: str, name: str, params: Parameters, arch: ModuleType
@@ -181,7 +178,9 @@ def off_design_case(ctx: Ctx, i: int, od: Any, design_payload: float, params: Pa
         raise ctx.err(key, f"unknown key(s) {sorted(map(str, unknown))}; {did_you_mean(first, OFF_DESIGN_KEYS)}"
                       f"allowed: {', '.join(OFF_DESIGN_KEYS)}")
     osweep = _off_sweep(ctx, key, od.get("sweep"))
-    m = parse_mission(od["mission"], lambda k, msg: ctx.err(f"{key}.{k}", msg), ctx.qty)
+    # every message names the case's own key (a bare cruise here is not the design mission's mission[0])
+    m = parse_mission(od["mission"], lambda k, msg: ctx.err(f"{key}.{k}", msg),
+                      lambda k, *a, **kw: ctx.qty(f"{key}.{k}", *a, **kw))
     if flag(ctx, od, "vertical_takeoff_landing", vertical, f"{key}."):
         m = replace(m, vertical=mission_mod.VERTICAL)
     o = od.get("objective", m.objectives[3] if len(m.objectives) > 3 else "mission_time")
@@ -191,11 +190,11 @@ def off_design_case(ctx: Ctx, i: int, od: Any, design_payload: float, params: Pa
     payload = ctx.qty(f"{key}.payload", od["payload"], "mass", positive=False) if "payload" in od else None
     carried = osweep.get("payload") or [design_payload if payload is None else payload]
     check_payload_on_board(ctx, f"{key}.mission", m, carried)
+    conds = parse_conditions(ctx, f"{key}.conditions", od["conditions"], params) if "conditions" in od else {}
+    mission_checks.check(ctx, f"{key}.mission", m, params.replace(**conds) if conds else params, design_payload)
     return {"name": str(od.get("name", f"off-design {i + 1}")), "mission": m, "objective": o,
             "sense": mission_mod.MISSION_OBJECTIVES.get(o, ("max",))[0], "payload": payload,
-            "fuel_fraction": ff, "sweep": osweep,
-            "conditions": parse_conditions(ctx, f"{key}.conditions", od["conditions"], params)
-            if "conditions" in od else {}}
+            "fuel_fraction": ff, "sweep": osweep, "conditions": conds}
 
 
 def off_design(ctx: Ctx, data: Mapping[str, Any], design_payload: float, params: Parameters,

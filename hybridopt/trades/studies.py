@@ -25,7 +25,7 @@ from hybridopt.optimizer.nlp import Solution
 from hybridopt.solvers import robust as solving
 from hybridopt.solvers.infeasibility import reasons
 from hybridopt.solvers.orchestrator import _bounds, problem_parameters, problem_solver, solve_branch
-from hybridopt.util import grids, interrupts
+from hybridopt.util import grids, interrupts, termination
 
 #: quantities recorded for every point of a study (those the architecture has)
 OUTPUTS = ("gross_mass", "empty_mass", "battery_mass", "fuel_mass", "gear_ratio", "gear_ratio_I", "gear_ratio_II",
@@ -169,10 +169,12 @@ _STOP: Any = None  # the stop event of a local worker process (set by _init_work
 _DONE: Any = None  # the points-solved counter shared by a local study's workers (the parent's progress line)
 
 
-def _init_worker(stop: Any, done: Any) -> None:
-    """Initializer of local worker processes: ignore SIGINT (the parent stops the study), keep the study's stop
-    event and points counter."""
+def _init_worker(stop: Any, done: Any, parent: int | None = None) -> None:
+    """Initializer of local worker processes: ignore SIGINT (the parent stops the study), die with the parent
+    ``parent`` whatever ends it (``kill -9`` included), keep the study's stop event and points counter."""
     global _STOP, _DONE
+    if parent is not None:
+        termination.die_with_parent(parent)
     interrupts.ignore_in_worker()
     _STOP, _DONE = stop, done
 
@@ -286,7 +288,7 @@ def _run_local(workers: int, jobs: list[tuple[Any, ...]], progress: Progress | N
     ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
     stop, done = ctx.Event(), ctx.Value("l", 0)
     ex = ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_init_worker,
-                             initargs=(stop, done))
+                             initargs=(stop, done, os.getpid()))
     futures: list[Any] = []
 
     def abandon() -> None:  # chunks still running after the grace time: their workers are stuck in one solve
