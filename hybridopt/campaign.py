@@ -370,9 +370,14 @@ def evaluate(problem_dict: Mapping[str, Any]) -> dict[str, Any]:
 
 # processes -------------------------------------------------------------------------------------------------
 def _serve(conn: Any) -> None:
-    """A worker's loop: evaluate each problem dict received until ``None``."""
+    """A worker's loop: evaluate each problem dict received until ``None``; it dies with the campaign's process
+    whatever ends it (a killed parent's pipe is seen only between problems)."""
+    import os
     import warnings
 
+    from hybridopt.termination import die_with_parent
+
+    die_with_parent(os.getppid())  # spawned: the parent is the campaign's process
     warnings.filterwarnings("ignore")
     while True:
         task = conn.recv()
