@@ -376,7 +376,7 @@ def _serve(conn: Any) -> None:
     import os
     import warnings
 
-    from hybridopt.termination import die_with_parent
+    from hybridopt.util.termination import die_with_parent
 
     die_with_parent(os.getppid())  # spawned: the parent is the campaign's process
     warnings.filterwarnings("ignore")
