@@ -78,13 +78,13 @@ def test_a_map_files_grid_is_checked_on_the_product(tmp_path, monkeypatch, capsy
 
 
 def test_allow_large_sweep_confirms_a_large_map_from_flags():
-    from hybridopt.trades import archmap
+    from hybridopt.inputs import map_axes
 
     cmp = load_problem(MAP)
     flags = [("x", "payload=100lb:500lb:10000"), ("y", "mission.outbound.distance=5mi:60mi:1000")]
     with pytest.raises(ProblemError, match="10000000 cells"):
-        archmap.axes_from_flags(cmp, MAP, flags)
-    axes = archmap.axes_from_flags(cmp, MAP, flags, allow_large_sweep=True)  # checked, nothing solved
+        map_axes.axes_from_flags(cmp, MAP, flags)
+    axes = map_axes.axes_from_flags(cmp, MAP, flags, allow_large_sweep=True)  # checked, nothing solved
     assert (len(axes["x"].values), len(axes["y"].values)) == (10_000, 1_000)
 
 
