@@ -143,7 +143,9 @@ def test_keys_as_written_in_the_issue() -> None:
 
 def test_schema_accepts_exactly_the_issue_keys() -> None:
     jsonschema = pytest.importorskip("jsonschema")
-    schema = pr.json_schema()
+    from hybridopt.inputs.schema import json_schema
+
+    schema = json_schema()
     base = {"architecture": "battery_electric", "payload": "400 lb", "branches": {"n_rotors": 6, "spin": "PPNNPN"},
             "safety": {"rotor_out": True, "control_margin": "5 %", "engine_out": {"hover": "2 min",
                                                                                    "descend_from": "150 m"}},

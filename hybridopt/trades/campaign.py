@@ -133,6 +133,8 @@ def _branches(rng: np.random.Generator, arch: str, design: Mapping[str, Any]) ->
     ratio_of = {"drive": "gear_ratio", "stage_I": "gear_ratio_I", "stage_II": "gear_ratio_II"}
     out = {}
     for key, (allowed, _) in A.BRANCH_KEYS.items():
+        if not isinstance(allowed, Sequence):  # an open set (the spin pattern): the campaign keeps the default
+            continue
         if rng.random() < 0.5:
             continue
         fixed = design.get(ratio_of.get(key, ""))
