@@ -24,6 +24,23 @@ def test_the_python_api_examples_print_what_the_page_shows(monkeypatch):
     assert tried >= 20 and failed == 0
 
 
+def test_the_readme_python_example_runs_and_its_numbers_hold(monkeypatch, capsys):
+    """The README's Python block as written: the quick start's 62.97 mi (docs/python-api.md), and a heavier
+    structure (structural fraction 0.3 instead of 0.25) flies less far, less still with 50 lb more payload."""
+    monkeypatch.chdir(ROOT)
+    text = (ROOT / "README.md").read_text()
+    blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:]]
+    assert blocks
+    ns: dict = {}
+    for block in blocks:
+        exec(compile(block, "README.md", "exec"), ns)  # noqa: S102 (the README's own example)
+    assert ns["result"].status == "optimal" and ns["result"].best["range"] / 1609.344 == pytest.approx(62.97, abs=0.01)
+    assert ns["sol"].status == "optimal" and ns["sol2"].status == "optimal"
+    assert ns["sol2"]["range"] < ns["sol"]["range"] < ns["result"].best["range"]
+    assert ns["sol"].sensitivities["payload_mass"] < 0  # more payload, less range
+    assert "optimal N_r=4, geared 62.96" in capsys.readouterr().out
+
+
 def test_the_public_names_are_the_documented_ones():
     doc = (ROOT / "docs" / "python-api.md").read_text()
     for name in hybridopt.__all__:

@@ -29,10 +29,6 @@ from hybridopt.util.quantities import kind_of_unit
 
 Params = Any  # a Parameters instance (floats) or a namespace of CasADi symbols with the same names
 
-#: what a flight condition derives from the parameters (components/atmosphere.py ``flight_condition``); a
-#: Parameters instance has them as properties, a symbol namespace as attributes (:func:`declare_parameters`)
-CONDITION_NAMES = ("air_density", "engine_lapse", "speed_of_sound")
-
 
 def declare_parameters(nlp: NLP, params: Parameters) -> SimpleNamespace:
     """Declare every model parameter as an NLP parameter (so sensitivities to all of them exist), plus the

@@ -203,11 +203,6 @@ def _main(argv: Sequence[str] | None) -> int:
     return _solve(args, problems[0], formats)
 
 
-def _with_sweep(problem: Any, sets: list[str]) -> Any:
-    """The problem with the sweep given on the command line (see :func:`hybridopt.commands.checks.with_sweep`)."""
-    return chk.with_sweep(problem, sets)
-
-
 def _validate(args: argparse.Namespace) -> int:
     from hybridopt.inputs import shipped
     from hybridopt.util.files import check_output_folder

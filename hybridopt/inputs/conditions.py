@@ -86,9 +86,3 @@ def segment_conditions(ctx_err: Any, key: str, spec: Mapping[str, Any]) -> tuple
     if dt is not None and dt not in rng_t:
         raise ctx_err(f"{key}.temperature_offset", f"must be in {rng_t.text('K')}, got {spec['temperature_offset']!r}")
     return alt, dt
-
-
-def describe(altitude: float, temperature_offset: float) -> str:
-    """'2000 m ISA+20 K' style text of a condition (SI in)."""
-    dt = f"{temperature_offset:+g} K" if temperature_offset else ""
-    return f"{altitude:g} m ISA{dt}"

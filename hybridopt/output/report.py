@@ -228,8 +228,3 @@ def sweep_summary(result: Any, system: str = "us") -> str:
             line += f"; best {p.objective} = {_q(best['objective'], kind_of(p.objective), system)} at {at}"
         lines.append(line)
     return "\n".join(lines)
-
-
-def _objective_kind(name: str, arch: Any = None) -> str:
-    """Kind of an objective or output name (the registry's one rule set; ``arch`` kept for callers)."""
-    return kind_of(name)

@@ -14,7 +14,7 @@ import math
 import os
 import sys
 import time
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any, TextIO
 
@@ -485,8 +485,3 @@ def front(result: StudyResult, branch: str | None = None) -> list[dict[str, Any]
     """The non-dominated feasible rows of a Pareto study (optionally of one branch)."""
     return [r for r in result.rows if r["status"] in OK and not r.get("dominated")
             and (branch is None or r["branch"] == branch)]
-
-
-def iter_branch_rows(result: StudyResult) -> Iterable[tuple[str, list[dict[str, Any]]]]:
-    for br in result.branches:
-        yield br, [r for r in result.rows if r["branch"] == br]

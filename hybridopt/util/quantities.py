@@ -64,7 +64,6 @@ KINDS: dict[str, Kind] = {
     "dimensionless": Kind("dimensionless", "", "", "", "a pure number (ratio, fraction, efficiency)"),
 }
 
-SYSTEMS = ("us", "si")
 #: the units values are stored in (a C-rate's 1/h included: stored as the number per hour, not per second)
 _SI_UNITS = {k.si for k in KINDS.values()}
 
