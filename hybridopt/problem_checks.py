@@ -286,7 +286,30 @@ def expression_quantities(A: ModuleType, mission: Any = None) -> dict[str, str]:
         from hybridopt.mission import MISSION_OBJECTIVES
 
         extra += MISSION_OBJECTIVES
-    return {**quantities.dimensions_of(extra), **A.QUANTITIES}
+    names = {**quantities.dimensions_of(extra), **A.QUANTITIES}
+    if mission is not None:
+        # a mission has no canned range cruise (cruise.*, cruise_speed) and no range / radius / hover_time
+        # without a segment that frees it: naming one would only fail (KeyError) when the NLP is built
+        absent = set(MISSION_OBJECTIVES) - set(mission.objectives) - set(A.DESIGN_VARIABLES)
+        names = {k: v for k, v in names.items()
+                 if k not in absent and not k.startswith("cruise.") and k != "cruise_speed"}
+    return names
+
+
+#: the mission segment that gives a mission each of its free quantities
+_FREED_BY = {"range": "a 'cruise: {distance: max}' segment", "radius": "a 'cruise: {distance: radius}' segment",
+             "hover_time": "a 'hover: max' segment"}
+
+
+def _mission_lacks(name: str, mission: Any) -> str:
+    """Why a mission does not have quantity ``name`` ('' when that is not the reason)."""
+    if mission is None:
+        return ""
+    if name in _FREED_BY:
+        return f"this mission has no {name}: that needs {_FREED_BY[name]}; "
+    if name.startswith("cruise.") or name == "cruise_speed":
+        return "a mission has no single cruise (cruise.* and cruise_speed are the report's canned range problem's); "
+    return ""
 
 
 def constraints(ctx: Ctx, data: Mapping[str, Any], A: ModuleType, mission: Any = None
@@ -308,8 +331,8 @@ def constraints(ctx: Ctx, data: Mapping[str, Any], A: ModuleType, mission: Any =
         try:
             left, op, val = expressions.split_constraint(c)
             if expressions.is_plain_name(left) and left not in names:
-                raise ctx.err(key, f"unknown quantity {left!r}; {did_you_mean(left, names)}allowed: {sorted(names)} "
-                              "or an expression of them")
+                raise ctx.err(key, f"unknown quantity {left!r}; {_mission_lacks(left, mission)}"
+                              f"{did_you_mean(left, names)}allowed: {sorted(names)} or an expression of them")
             expr = expressions.parse(left, names)
             v = expressions.bound_value(expr, val)
         except expressions.ExpressionError as e:
