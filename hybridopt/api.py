@@ -232,7 +232,8 @@ def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, p
     if best is None and explain:
         from hybridopt.infeasibility import explain as why
 
-        res.infeasibility = why(problem, res, lambda p: solve(p, speed_sweep=False, explain=False))
+        res.infeasibility = why(problem, res, lambda p: solve(p, speed_sweep=False, explain=False),
+                                getattr(problem, "units", "us"))
     if best is not None and speed_sweep and problem.mission is None:
         res.speed_sweep = performance_vs_speed(problem, best)
     if best is not None:
@@ -261,13 +262,17 @@ def _retry_from(problem: Problem, branch: Any, failed: Solution, solved: Sequenc
     return sol
 
 
-def vertical_limit(sol: Solution) -> str:
-    """'vertical takeoff' / 'vertical landing' (with the violated limits) when a mission's hover check at takeoff
-    or landing is among the violated constraints of ``sol``; else ''."""
+def vertical_limit(sol: Solution, problem: Problem | None = None) -> str:
+    """'vertical takeoff' / 'vertical landing' (with the violated limits in words, in ``problem``'s display
+    units) when a mission's hover check at takeoff or landing is among the violated constraints of ``sol``;
+    else ''."""
+    from hybridopt.answers import phrases
+
     for where in ("takeoff", "landing"):
-        names = [n.split(".", 2)[2] for n, _ in sol.violated if n.startswith(f"mission.{where}.")]
+        names = [n for n, _ in sol.violated if n.startswith(f"mission.{where}.")]
         if names:
-            return f"vertical {where} infeasible ({', '.join(names[:3])})"
+            words = phrases(names, sol, problem=problem, system=getattr(problem, "units", "us"), count=3)
+            return f"vertical {where} infeasible ({'; '.join(words)})"
     return ""
 
 
@@ -280,6 +285,8 @@ def off_design_sweep(problem: Problem, design: Solution, case: Mapping[str, Any]
     """An off-design mission over payloads and/or fuel fractions (full factorial), the design frozen; each
     point warm-started from the previous one solved on one built solver, one step away (solved in snake
     order, :mod:`hybridopt.grids`; the rows come back with the last name fastest)."""
+    from hybridopt.answers import failure_words
+
     rows, prev = [], None
     for point in grids.snake_points(case["sweep"]):
         c = {**case, **point}
@@ -287,7 +294,8 @@ def off_design_sweep(problem: Problem, design: Solution, case: Mapping[str, Any]
         if sol.success:
             prev = sol
         row = {**point, "status": sol.status, "objective": sol.objective if sol.success else math.nan,
-               "violated": "; ".join(n for n, _ in sol.violated[:3]), "limit": vertical_limit(sol)}
+               "violated": "" if sol.success else failure_words(sol, problem, problem.units),
+               "limit": vertical_limit(sol, problem)}
         row.update({k: (sol.values[k] if sol.success else math.nan) for k in OFF_DESIGN_OUTPUTS if k in sol.values})
         speeds = {k: sol.values[k] for k in sol.values if k.endswith(".speed") and k.startswith("mission.")}
         row.update({k: (v if sol.success else math.nan) for k, v in speeds.items()})
@@ -339,14 +347,22 @@ def hover_ceiling(problem: Problem, design: Solution, *, top: float = 11000.0, t
         return solve_off_design(problem, design, {**case, "conditions": {
             "altitude": h, "temperature_offset": problem.params.temperature_offset}}, x0=x0)
 
+    from hybridopt.answers import phrases
+
+    def ends(sol: Solution) -> dict[str, Any]:  # what ends the hover: group last-names, and in words
+        words = phrases([n for n, _ in sol.violated], sol, system=getattr(problem, "units", "us"), count=3)
+        return {"limits": sorted({n.split(".")[-1] for n, _ in sol.violated}),
+                "limit_words": [w.replace(" in the hover (mission segment 1)", "") for w in words]}
+
     lo_h = problem.params.altitude
     lo = at(lo_h, None)
     if not lo.success:
-        return {"altitude": None, "limits": [n for n, _ in lo.violated[:3]], "temperature_offset":
-                problem.params.temperature_offset}
+        return {"altitude": None, **ends(lo), "limits": [n for n, _ in lo.violated[:3]],
+                "temperature_offset": problem.params.temperature_offset}
     hi_h, hi = top, at(top, lo)
-    if hi.success:
-        return {"altitude": top, "limits": [], "temperature_offset": problem.params.temperature_offset}
+    if hi.success:  # the search's cap, not a ceiling: a bound ("at least"), said so
+        return {"altitude": top, "at_least": True, "limits": [], "limit_words": [],
+                "temperature_offset": problem.params.temperature_offset}
     while hi_h - lo_h > tolerance:
         mid = 0.5 * (lo_h + hi_h)
         s = at(mid, lo)
@@ -354,8 +370,7 @@ def hover_ceiling(problem: Problem, design: Solution, *, top: float = 11000.0, t
             lo_h, lo = mid, s
         else:
             hi_h, hi = mid, s
-    return {"altitude": lo_h, "limits": sorted({n.split(".")[-1] for n, _ in hi.violated}),
-            "temperature_offset": problem.params.temperature_offset}
+    return {"altitude": lo_h, **ends(hi), "temperature_offset": problem.params.temperature_offset}
 
 
 def _design_walk(solver: Solver, pv: Mapping[str, float], frozen: Mapping[str, tuple[float, float]],

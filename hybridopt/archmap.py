@@ -21,6 +21,9 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from hybridopt import grids
+from hybridopt.axes import KIND as SPECIFIC_ENERGY_KIND
+from hybridopt.axes import SPECIFIC_ENERGY
+from hybridopt.axes import reader as specific_energy_reader
 from hybridopt.conditions import SWEEP_NAMES
 from hybridopt.conditions import read_value as read_condition
 from hybridopt.problem_checks import Ctx, design_value, parameter_value
@@ -82,7 +85,15 @@ def _condition(problem: Any, name: str, ctx: Ctx, key: str) -> Any:
     return name, lambda k, v: read_condition(ctx, k, SWEEP_NAMES[name], v, problem.params), kind
 
 
-RESOLVERS: list[Resolver] = [_payload, _segment, _condition, _design, _parameter]
+def _specific_energy(problem: Any, name: str, ctx: Ctx, key: str) -> Any:
+    """``battery.specific_energy``: the equivalent cell of every point (:mod:`hybridopt.axes`); an architecture
+    without a battery flies every cell the same."""
+    if name != SPECIFIC_ENERGY:
+        return None
+    return name, specific_energy_reader(ctx, problem.params), SPECIFIC_ENERGY_KIND
+
+
+RESOLVERS: list[Resolver] = [_payload, _segment, _condition, _specific_energy, _design, _parameter]
 
 
 def register_axis(resolver: Resolver) -> None:
@@ -101,6 +112,16 @@ class Axis:
 
     def key(self, arch: str) -> str:
         return dict(self.keys)[arch]
+
+    @property
+    def flat(self) -> bool:
+        """Whether this is the absent y axis of a one-axis map (:func:`one_axis`)."""
+        return self.name == ""
+
+
+def one_axis(cmp: Any) -> Axis:
+    """The y axis of a one-axis map (``--x`` only, or ``map: {x: ...}``): one cell of a key no solve reads."""
+    return Axis("", tuple((a, "map.one_axis") for a in cmp.architectures), "dimensionless", (0.0,))
 
 
 def resolve(ctx: Ctx, key: str, cmp: Any, name: str, spec: Any) -> Axis:
@@ -141,10 +162,11 @@ def check_axes(ctx: Ctx, axes: Mapping[str, Axis]) -> None:
 
 def map_spec(ctx: Ctx, sec: Any, cmp: Any) -> dict[str, Axis]:
     """The ``map`` key of a comparison file: ``{x: {NAME: spec}, y: {NAME: spec}}``."""
-    if not isinstance(sec, Mapping) or set(sec) != {"x", "y"}:
-        raise ctx.err("map", "must be {x: {NAME: {from, to, points}}, y: {NAME: {from, to, points}}}")
-    out = {}
-    for ax in ("x", "y"):
+    if not isinstance(sec, Mapping) or set(sec) not in ({"x", "y"}, {"x"}):
+        raise ctx.err("map", "must be {x: {NAME: {from, to, points}}, y: {NAME: {from, to, points}}} (or x alone: "
+                      "a one-axis map)")
+    out = {"y": one_axis(cmp)}
+    for ax in sec:
         a = sec[ax]
         if not isinstance(a, Mapping) or len(a) != 1:
             raise ctx.err(f"map.{ax}", "must be one NAME: {from, to, points} (or a list of values)")

@@ -58,11 +58,14 @@ def _parser() -> argparse.ArgumentParser:
         else:
             p.add_argument("file", help="problem file (YAML) or the name of a shipped problem (`hybridopt "
                            "problems`), see docs/problem-files.md")
-        p.add_argument("--units", choices=("us", "si"), default="us",
-                       help="display units of the summary, plots and result files")
+        p.add_argument("--units", choices=("us", "si"), default=None,
+                       help="display units of the summary, plots and result files (default: the file's 'units' "
+                            "key, else us)")
         p.add_argument("--output", type=chk.text("a folder path"),
                        help="output folder (default: <the file's 'output'>/<command>, e.g. out/quickstart/solve)")
         p.add_argument("--no-plots", action="store_true", help="write the result files only")
+        p.add_argument("--xlsx", action="store_true", help="also write tables.xlsx: every CSV table of the run as "
+                       "a sheet of one workbook (needs openpyxl: pip install \"hybridopt-vtol[xlsx]\")")
         p.add_argument("--format", default="png", type=chk.formats, help="plot formats, comma separated (png,pdf)")
         p.add_argument("--verbose", action="store_true", help="show IPOPT's iteration log")
         p.add_argument("--allow-large-sweep", action="store_true", help=f"confirm a sweep or front of more than "
@@ -163,6 +166,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _main(argv: Sequence[str] | None) -> int:
     args = _parser().parse_args(argv)
+    chk.check_xlsx(args)
     if getattr(args, "json", False) and getattr(args, "verbose", False):
         raise chk.UsageError("--json and --verbose exclude each other (IPOPT's log would go to stdout, where the "
                              "JSON document is)")
@@ -189,6 +193,7 @@ def _main(argv: Sequence[str] | None) -> int:
     except ProblemError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    args.units = chk.display_units(args, problems)
     formats = tuple(f.strip() for f in args.format.split(",") if f.strip())
     if cli_compare.handles(args, problems):  # a comparison file, or the map of one
         return cli_compare.comparison(args, problems[0])

@@ -214,3 +214,27 @@ def load_problems(args: argparse.Namespace) -> list[Any]:
     for p in problems:
         p.verbose = p.verbose or args.verbose
     return problems
+
+
+def display_units(args: argparse.Namespace, problems: list[Any]) -> str:
+    """The display system: the ``--units`` flag, else the first file's ``units`` key, else us; written into
+    every problem (and a comparison's problems) so that what a solve words itself (a study row's reasons, an
+    off-design case's limit) is in the same units as the summary."""
+    system = args.units or getattr(problems[0], "units", "us")
+    for p in problems:
+        for q in [p, *getattr(p, "problems", {}).values()]:
+            if hasattr(q, "payload"):
+                q.units = system
+    return str(system)
+
+
+def check_xlsx(args: argparse.Namespace) -> None:
+    """``--xlsx`` needs openpyxl (the extra ``xlsx``): refused before anything is solved or written."""
+    if not getattr(args, "xlsx", False):
+        return
+    try:
+        import openpyxl  # noqa: F401
+    except ImportError:
+        raise UsageError('--xlsx needs openpyxl, which is not installed: pip install "hybridopt-vtol[xlsx]"'
+                         ) from None
+

@@ -68,10 +68,11 @@ def run_map(args: argparse.Namespace, cmp: Any) -> int:
     except ProblemError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    if set(axes) != {"x", "y"}:
-        print(f"error: {cmp.source}: map: give --x and --y (NAME=from:to:N) or a 'map' key in the file",
-              file=sys.stderr)
+    if "x" not in axes:
+        print(f"error: {cmp.source}: map: give --x (and --y for two axes) as NAME=from:to:N, or a 'map' key in "
+              "the file", file=sys.stderr)
         return 2
+    axes.setdefault("y", archmap.one_axis(cmp))  # --x alone: a one-axis map (a line plot)
     folder = folder_for(args, cmp, "map")
     outputs.check_output_folder(folder)
     res = archmap.run_map(cmp, axes["x"], axes["y"], workers=args.workers, scheduler=args.scheduler,

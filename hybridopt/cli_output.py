@@ -26,6 +26,7 @@ class Console:
     def __init__(self, args: argparse.Namespace):
         self.quiet = bool(getattr(args, "quiet", False))
         self.json = bool(getattr(args, "json", False))
+        self.xlsx = bool(getattr(args, "xlsx", False))
 
     def say(self, text: str) -> None:
         """Human-readable output (summary, ``wrote:``): stdout, unless ``--quiet`` or ``--json``."""
@@ -38,6 +39,17 @@ class Console:
             print(f"note: {text}", file=sys.stderr)
 
     def wrote(self, paths: list[Any]) -> None:
+        """The ``wrote:`` line; with ``--xlsx``, first ``tables.xlsx``: every CSV file written, one sheet each
+        (added to ``paths``, which the ``--json`` document lists)."""
+        csvs = [Path(p) for p in paths if str(p).endswith(".csv")]
+        if self.xlsx and csvs:
+            import os
+
+            from hybridopt.provenance import provenance
+            from hybridopt.tables import write_workbook
+
+            folder = Path(os.path.commonpath([str(p.parent) for p in csvs]))
+            paths.append(write_workbook(csvs, folder / "tables.xlsx", provenance()))
         self.say("wrote: " + ", ".join(str(p) for p in paths))
 
     @property

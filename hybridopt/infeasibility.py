@@ -11,13 +11,11 @@ limits violated at the solver's last point are named (``hover motor current woul
 from __future__ import annotations
 
 import dataclasses
-import math
 import re
 from collections.abc import Callable, Mapping
 from typing import Any
 
 from hybridopt import expressions, units
-from hybridopt.quantities import kind_of, to_display
 
 #: limit groups (last word of the group name) -> (output read at the last point, parameter or output holding
 #: the limit, words)
@@ -49,46 +47,14 @@ _WORDS: dict[str, str] = {
 }
 
 
-def _where(group: str) -> str:
-    """'at hover', 'in cruise', 'on mission segment 2 (cruise)' from a group name."""
-    parts = group.split(".")
-    if parts[0] == "mission" and len(parts) > 2 and parts[1].isdigit():
-        return f" on mission segment {int(parts[1]) + 1} ({parts[2]})"
-    return {"hover": " at hover", "cruise": " in cruise"}.get(parts[0], "")
-
-
-def _shown(value: float, name: str, system: str) -> str:
-    v, u = to_display(value, kind_of(name), system)
-    return f"{v:.4g} {u}".strip()
-
-
-def limit_words(sol: Any, system: str = "us") -> list[str]:
+def limit_words(sol: Any, system: str = "us", problem: Any = None) -> list[str]:
     """The violated physical limits of one solution, in words with values and units (largest first), e.g.
-    ``engine throttle would be 1.07 > 1 in cruise``; internal or user groups are skipped."""
-    out: list[str] = []
-    for name, _ in sol.violated:
-        if name.startswith(("user:", "epsilon:")):
-            continue
-        if name.startswith("bounds of "):
-            var = name[len("bounds of "):]
-            out.append(f"{var.replace('_', ' ')} at the end of its allowed range (design.{var} or its default)")
-            continue
-        last = name.split(".")[-1].replace(" (numeric check of the design)", "")
-        prefix = name[: name.rfind(".")] if "." in name else ""
-        if last in _LIMITS:
-            what, limit, words = _LIMITS[last]
-            value = sol.values.get(f"{prefix}.{what}" if prefix else what, math.nan)
-            bound = 1.0 if limit == "1" else sol.values.get(limit, sol.parameters.get(limit, math.nan))
-            if math.isfinite(value) and math.isfinite(bound):
-                out.append(f"{words} would be {_shown(value, what, system)} > {_shown(bound, what, system)}"
-                           f"{_where(name)}")
-                continue
-            out.append(f"{words} above its limit{_where(name)}")
-        elif last in _WORDS:
-            out.append(_WORDS[last] + _where(name))
-        else:
-            out.append(f"{name} not met")
-    return list(dict.fromkeys(out))
+    ``engine throttle would be 1.07 > 1 in cruise``; user and front groups are skipped
+    (:func:`hybridopt.answers.phrase`: one wording for every group)."""
+    from hybridopt.answers import phrase  # answers reads this module's tables
+
+    names = [n for n, _ in sol.violated if not n.startswith(("user:", "epsilon:"))]
+    return list(dict.fromkeys(phrase(n, sol, problem=problem, system=system) for n in names))
 
 
 def reasons(sol: Any, problem: Any = None, count: int = 3) -> str:
@@ -98,7 +64,7 @@ def reasons(sol: Any, problem: Any = None, count: int = 3) -> str:
                                                                     getattr(problem, "constraint_text", ()),
                                                                     strict=True)}
     users = [f"{texts.get(n, n[len('user: '):])} not met" for n, _ in sol.violated if n.startswith("user:")]
-    words = users + limit_words(sol)
+    words = users + limit_words(sol, getattr(problem, "units", "us"), problem)
     return "; ".join(words[:count]) or sol.extra.get("reason", "")
 
 
@@ -167,7 +133,16 @@ def explain(problem: Any, result: Any, solve: Callable[[Any], Any], system: str 
             return out
         result = unconstrained
     several = len(result.solutions) > 1
-    words = [f"{s.branch}: {w}" if several else w for s in result.solutions for w in limit_words(s, system)]
+    words = [f"{s.branch}: {w}" if several else w for s in result.solutions
+             for w in limit_words(s, system, problem)]
     out["limits"] = list(dict.fromkeys(words))
-    out["lines"] = out["constraints"] + [f"physical limit: {w}" for w in out["limits"]]
+    out["legs"] = []
+    if getattr(problem, "mission", None) is not None:  # how far the binding leg goes: one re-solve per leg
+        from hybridopt import answers
+
+        out["legs"] = answers.reach_words(problem, answers.leg_reach(problem, solve), system)
+    # a leg's reach is the binding limit, computed; the limits at IPOPT's last point of the mission as written
+    # (an unreachable distance forced) are kept in "limits" but would only blur it
+    limits = [] if out["legs"] else [f"physical limit: {w}" for w in out["limits"]]
+    out["lines"] = out["legs"] + out["constraints"] + limits
     return out

@@ -121,6 +121,10 @@ def map_plot(result: Any, path: Path, system: str = "us") -> Path:
     architecture."""
     from matplotlib.colors import ListedColormap
 
+    if result.y.flat:  # a one-axis map: a line plot
+        from hybridopt.plots_line_map import line_map_plot
+
+        return line_map_plot(result, path, system)
     cmp, x, y = result.comparison, result.x, result.y
     archs = cmp.architectures
     order = [*archs, "none"]

@@ -60,6 +60,7 @@ TOP_KEYS = {
            "names: payload, a parameter, a design variable, mission.<segment name>.distance|duration",
     "vertical_takeoff_landing": "true (default) or false: every mission takes off at its takeoff mass and lands at "
                                 "its landing mass vertically, checked as hovers against the design's limits",
+    "units": "display units of the summary, plots and result files: us (default) or si; the --units flag wins",
 }
 
 
@@ -89,6 +90,7 @@ class Problem:
     mission_payload: float | None = None
     off_design: tuple[dict[str, Any], ...] = ()
     conditions: dict[str, float] = field(default_factory=dict)  # the given design condition (SI: m, K)
+    units: str = "us"  # the display system (problem-file key ``units``; the CLI's --units wins)
 
     @property
     def arch(self) -> ModuleType:
@@ -222,7 +224,15 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         overrides=overrides, sweep=sweep, pareto=studies.pareto(ctx, data.get("pareto"), A, bool(sweep)),
         mission=mission, mission_payload=mission_payload,
         off_design=studies.off_design(ctx, data, payload, params, vertical),
-        conditions=conditions)
+        conditions=conditions, units=display_units(ctx, data))
+
+
+def display_units(ctx: Ctx, data: Mapping[str, Any]) -> str:
+    """The ``units`` key: the display system, ``us`` (default) or ``si``."""
+    value = data.get("units", "us")
+    if value not in ("us", "si"):
+        raise ctx.err("units", f"must be us or si, got {value!r}")
+    return str(value)
 
 
 def json_schema() -> dict[str, Any]:

@@ -48,6 +48,11 @@ class Comparison:
     def sense(self) -> str:
         return next(iter(self.problems.values())).sense
 
+    @property
+    def units(self) -> str:
+        """The display system of the file (key ``units``)."""
+        return str(next(iter(self.problems.values())).units)
+
     def fixed(self, arch: str) -> list[tuple[str, float]]:
         """(design variable, SI value) of every design value fixed for ``arch``."""
         return [(n, s["fixed"]) for n, s in self.problems[arch].design.items() if "fixed" in s]

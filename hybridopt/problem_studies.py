@@ -14,6 +14,8 @@ from types import ModuleType
 from typing import Any
 
 from hybridopt import limits
+from hybridopt.axes import SPECIFIC_ENERGY
+from hybridopt.axes import reader as specific_energy_reader
 from hybridopt.conditions import CONDITION_PARAMETERS, SWEEP_NAMES
 from hybridopt.conditions import parse as parse_conditions
 from hybridopt.conditions import read_value as read_condition
@@ -36,6 +38,8 @@ def sweep_dimension(name: str, params: Parameters, arch: ModuleType) -> str | No
         return parameter_dimension(params, name)
     if name in SWEEP_NAMES:
         return "length" if name == "conditions.altitude" else "dimensionless"
+    if name == SPECIFIC_ENERGY:
+        return "specific_energy"
     return None
 
 
@@ -78,13 +82,15 @@ def sweep_reader(ctx: Ctx, key: str, name: str, params: Parameters, arch: Module
         return lambda k, v: design_value(ctx, k, name, dv, v)
     if name in SWEEP_NAMES:
         return lambda k, v: read_condition(ctx, k, SWEEP_NAMES[name], v, params)
+    if name == SPECIFIC_ENERGY:
+        return specific_energy_reader(ctx, params)
     if name in CONDITION_PARAMETERS:
         raise ctx.err(key, f"sweep the flight condition as conditions.{name}")
     if name in params.names():
         return lambda k, v: parameter_value(ctx, k, params, name, v)
-    hint = did_you_mean(name, ["payload", *arch.DESIGN_VARIABLES, *SWEEP_NAMES, *params.names()])
+    hint = did_you_mean(name, ["payload", *arch.DESIGN_VARIABLES, *SWEEP_NAMES, SPECIFIC_ENERGY, *params.names()])
     raise ctx.err(key, f"cannot sweep {name!r}; {hint}allowed: payload, {', '.join(arch.DESIGN_VARIABLES)}, "
-                  f"{', '.join(SWEEP_NAMES)} or a parameter of the {arch.NAME} model: "
+                  f"{', '.join(SWEEP_NAMES)}, {SPECIFIC_ENERGY} or a parameter of the {arch.NAME} model: "
                   f"{', '.join(architecture_parameters(arch.NAME))}")
 
 

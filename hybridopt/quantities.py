@@ -237,6 +237,7 @@ _EXACT = {
     "fuel_used": "mass", "fuel_burned": "mass", "payload": "mass", "collective": "angle",
     "cell_mass": "cell_mass", "fuel_lhv": "heating_value",
     "altitude": "length", "engine_flat_rating_altitude": "length", "air_density": "density",
+    "specific_energy": "specific", "cell_capacity": "charge",
 }
 #: prefixes of the last word
 _PREFIX = {"gear_ratio": "dimensionless", "stage_ratio": "dimensionless", "stage_mass": "mass",

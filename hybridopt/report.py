@@ -39,13 +39,13 @@ def fmt_objective(sol: Solution, system: str = "us") -> str:
     return f"{_fmt(v)} {u}".strip()
 
 
-def _failure(sol: Solution) -> str:
-    """Why a solve failed, never empty: its violated constraints, or IPOPT's reason where none is violated."""
-    if sol.violated:
-        lead = vertical_limit(sol)
-        return (f"{lead}: " if lead else "") + "violated " + "; ".join(f"{n} ({viol:.3g})"
-                                                                    for n, viol in sol.violated[:5])
-    return sol.extra.get("reason") or f"{sol.status} (IPOPT: {sol.extra.get('ipopt_status', 'unknown')})"
+def _failure(sol: Solution, problem: Any = None, system: str = "us") -> str:
+    """Why a solve failed, in words with numbers, never empty: a vertical takeoff or landing it cannot make,
+    its violated limits (:func:`hybridopt.answers.failure_words`), or IPOPT's reason where none is violated."""
+    from hybridopt.answers import failure_words
+
+    lead = vertical_limit(sol, problem) if sol.violated else ""
+    return lead or failure_words(sol, problem, system)
 
 
 def _q(v: float, kind: str, system: str) -> str:
@@ -76,7 +76,8 @@ def summary(result: Any, system: str = "us") -> str:
         why = getattr(result, "infeasibility", {}).get("lines")
         if why:  # in the user's words: their constraints' nearest feasible bounds, or the physical limits
             lines += [f"  {w}" for w in why]
-        lines += [f"  {s.branch}: {_failure(s)}" for s in result.solutions]
+        if not why:
+            lines += [f"  {s.branch}: {_failure(s, p, system)}" for s in result.solutions]
         return "\n".join(lines)
     lines.append(f"best: {best.branch}")
     rows = p.arch.SUMMARY
@@ -93,8 +94,10 @@ def summary(result: Any, system: str = "us") -> str:
     if best.active:
         obj_v, obj_u = to_display(1.0, best.objective_kind, system)
         lines.append(f"active constraints (d objective / d limit, {obj_u or 'objective'} per SI unit of the limit):")
-        for name, mult in best.active:
-            lines.append(f"  {name:<40} {mult * obj_v:.4g}")
+        from hybridopt.answers import phrase
+
+        for name, mult in best.active:  # in words (the names stay in result.yaml's active_constraints)
+            lines.append(f"  {phrase(name, best, binding=True, problem=p, system=system):<64} {mult * obj_v:.4g}")
     lines.append(f"top sensitivities (% objective per % parameter; d {p.objective} / d parameter):")
     for r in sensitivity_table(best, p.params, system, top=8):
         lines.append(f"  {r['name']:<28} {r['log_sensitivity']:>+9.3f} % per %   {r['per_user_unit']:.4g} "
@@ -139,7 +142,7 @@ def _off_design_lines(result: Any, system: str) -> list[str]:
             lines += mission_lines(sol, case["mission"], system)
         else:  # no objective value for an infeasible case
             lines.append(f"off-design '{name}' (design frozen){at}: {sol.status}")
-            lines.append(f"  {_failure(sol)}")
+            lines.append(f"  {_failure(sol, p, system)}")
     return lines + _ceiling_lines(getattr(result, "hover_ceiling", {}), system)
 
 
@@ -147,9 +150,11 @@ def _ceiling_lines(ceiling: Mapping[str, Any], system: str) -> list[str]:
     if not ceiling:
         return []
     h = ceiling["altitude"]
+    at_least = ">= " if ceiling.get("at_least") else ""  # the search's cap: a bound, not a value
     what = "cannot hover at the design condition" if h is None else (
-        f"{_q(h, 'length', system)} ISA{ceiling['temperature_offset']:+g} K")
-    ends = f", limited by {', '.join(ceiling['limits'])}" if ceiling["limits"] else ""
+        f"{at_least}{_q(h, 'length', system)} ISA{ceiling['temperature_offset']:+g} K")
+    words = ceiling.get("limit_words", ceiling["limits"])
+    ends = f", limited by {'; '.join(words)}" if words else ""
     return [f"hover ceiling at the design gross mass: {what}{ends}"]
 
 

@@ -59,12 +59,7 @@ def comparison_summary(res: Any, system: str = "us") -> str:
         line = f"  {arch:<17} {r.status:<11} {(b.branch if b else '-'):<26} {obj:>12}"
         line += "".join(f" {_cell(b, n, system):>11}" for n, _ in TABLE)
         lines.append(line)
-    for arch, r in res.results.items():
-        b = r.best
-        if b is None:
-            lines.append(f"  {arch}: no feasible design: " + "; ".join(report._failure(s) for s in r.solutions[:2]))
-        elif b.active:
-            lines.append(f"  {arch} active limits: " + ", ".join(n for n, _ in b.active[:6]))
+    lines += verdict_lines(res, system)
     win, margin = res.winner
     if win == "none":
         lines.append("winner: none (no architecture found a feasible design)")
@@ -86,6 +81,25 @@ def comparison_summary(res: Any, system: str = "us") -> str:
         lines.append("ignored for an architecture that does not have it:")
         lines += [f"  {a}: {', '.join(v)}" for a, v in ign.items()]
     return "\n".join(lines)
+
+
+def arch_verdict(r: Any, system: str = "us") -> str:
+    """One architecture of a comparison in words: why it has no feasible design (its binding leg, else its
+    limits; :mod:`hybridopt.answers`), or the limits binding at its optimum."""
+    from hybridopt.answers import active_words
+
+    b = r.best
+    if b is None:
+        why = list(getattr(r, "infeasibility", {}).get("lines") or [])
+        why = why or [report._failure(s, r.problem, system) for s in r.solutions[:2]]
+        return "no feasible design: " + "; ".join(why[:3])
+    words = active_words(b, r.problem, system)
+    return "limited by " + "; ".join(words) if words else "no limit binding"
+
+
+def verdict_lines(res: Any, system: str = "us") -> list[str]:
+    """:func:`arch_verdict` of every architecture of a comparison, one line each."""
+    return [f"  {arch}: {arch_verdict(r, system)}" for arch, r in res.results.items()]
 
 
 def comparison_dict(res: Any) -> dict[str, Any]:
@@ -150,7 +164,10 @@ def write_comparison(res: Any, folder: str | Path, *, plots: bool = True, system
     """``result.yaml`` (with ``comparison:``), each architecture's own result folder, the grouped mass
     breakdown and the payload-range plots of every architecture on one plot per off-design sweep."""
     folder = make_folder(folder)
-    written = [write_text_atomic(folder / "result.yaml", yaml_text.dump(comparison_dict(res)))]
+    from hybridopt.tables import write_comparison_csv
+
+    written = [write_text_atomic(folder / "result.yaml", yaml_text.dump(comparison_dict(res))),
+               write_comparison_csv(res, folder, system)]
     for arch, r in res.results.items():
         sub = make_folder(folder / arch)
         written += report.write_result(r, sub, plots=plots, system=system)
@@ -167,7 +184,8 @@ def map_summary(result: Any, system: str = "us") -> str:
     from hybridopt.archmap import verdict
 
     cmp, x, y = result.comparison, result.x, result.y
-    lines = [f"hybridopt map: {cmp.name}, {cmp.sense} {cmp.objective} over {x.name} x {y.name} "
+    over = x.name if y.flat else f"{x.name} x {y.name}"
+    lines = [f"hybridopt map: {cmp.name}, {cmp.sense} {cmp.objective} over {over} "
              f"({len(x.values)} x {len(y.values)} cells, {result.points} solves in {result.wall_time:.1f} s, "
              f"{result.points / max(result.wall_time, 1e-9):.1f} points/s)"
              + (" - INTERRUPTED" if result.interrupted else "")]
@@ -176,9 +194,9 @@ def map_summary(result: Any, system: str = "us") -> str:
         def d(v: float, kind: str) -> str:
             return report._fmt(to_display(v, kind, system)[0])
 
-        lines.append(f"  {arch:<17} wins {n:>4} cells: {x.name} {d(x0, x.kind)}..{d(x1, x.kind)} {ux}, {y.name} "
-                     f"{d(y0, y.kind)}..{d(y1, y.kind)} {uy}" if arch != "none"
-                     else f"  no architecture feasible in {n} cells")
+        on_y = "" if y.flat else f", {y.name} {d(y0, y.kind)}..{d(y1, y.kind)} {uy}"
+        lines.append(f"  {arch:<17} wins {n:>4} cells: {x.name} {d(x0, x.kind)}..{d(x1, x.kind)} {ux}{on_y}"
+                     if arch != "none" else f"  no architecture feasible in {n} cells")
     for arch in cmp.architectures:
         bad = sum(1 for r in result.rows if r[f"{arch}.status"] not in OK)
         lines.append(f"  {arch}: infeasible or failed in {bad} of {len(result.rows)} cells")
@@ -193,14 +211,16 @@ def write_map(result: Any, folder: str | Path, *, plots: bool = True, system: st
     folder = make_folder(folder)
     cmp, x, y = result.comparison, result.x, result.y
     okind = kind_of(cmp.objective)
-    head = [label(x.name, x.kind, system), label(y.name, y.kind, system), "winner", "margin [%]"]
+    ys = [] if y.flat else [label(y.name, y.kind, system)]  # a one-axis map has no y column
+    head = [label(x.name, x.kind, system), *ys, "winner", "margin [%]"]
     for a in cmp.architectures:
         head += [label(f"{a} {cmp.objective}", okind, system), f"{a} status", f"{a} branch", f"{a} violated"]
     buf = io.StringIO()
     w = csv.writer(buf)
     w.writerow(head)
     for r in result.rows:
-        line = [f"{to_display(r['x'], x.kind, system)[0]:.6g}", f"{to_display(r['y'], y.kind, system)[0]:.6g}",
+        at_y = [] if y.flat else [f"{to_display(r['y'], y.kind, system)[0]:.6g}"]
+        line = [f"{to_display(r['x'], x.kind, system)[0]:.6g}", *at_y,
                 r["winner"], f"{r['margin']:.4g}" if math.isfinite(r["margin"]) else ""]
         for a in cmp.architectures:
             v = r[f"{a}.objective"]
@@ -209,7 +229,7 @@ def write_map(result: Any, folder: str | Path, *, plots: bool = True, system: st
         w.writerow(line)
     meta = {"name": cmp.name, "source": cmp.source, "objective": cmp.objective, "sense": cmp.sense,
             "x": {"name": x.name, "unit": display_unit(x.kind, system)},
-            "y": {"name": y.name, "unit": display_unit(y.kind, system)},
+            "y": None if y.flat else {"name": y.name, "unit": display_unit(y.kind, system)},
             "cells": len(result.rows), "solves": result.points, "wall_time_s": result.wall_time,
             "interrupted": result.interrupted, "summary": map_summary(result, system).splitlines()}
     written = [write_text_atomic(folder / "map.csv", buf.getvalue()),

@@ -312,6 +312,9 @@ def write_result(result: Any, folder: str | Path, *, plots: bool = True, system:
     data = result_dict(result, system, provenance)
     written = [write_text_atomic(folder / "result.yaml", _yaml_text(data))]
     from hybridopt.report_compare import write_payload_range
+    from hybridopt.tables import write_summary_csv
+
+    written.append(write_summary_csv(result, folder, system))  # one row per branch, to paste
 
     if result.best is not None:  # the payload-range (payload-endurance) CSV of every off-design payload sweep
         written += write_payload_range(result, folder, system)
@@ -341,7 +344,17 @@ def study_meta(result: Any, system: str = "us", provenance: dict[str, Any] | Non
             "branches": result.branches, "interrupted": result.interrupted,
             "wall_time": {"value": result.wall_time, "unit": "s"},
             "points": len(result.rows), **{k: v for k, v in result.meta.items() if k != "anchors"},
-            "kinds": {c: kind_of(c if c != "objective" else p.objective) for c in cols if c not in TEXT_COLUMNS}}
+            "kinds": {c: _column_kind(c, p) for c in cols if c not in TEXT_COLUMNS}}
+
+
+def _column_kind(column: str, problem: Any) -> str:
+    """The display kind of a study column: a swept parameter's from its declared unit (``rho`` in kg/m^3,
+    ``cell_capacity`` in mAh), else the name's (the objective's for ``objective``)."""
+    from hybridopt.quantities import parameter_kind
+
+    if column in problem.params.names():
+        return parameter_kind(column, problem.params.info(column)["unit"]) or kind_of(column)
+    return kind_of(column if column != "objective" else problem.objective)
 
 
 def study_csv(rows: list[dict[str, Any]], kinds: dict[str, str], system: str = "us") -> str:

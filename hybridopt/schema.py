@@ -33,6 +33,7 @@ def json_schema() -> dict[str, Any]:
         "required": ["architecture", "payload"],
         "properties": {
             "name": {"type": "string", "description": TOP_KEYS["name"]},
+            "units": {"enum": ["us", "si"], "description": TOP_KEYS["units"]},
             "architecture": {"anyOf": [{"enum": architectures.names()}, {"const": "all"},
                                        {"type": "array", "items": {"enum": architectures.names()}, "minItems": 1,
                                         "uniqueItems": True}],

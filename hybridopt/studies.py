@@ -19,8 +19,11 @@ from dataclasses import dataclass, field, replace
 from typing import Any, TextIO
 
 from hybridopt import grids, interrupts, solving
+from hybridopt.answers import active_words
 from hybridopt.api import _bounds, problem_parameters, problem_solver, solve_branch
 from hybridopt.architectures.blocks import epsilon_parameter
+from hybridopt.axes import SPECIFIC_ENERGY
+from hybridopt.axes import apply as apply_specific_energy
 from hybridopt.conditions import SWEEP_NAMES
 from hybridopt.infeasibility import reasons
 from hybridopt.nlp import Solution
@@ -121,6 +124,8 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
                 params[SWEEP_NAMES[k]] = v
                 if f"mission.{SWEEP_NAMES[k]}" in solver.nlp.parameters:
                     params[f"mission.{SWEEP_NAMES[k]}"] = v
+            elif k == SPECIFIC_ENERGY:  # the equivalent cell's capacity (hybridopt.axes)
+                apply_specific_energy(params, v, problem.params)
             elif k in solver.nlp.parameters:
                 params[k] = v
             elif k in solver.nlp.variables:
@@ -135,7 +140,7 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
         row = {**point, "branch": branch.name, "status": sol.status,
                "objective": sol.objective if sol.success else math.nan, "iterations": sol.iterations,
                "violated": reasons(sol, problem) if not sol.success else "",
-               "active": "; ".join(n for n, _ in sol.active[:3]) if sol.success else ""}
+               "active": "; ".join(active_words(sol, problem, problem.units, count=3)) if sol.success else ""}
         row.update({k: (sol.values[k] if sol.success else math.nan) for k in keys
                     if k in sol.values and k not in point})
         rows.append(row)

@@ -122,7 +122,8 @@ def test_infeasible_problem_exit_1_and_recorded(tmp_path, capsys):
     out = tmp_path / "o"
     assert main(["solve", str(p), "--output", str(out)]) == 1
     text = capsys.readouterr().out
-    assert "infeasible" in text and "no branch found a feasible design" in text and "violated hover." in text
+    assert "infeasible" in text and "no branch found a feasible design" in text and "physical limit: " in text
+    assert "violated hover." not in text  # in words (issue 26): the group names stay in result.yaml
     assert "range =" not in text  # an infeasible branch shows no objective value
     data = yaml.safe_load((out / "result.yaml").read_text())
     assert data["status"] == "infeasible" and data["best_branch"] is None

@@ -65,15 +65,16 @@ def test_comparison_numbers_equal_the_single_architecture_files():
 
 
 def test_shared_keys_an_architecture_lacks_are_ignored_and_fixed_values_listed():
-    """A shared design value (gear_ratio) and a constraint on a quantity (cruise.throttle) that only one
-    architecture has apply to it alone; the summary says where they were ignored and what was fixed."""
+    """A shared design value (gear_ratio) and a constraint on a quantity (engine_max_power) that only one
+    architecture has apply to it alone; the summary says where they were ignored and what was fixed. (A
+    mission has no cruise.* quantity: issue 26 refuses it at load time, where it was a KeyError at build.)"""
     design = {**DESIGN, "gear_ratio": 0.2}
-    cmp = comparison(design=design, constraints=["cruise.throttle <= 0.9"],
+    cmp = comparison(design=design, constraints=["engine_max_power <= 90 kW"],
                      overrides={"throttle_hover": 0.9, "structural_fraction": 0.3})
     assert cmp.problems["battery_electric"].design["gear_ratio"] == {"fixed": 0.2}
     assert cmp.ignored["ic_engine"] == ["design.gear_ratio"]
     # the engine's hover throttle is no parameter of the battery-electric model (it is applied, and listed)
-    assert cmp.ignored["battery_electric"] == ["constraint 'cruise.throttle <= 0.9'", "overrides.throttle_hover"]
+    assert cmp.ignored["battery_electric"] == ["constraint 'engine_max_power <= 90 kW'", "overrides.throttle_hover"]
     assert all(p.params.structural_fraction == 0.3 for p in cmp.problems.values())
     assert cmp.fixed("battery_electric") == [("gear_ratio", 0.2)]
     assert cmp.fixed("ic_engine") == []
@@ -258,7 +259,7 @@ def test_payload_endurance_csv(tmp_path):
     assert rows[0][1] == "hover_time [min]"
     assert [r[3] for r in rows[1:]] == ["optimal", "optimal", "infeasible"]
     assert float(rows[1][1]) > float(rows[2][1]) > 0
-    assert "motor_torque_limit" in rows[3][4]
+    assert "motor torque would be" in rows[3][4] and "at the vertical takeoff" in rows[3][4]  # in words
 
 
 def test_comparison_errors_point_at_the_architecture_entry():
