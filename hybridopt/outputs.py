@@ -86,6 +86,10 @@ def write_text_atomic(path: str | Path, text: str, encoding: str = "utf-8") -> P
     return _write_atomic(path, lambda f: f.write(data))
 
 
+#: the resolution of every PNG written (a figure to paste into a report)
+FIGURE_DPI = 200
+
+
 def save_figure_atomic(fig: Any, path: str | Path, **kw: Any) -> Path:
     """Save a matplotlib figure to ``path`` atomically (format from the suffix unless ``format`` is given).
 
@@ -105,6 +109,10 @@ def save_figure_atomic(fig: Any, path: str | Path, **kw: Any) -> Path:
     """
     path = Path(path)
     kw.setdefault("format", path.suffix.lstrip(".").lower() or "png")
+    kw.setdefault("dpi", FIGURE_DPI)
+    from hybridopt.figure_text import declutter
+
+    declutter(fig)  # annotations off every other text (the one text placed at data coordinates)
     if kw["format"] == "png":  # zlib level 1: the same pixels, files as small (flat plot colours), half the time
         kw.setdefault("pil_kwargs", {"compress_level": 1})
     # ``tight_layout`` leaves a placeholder layout engine on the figure, and savefig then draws the whole

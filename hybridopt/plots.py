@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 import matplotlib
@@ -16,6 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from cycler import cycler  # noqa: E402
 
+from hybridopt.answers import active_words, phrases  # noqa: E402
 from hybridopt.api import branch_of  # noqa: E402
 from hybridopt.outputs import save_figure_atomic  # noqa: E402
 from hybridopt.quantities import (  # noqa: E402
@@ -143,7 +145,7 @@ def standard_plots(result: Any, folder: Path, system: str = "us") -> list[Path]:
     if result.speed_sweep and result.speed_sweep.get("speed"):
         out.append(performance_vs_speed(result.speed_sweep, folder / "performance_vs_speed.png",
                                         f"{p.name}: {best.branch}", p.arch.SPEED_PANELS, optimum=best.values,
-                                        active=[n for n, _ in best.active], system=system))
+                                        active=active_words(best, p, system, count=3), system=system))
     # the profile plots of the design mission and of each off-design case (a problem may have the latter only)
     from hybridopt.mission_profile import mission_profile
     from hybridopt.plots_mission import mission_profile_plot
@@ -186,7 +188,9 @@ def result_plots(folder: Path, formats: tuple[str, ...] = ("png",)) -> list[Path
         if sweep.get("speed"):
             out.append(performance_vs_speed(sweep, Path(folder) / f"performance_vs_speed.{fmt_}", title,
                                             arch.SPEED_PANELS, optimum=values,
-                                            active=[a["name"] for a in best.get("active_constraints", [])],
+                                            active=phrases([a["name"] for a in best.get("active_constraints", [])],
+                                                           SimpleNamespace(values=values, parameters={}),
+                                                           binding=True, system=system, count=3),
                                             system=system))
         if profile:
             out.append(mission_profile_plot(profile, Path(folder) / f"mission_profile.{fmt_}", title, system))

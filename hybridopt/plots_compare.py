@@ -42,17 +42,18 @@ def grouped_mass_breakdown(res: Any, path: Path, system: str = "us") -> list[Pat
         return []
     unit = display_unit("mass", system)
     with plt.rc_context(STYLE):
-        fig, ax = plt.subplots(figsize=(7.5, 4))
+        # horizontal bars: the component names read level, never rotated into each other
+        fig, ax = plt.subplots(figsize=(7.5, 1.0 + 0.25 * len(items) * max(1.0, len(archs) / 2)))
         width = 0.8 / len(archs)
-        xs = np.arange(len(items))
+        ys = np.arange(len(items))[::-1]
         for k, arch in enumerate(archs):
             vals = [to_display(items[lab].get(arch, 0.0), "mass", system)[0] for lab in items]
             gross = to_display(res.results[arch].best["gross_mass"], "mass", system)[0]
-            ax.bar(xs + (k - (len(archs) - 1) / 2) * width, vals, width, color=_color(arch, k),
-                   label=f"{arch} (gross {gross:.0f} {unit})")
-        ax.set_xticks(xs, list(items), rotation=30, ha="right")
-        ax.set_ylabel(f"mass [{unit}]")
-        ax.set_xlabel("component")
+            ax.barh(ys - (k - (len(archs) - 1) / 2) * width, vals, width, color=_color(arch, k),
+                    label=f"{arch} (gross {gross:.0f} {unit})")
+        ax.set_yticks(ys, list(items))
+        ax.set_xlabel(f"mass [{unit}]")
+        ax.set_ylabel("component")
         ax.set_title(f"Mass breakdown by architecture: {res.comparison.name}")
         ax.legend(fontsize=7)
         fig.tight_layout()
@@ -84,10 +85,10 @@ def payload_range_plot(curves: list[tuple[str, list[dict[str, Any]], str]], path
                 first = above[0]
                 pl = to_display(first["payload"], "mass", system)[0]
                 ax.axhline(pl, color=color, ls="--", lw=0.8)
-                why = first.get("limit") or first.get("violated") or first["status"]
-                # stacked below the line: several designs may end at the same payload
-                ax.annotate(f"{lab}: {why} at {pl:.0f} {display_unit('mass', system)}", (0, pl), fontsize=6,
-                            xytext=(3, -9 - 8 * ends), textcoords="offset points", color=color)
+                # stacked below the line (several designs may end at the same payload), short and wrapped:
+                # the whole reason is in the CSV's limit column
+                ax.annotate(_end_note(lab, first, pl, display_unit("mass", system)), (0, pl), fontsize=6,
+                            xytext=(3, -9 - 16 * ends), textcoords="offset points", color=color, va="top")
                 ends += 1
         ax.set_xlabel(label(obj, kind, system))
         ax.set_ylabel(label("payload", "mass", system))
@@ -98,6 +99,16 @@ def payload_range_plot(curves: list[tuple[str, list[dict[str, Any]], str]], path
         save_figure_atomic(fig, path)
         plt.close(fig)
     return path
+
+
+def _end_note(lab: str, row: dict[str, Any], payload: float, unit: str) -> str:
+    """'ic_engine cannot lift 500 lb: engine throttle would be 1.047 > 1 at the vertical takeoff', wrapped."""
+    import textwrap
+
+    why = row.get("limit") or row.get("violated") or row["status"]
+    if why.startswith("vertical ") and "(" in why:  # the first limit of 'vertical takeoff infeasible (...)'
+        why = why[why.index("(") + 1:].rstrip(")")
+    return textwrap.fill(f"{lab} cannot lift {payload:.0f} {unit}: {why.split('; ')[0]}", 60)
 
 
 def payload_range_plots(results: dict[str, Any], folder: Path, system: str = "us") -> list[Path]:
@@ -113,6 +124,14 @@ def payload_range_plots(results: dict[str, Any], folder: Path, system: str = "us
         stem = "".join(ch if ch.isalnum() else "_" for ch in name).strip("_")
         out.append(payload_range_plot(curves, Path(folder) / f"payload_{curves[0][2]}_{stem}.png",
                                       f"Payload-{curves[0][2]} of the frozen designs: {name}", system))
+    if len(results) == 1:  # one design's cases (conditions, payloads) overlaid, one figure per objective
+        by_objective: dict[str, list[tuple[str, list[dict[str, Any]], str]]] = {}
+        for name, curves in names.items():
+            by_objective.setdefault(curves[0][2], []).append((name, curves[0][1], curves[0][2]))
+        for obj, curves in by_objective.items():
+            if len(curves) > 1:
+                out.append(payload_range_plot(curves, Path(folder) / f"payload_{obj}_all_cases.png",
+                                              f"Payload-{obj} of the frozen design: every case", system))
     return out
 
 

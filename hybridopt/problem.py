@@ -44,8 +44,10 @@ TOP_KEYS = {
     "variants": "mapping of model variants (MODEL_NOTES V1-V8) of the architecture",
     "solver": f"mapping {{multistart: int in [1, {limits.MAX_MULTISTART}], verbose: bool}}",
     "output": "output folder (relative to the current directory), default out/<file stem>",
-    "sweep": "mapping name -> list of values or {from, to, points}; names: payload, a design variable or a "
-             f"parameter; several names give the full factorial, the last one varies fastest; at most "
+    "sweep": "mapping name -> list of values or {from, to, points}; names: payload, a design variable, a "
+             "parameter (in its own unit), conditions.altitude|temperature_offset|battery_temperature or "
+             "battery.specific_energy (e.g. 250 Wh/kg); several names give the full factorial, the last one varies "
+             f"fastest; at most "
              f"{limits.MAX_SWEEP_POINTS} points unless confirmed (--allow-large-sweep)",
     "pareto": "mapping {versus: quantity or payload, sense: max|min, points: int >= 3}: the Pareto front of the "
               "objective against a second quantity (epsilon constraint)",
@@ -56,8 +58,9 @@ TOP_KEYS = {
                   "fuel_fraction, objective, sweep, conditions, vertical_takeoff_landing}",
     "conditions": "the design condition {altitude, temperature_offset, battery_temperature}, e.g. "
                   "{altitude: 2000 m, temperature_offset: 20 K}; default sea level ISA",
-    "map": "architecture map of a comparison: {x: {NAME: {from, to, points}}, y: {NAME: {from, to, points}}}; "
-           "names: payload, a parameter, a design variable, mission.<segment name>.distance|duration",
+    "map": "architecture map of a comparison: {x: {NAME: {from, to, points}}, y: {NAME: {from, to, points}}} (or "
+           "x alone: a one-axis map); names: payload, a parameter, a design variable, battery.specific_energy, "
+           "conditions.*, mission.<segment name>.distance|duration",
     "vertical_takeoff_landing": "true (default) or false: every mission takes off at its takeoff mass and lands at "
                                 "its landing mass vertically, checked as hovers against the design's limits",
     "units": "display units of the summary, plots and result files: us (default) or si; the --units flag wins",

@@ -174,7 +174,7 @@ def write_comparison(res: Any, folder: str | Path, *, plots: bool = True, system
     if plots:
         from hybridopt import plots_compare
 
-        written += plots_compare.grouped_mass_breakdown(res, folder / "mass_breakdown.png")
+        written += plots_compare.grouped_mass_breakdown(res, folder / "mass_breakdown.png", system)
         written += plots_compare.payload_range_plots(res.results, folder, system)
     return written
 

@@ -40,7 +40,7 @@ def json_schema() -> dict[str, Any]:
                              "description": TOP_KEYS["architecture"] + "; a list or 'all': a comparison"},
             "vertical_takeoff_landing": {"type": "boolean", "default": True,
                                          "description": TOP_KEYS["vertical_takeoff_landing"]},
-            "map": {"type": "object", "description": TOP_KEYS["map"], "required": ["x", "y"],
+            "map": {"type": "object", "description": TOP_KEYS["map"], "required": ["x"],
                     "additionalProperties": False, "properties": {
                         "x": {"type": "object", "minProperties": 1, "maxProperties": 1},
                         "y": {"type": "object", "minProperties": 1, "maxProperties": 1}}},

@@ -25,7 +25,7 @@ MISSION = {"architecture": "battery_electric", "payload": "500 lb",
            "branches": {"n_rotors": 4, "drive": "geared"},
            "mission": [{"hover": "2 min"}, {"cruise": {"distance": "120 km", "name": "outbound"}},
                        {"hover": "2 min"}],
-           "objective": "gross_mass", "units": "si"}
+           "objective": "gross_mass", "units": "si", "solver": {"multistart": 1}}
 
 
 def _raw(text: str) -> list[str]:
@@ -74,9 +74,7 @@ def unflyable():
     return problem_from_dict(MISSION), solve(problem_from_dict(MISSION), speed_sweep=False)
 
 
-def test_unflyable_mission_names_its_leg_and_the_reach_is_true(unflyable):
-    """'the battery runs out after X km of the 120 km outbound leg': flying that leg 2 % short of X is
-    feasible, 2 % past it is not (the same model, the same design freedom)."""
+def _reach(unflyable) -> float:
     problem, res = unflyable
     text = report.summary(res, "si")
     assert res.best is None and not _raw(text), _raw(text)
@@ -86,16 +84,28 @@ def test_unflyable_mission_names_its_leg_and_the_reach_is_true(unflyable):
     reach = float(m.group(1).replace(",", "")) * 1e3
     assert 10e3 < reach < 120e3
     assert "battery mass at the upper end of its allowed range, 453.6 kg" in text
-
-    def flies(distance: float) -> bool:
-        segs = list(problem.mission.segments)
-        segs[1] = dataclasses.replace(segs[1], distance=distance)
-        p = dataclasses.replace(problem, mission=dataclasses.replace(problem.mission, segments=tuple(segs)))
-        return solve(p, speed_sweep=False, explain=False).best is not None
-
-    assert flies(0.98 * reach) and not flies(1.02 * reach)
+    return reach
 
 
+def _flies(problem, distance: float) -> bool:
+    segs = list(problem.mission.segments)
+    segs[1] = dataclasses.replace(segs[1], distance=distance)
+    p = dataclasses.replace(problem, mission=dataclasses.replace(problem.mission, segments=tuple(segs)))
+    return solve(p, speed_sweep=False, explain=False).best is not None
+
+
+def test_unflyable_mission_names_its_leg(unflyable):
+    """'the battery runs out after X km of the 120 km outbound leg': the leg 2 % short of X is flown."""
+    assert _flies(unflyable[0], 0.98 * _reach(unflyable))
+
+
+@pytest.mark.slow
+def test_unflyable_mission_reach_is_the_farthest(unflyable):
+    """... and 2 % past X it is not (the same model, the same design freedom)."""
+    assert not _flies(unflyable[0], 1.02 * _reach(unflyable))
+
+
+@pytest.mark.slow
 def test_comparison_rows_and_off_design_cases_in_words(tmp_path):
     """A comparison whose battery-electric row cannot fly 60 mi, and whose frozen designs' payload-range ends
     at a vertical takeoff they cannot make: every line and CSV cell in words."""

@@ -56,8 +56,8 @@ def test_comparison_numbers_equal_the_single_architecture_files():
     finally:
         pc.save_figure_atomic = pc_save
     ax = figs[0].axes[0]
-    assert ax.get_ylabel() == "mass [lb]" and len(ax.get_legend().get_texts()) == 2
-    assert {t.get_text() for t in ax.get_xticklabels()} >= {"battery", "engine", "payload", "structure"}
+    assert ax.get_xlabel() == "mass [lb]" and len(ax.get_legend().get_texts()) == 2  # horizontal bars
+    assert {t.get_text() for t in ax.get_yticklabels()} >= {"battery", "engine", "payload", "structure"}
     d = report_compare.comparison_dict(res)
     assert [e["architecture"] for e in d["comparison"]] == cmp.architectures
     assert d["comparison"][1]["gross_mass"]["unit"] == "kg"

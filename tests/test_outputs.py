@@ -178,7 +178,7 @@ def test_performance_vs_speed_marks_the_optimum_and_the_infeasible_speeds(quick,
     n_bad = sum(not ok for ok in quick.speed_sweep["feasible"])
     crosses = [ln for ln in axes[0].lines if ln.get_marker() == "x"]
     assert n_bad > 0 and len(crosses[0].get_xdata()) == n_bad  # shown, not silently dropped
-    assert "lower bound of gear_ratio" in fig.texts[-1].get_text()  # the active limit named
+    assert "gear ratio at the lower end of its allowed range" in fig.texts[-1].get_text()  # in words
 
 
 def test_mass_breakdown_labels_totals_and_small_values(figures):
