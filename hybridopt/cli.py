@@ -396,27 +396,17 @@ def _plot(args: argparse.Namespace) -> int:
     targets = [folder] if any((folder / f).exists() for f in RESULT_FILES) else sorted(
         d for d in folder.glob("*") if d.is_dir() and any((d / f).exists() for f in RESULT_FILES))
     if not targets:
-        print(f"error: {folder}: no result.yaml, study.yaml or sensitivity.yaml (a folder written by hybridopt "
-              "solve/sweep/pareto/sensitivity, or a folder of such folders)", file=sys.stderr)
+        print(f"error: {folder}: no result.yaml, study.yaml, sensitivity.yaml or map.yaml (a folder written by "
+              "hybridopt solve/sweep/pareto/sensitivity/map, or a folder of such folders)", file=sys.stderr)
         return 2
     for t in targets:
         outputs.check_output_folder(t)  # redrawing writes into the folder read
-    written = [w for t in targets for w in _redraw(t, formats)]
+    from hybridopt.redraw import redraw
+
+    written = [w for t in targets for w in redraw(t, formats)]
     con.wrote(written)
     con.emit({"command": "plot", "exit_status": 0, "folders": targets, "written": written})
     return 0
-
-
-def _redraw(folder: Path, formats: tuple[str, ...]) -> list[Path]:
-    from hybridopt import plots, report
-
-    if (folder / "study.yaml").exists():
-        meta, rows = report.read_study(folder)
-        return plots.study_plots(meta, rows, folder, formats)
-    if (folder / "result.yaml").exists():
-        return plots.result_plots(folder, formats)
-    meta, rows = report.read_sensitivity(folder)
-    return plots.sensitivity_bars(rows, folder / "sensitivity", f"{meta['name']}: {meta['branch']}", formats)
 
 
 def _transmission(args: argparse.Namespace) -> int:

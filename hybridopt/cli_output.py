@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 #: the files that mark a folder as holding a result of hybridopt (``hybridopt plot`` redraws from them)
-RESULT_FILES = ("result.yaml", "study.yaml", "sensitivity.yaml")
+RESULT_FILES = ("result.yaml", "study.yaml", "sensitivity.yaml", "map.yaml")
 
 
 class Console:

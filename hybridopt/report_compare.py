@@ -116,7 +116,10 @@ def comparison_dict(res: Any) -> dict[str, Any]:
                         "gross_mass": _q(b["gross_mass"] if b and "gross_mass" in b.values else math.nan, "mass"),
                         "fixed": {n: v for n, v in cmp.fixed(arch)}, "ignored": cmp.ignored.get(arch, []),
                         "result": report.result_dict(r)})
-    return {"problem": {"name": cmp.name, "source": cmp.source, "architectures": cmp.architectures,
+    from hybridopt.provenance import provenance
+
+    return {"provenance": provenance(cmp.source),
+            "problem": {"name": cmp.name, "source": cmp.source, "architectures": cmp.architectures,
                         "objective": cmp.objective, "sense": cmp.sense},
             "status": res.status, "winner": win, "margin_percent": margin if math.isfinite(margin) else None,
             "comparison": entries}
@@ -227,7 +230,10 @@ def write_map(result: Any, folder: str | Path, *, plots: bool = True, system: st
             line += [f"{to_display(v, okind, system)[0]:.6g}" if math.isfinite(v) else "", r[f"{a}.status"],
                      r[f"{a}.branch"], r[f"{a}.violated"]]
         w.writerow(line)
-    meta = {"name": cmp.name, "source": cmp.source, "objective": cmp.objective, "sense": cmp.sense,
+    from hybridopt.provenance import provenance
+
+    meta = {"provenance": provenance(cmp.source),
+            "name": cmp.name, "source": cmp.source, "objective": cmp.objective, "sense": cmp.sense, "units": system,
             "x": {"name": x.name, "unit": display_unit(x.kind, system)},
             "y": None if y.flat else {"name": y.name, "unit": display_unit(y.kind, system)},
             "cells": len(result.rows), "solves": result.points, "wall_time_s": result.wall_time,

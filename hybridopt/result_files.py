@@ -23,6 +23,7 @@ from hybridopt.api import branch_of
 from hybridopt.mission_profile import FIELDS, mission_profile
 from hybridopt.outputs import make_folder, write_text_atomic
 from hybridopt.parameters import Parameters
+from hybridopt.problem_doc import as_solved
 from hybridopt.provenance import provenance as _provenance
 from hybridopt.quantities import (
     display_unit,
@@ -265,6 +266,7 @@ def result_dict(result: Any, system: str = "us", provenance: dict[str, Any] | No
         "problem": {"name": p.name, "source": p.source, "architecture": p.architecture,
                     "payload": quantity(p.payload, "mass", system), "objective": p.objective, "sense": p.sense,
                     "constraints": list(p.constraint_text), "overrides": p.overrides},
+        "problem_as_solved": as_solved(p),  # every default filled in: what was solved, not only the file's hash
         "status": result.status,
         "best_branch": best.branch if best else None,
         "best_n_rotors": branch_of(p, best).n_rotors if best else None,

@@ -75,5 +75,9 @@ def test_one_axis_specific_energy_map(tmp_path):
     assert rows[0][:3] == ["battery.specific_energy [Wh/kg]", "winner", "margin [%]"]
     assert [float(r[0]) for r in rows[1:]] == [200.0, 300.0, 400.0]
     assert tmp_path / "map.png" in written
+    import yaml
+
+    meta = yaml.safe_load((tmp_path / "map.yaml").read_text())
+    assert next(iter(meta)) == "provenance" and meta["y"] is None
     assert DeSmidt2020.specific_energy == pytest.approx(128.5 * WH_KG, rel=1e-3)  # the report's cell
     assert dataclasses.is_dataclass(res.x)

@@ -36,7 +36,11 @@ def test_ci_runs_the_readme_test_command():
     assert command in readme
     ci = (ROOT / ".ci" / "run").read_text().splitlines()
     # installed as the README installs it (not editable: the commands then run an installed copy, as a user's do)
-    assert ci[-1] == "python -m pytest -q" and 'python -m pip install --quiet ".[test]"' in ci
+    assert "python -m pytest -q" in ci and 'python -m pip install --quiet ".[test]"' in ci
+    # then the documentation site (warnings as errors) and its notebooks, after the test command (issue 26)
+    tail = ci[ci.index("python -m pytest -q"):]
+    assert "mkdocs build --strict --quiet" in tail
+    assert "python -m pytest -q -m notebooks tests/test_notebooks.py" in tail
 
 
 @pytest.mark.slow

@@ -43,6 +43,12 @@ def test_summary_csv_one_row_per_branch_with_units(quick, tmp_path):
     # a per-rotor mass as the total on the vehicle, as the printed summary shows it
     assert float(best["rotor_mass_total [lb]"]) == pytest.approx(4 * b["rotor_mass"] / LB, rel=1e-5)
     assert "gear ratio at the lower end of its allowed range" in best["binding limits"]
+    import yaml
+
+    doc = yaml.safe_load((tmp_path / "result.yaml").read_text())
+    assert next(iter(doc)) == "provenance"
+    assert doc["problem_as_solved"]["design"]["gear_ratio"] == {"min": 0.2, "max": 1.0, "initial": 0.25}
+    assert doc["problem_as_solved"]["payload"] == f"{400 * LB:.10g} kg"
     si = report.write_result(quick, tmp_path / "si", plots=False, system="si")
     assert "gross_mass [kg]" in _rows(next(p for p in si if p.name == "summary.csv"))[0]
 
@@ -57,6 +63,10 @@ def test_comparison_csv_one_row_per_architecture(tmp_path):
     res = solve_comparison(comparison_from_dict(data, source="cmp.yaml"), speed_sweep=False)
     written = report_compare.write_comparison(res, tmp_path, plots=False, system="si")
     rows = _rows(tmp_path / "comparison.csv")
+    import yaml
+
+    doc = yaml.safe_load((tmp_path / "result.yaml").read_text())
+    assert next(iter(doc)) == "provenance" and doc["provenance"]["hybridopt"]  # at the top of every YAML
     assert tmp_path / "comparison.csv" in written and (tmp_path / "battery_electric" / "summary.csv").exists()
     assert [r["architecture"] for r in rows] == ["battery_electric", "ic_engine"]
     win, margin = res.winner

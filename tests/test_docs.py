@@ -1,0 +1,43 @@
+"""The documentation cannot drift (issue 26): the generated problem-file reference names every top-level key,
+segment kind, design variable, branch key and parameter the loader accepts; the site's pages and notebooks
+that the home page promises exist."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from hybridopt import architectures
+from hybridopt.parameters import DeSmidt2020
+from hybridopt.problem import TOP_KEYS
+from hybridopt.schema import json_schema
+from hybridopt.schema_doc import markdown
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_reference_lists_everything_the_loader_accepts():
+    text = markdown()
+    assert all(f"`{k}`" in text for k in TOP_KEYS)
+    assert all(f"`{k}`" in text for k in json_schema()["$defs"]["mission"]["items"]["properties"])
+    for name in architectures.names():
+        A = architectures.get(name)
+        assert f"## Architecture `{name}`" in text
+        assert all(f"`{v}`" in text for v in A.DESIGN_VARIABLES)
+        assert all(f"`{k}`" in text for k in A.BRANCH_KEYS)
+    assert all(f"| `{p}` |" in text for p in DeSmidt2020.names())
+
+
+def test_every_page_of_the_navigation_exists():
+    import yaml
+
+    nav = yaml.safe_load((ROOT / "mkdocs.yml").read_text())["nav"]
+
+    def pages(items):
+        for item in items:
+            for v in item.values():
+                yield from (pages(v) if isinstance(v, list) else [v])
+
+    generated = {"reference/problem-file.md"}  # written by docs/hooks.py at build time
+    assert all((ROOT / "docs" / p).exists() or p in generated for p in pages(nav))
+    home = (ROOT / "docs" / "index.md").read_text()
+    assert home.count("](howto.md#") == 6 and "notebooks.md" in home
