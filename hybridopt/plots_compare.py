@@ -140,9 +140,9 @@ def map_plot(result: Any, path: Path, system: str = "us") -> Path:
     architecture."""
     from matplotlib.colors import ListedColormap
 
-    if result.y.flat:  # a one-axis map: a line plot
-        from hybridopt.plots_line_map import line_map_plot
+    from hybridopt.plots_line_map import finish, line_map_plot
 
+    if result.y.flat:  # a one-axis map: a line plot
         return line_map_plot(result, path, system)
     cmp, x, y = result.comparison, result.x, result.y
     archs = cmp.architectures
@@ -176,13 +176,8 @@ def map_plot(result: Any, path: Path, system: str = "us") -> Path:
             if any(r["winner"] == a for r in result.rows):
                 ax.fill_between([], [], color=_color(a, k), alpha=0.45, label=f"{a} wins" if a != "none"
                                 else "none feasible")
-        ax.set_xlabel(label(x.name, x.kind, system))
-        ax.set_ylabel(label(y.name, y.kind, system))
-        ax.set_title(f"Architecture map: {cmp.sense} {cmp.objective} (contours: winner's margin)")
-        ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-        fig.tight_layout()
-        save_figure_atomic(fig, path)
-        plt.close(fig)
+        finish(fig, ax, path, (label(x.name, x.kind, system), label(y.name, y.kind, system)),
+               f"Architecture map: {cmp.sense} {cmp.objective} (contours: winner's margin)", 6)
     return path
 
 

@@ -51,11 +51,17 @@ def line_map_plot(result: Any, path: Path, system: str = "us") -> Path:
             if bad:
                 ax.plot(bad, [0.0] * len(bad), ls="none", marker="x", color=colors[a], clip_on=False,
                         transform=ax.get_xaxis_transform(), label=f"{a} infeasible")
-        ax.set_xlabel(label(x.name, x.kind, system))
-        ax.set_ylabel(label(f"{cmp.objective} ({cmp.sense})", okind, system))
-        ax.set_title(f"Architecture map: {cmp.sense} {cmp.objective}, shaded by the winner")
-        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-        fig.tight_layout()
-        save_figure_atomic(fig, path)
-        plt.close(fig)
+        finish(fig, ax, path, (label(x.name, x.kind, system), label(f"{cmp.objective} ({cmp.sense})", okind, system)),
+               f"Architecture map: {cmp.sense} {cmp.objective}, shaded by the winner", 7)
     return path
+
+
+def finish(fig: Any, ax: Any, path: Path, labels: tuple[str, str], title: str, legend_size: float) -> None:
+    """A map figure's axis labels, title and legend (outside the axes, on the right); laid out, saved, closed."""
+    ax.set_xlabel(labels[0])
+    ax.set_ylabel(labels[1])
+    ax.set_title(title)
+    ax.legend(fontsize=legend_size, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    fig.tight_layout()
+    save_figure_atomic(fig, path)
+    plt.close(fig)

@@ -7,6 +7,7 @@ import math
 
 import pytest
 from test_figures import _map
+from test_tables import SMALL
 
 from hybridopt import redraw, report_compare
 from hybridopt.cli import main
@@ -47,14 +48,8 @@ def test_a_payload_range_csv_reads_back_and_redraws(tmp_path):
 
 @pytest.mark.slow
 def test_a_comparison_folder_redraws_each_architecture_and_the_payload_range(tmp_path):
-    data = {"name": "cmp", "architecture": ["battery_electric", "ic_engine"], "payload": "300 lb",
-            "design": {"battery_electric": {"battery_mass": {"min": "50 lb", "max": "3000 lb", "initial": "600 lb"}},
-                       "ic_engine": {"fuel_mass": {"min": "1 lb", "max": "200 lb", "initial": "15 lb"}}},
-            "branches": {"battery_electric": {"n_rotors": 4, "drive": "geared"}, "ic_engine": {"layout": "X"}},
-            "mission": [{"hover": "2 min"}, {"cruise": {"distance": "10 mi", "name": "outbound"}}],
-            "objective": "gross_mass",
-            "off_design": [{"name": "pr", "mission": [{"cruise": "max"}], "objective": "range",
-                            "sweep": {"payload": ["0 lb", "300 lb"]}}]}
+    data = {**SMALL, "off_design": [{"name": "pr", "mission": [{"cruise": "max"}], "objective": "range",
+                                     "sweep": {"payload": ["0 lb", "300 lb"]}}]}
     res = solve_comparison(comparison_from_dict(data, source="cmp.yaml"), speed_sweep=False)
     report_compare.write_comparison(res, tmp_path, plots=False)
     assert not list(tmp_path.rglob("*.png"))

@@ -53,14 +53,17 @@ def test_summary_csv_one_row_per_branch_with_units(quick, tmp_path):
     assert "gross_mass [kg]" in _rows(next(p for p in si if p.name == "summary.csv"))[0]
 
 
+#: a small comparison (two architectures, 10 mi): a second or two
+SMALL = {"name": "cmp", "architecture": ["battery_electric", "ic_engine"], "payload": "300 lb",
+         "design": {"battery_electric": {"battery_mass": {"min": "50 lb", "max": "3000 lb", "initial": "600 lb"}},
+                    "ic_engine": {"fuel_mass": {"min": "1 lb", "max": "200 lb", "initial": "15 lb"}}},
+         "branches": {"battery_electric": {"n_rotors": 4, "drive": "geared"}, "ic_engine": {"layout": "X"}},
+         "mission": [{"hover": "2 min"}, {"cruise": {"distance": "10 mi", "name": "outbound"}}],
+         "objective": "gross_mass"}
+
+
 def test_comparison_csv_one_row_per_architecture(tmp_path):
-    data = {"name": "cmp", "architecture": ["battery_electric", "ic_engine"], "payload": "300 lb",
-            "design": {"battery_electric": {"battery_mass": {"min": "50 lb", "max": "3000 lb", "initial": "600 lb"}},
-                       "ic_engine": {"fuel_mass": {"min": "1 lb", "max": "200 lb", "initial": "15 lb"}}},
-            "branches": {"battery_electric": {"n_rotors": 4, "drive": "geared"}, "ic_engine": {"layout": "X"}},
-            "mission": [{"hover": "2 min"}, {"cruise": {"distance": "10 mi", "name": "outbound"}}],
-            "objective": "gross_mass"}
-    res = solve_comparison(comparison_from_dict(data, source="cmp.yaml"), speed_sweep=False)
+    res = solve_comparison(comparison_from_dict(SMALL, source="cmp.yaml"), speed_sweep=False)
     written = report_compare.write_comparison(res, tmp_path, plots=False, system="si")
     rows = _rows(tmp_path / "comparison.csv")
     import yaml
