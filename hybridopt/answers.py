@@ -29,16 +29,10 @@ WORDS = {**_WORDS, "min_egg_speed": "the generator cannot run at the speed of le
                                     "(Fig 47, Eq 114)"}
 #: a segment's group: mission.<index>.<kind>[.<node>].<rest>
 _SEGMENT = re.compile(r"^mission\.(\d+)\.([a-z_]+)(?:\.(\d+))?\.(.+)$")
-#: a value this small relative to its scale is shown as 0 (IPOPT's round-off, not a number to read)
-TINY = 1e-6
-
-
 def quantity_text(value: float, kind: str, system: str = "us") -> str:
-    """``'20.2 km'``: an SI ``value`` of quantity ``kind`` in the display unit of ``system``; round-off below
-    :data:`TINY` of one display unit shown as ``0``."""
+    """``'20.2 km'``: an SI ``value`` of quantity ``kind`` in the display unit of ``system`` (round-off of a
+    zero shown as ``0``: :func:`hybridopt.quantities.fmt`)."""
     v, u = to_display(value, kind, system)
-    if math.isfinite(v) and abs(v) < TINY:
-        v = 0.0
     return f"{fmt(v)} {u}".strip()
 
 

@@ -307,10 +307,13 @@ def weights_plot(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
 
 
 def _objective_sense(meta: dict[str, Any]) -> str:
-    """The sense of a study's objective (its meta's ``sense`` is the second quantity's for a front)."""
+    """The sense of a study's objective (in a front's files before issue 26, ``sense`` was the second
+    quantity's: then the objective's named sense)."""
     from hybridopt import architectures
     from hybridopt.mission import MISSION_OBJECTIVES
 
+    if "versus_sense" in meta:
+        return str(meta["sense"])
     arch = architectures.get(meta["architecture"])
     return {**MISSION_OBJECTIVES, **arch.OBJECTIVES}.get(meta["objective"], ("max",))[0]
 
@@ -319,7 +322,7 @@ def envelope(meta: dict[str, Any], rows: list[dict[str, Any]]) -> list[dict[str,
     """The feasible rows of a front not dominated by any other branch's (the best-branch envelope), sorted by
     the second quantity."""
     versus = meta["names"][0]
-    sv = 1 if (meta.get("sense") or "max") == "max" else -1
+    sv = 1 if (meta.get("versus_sense", meta.get("sense")) or "max") == "max" else -1
     so = 1 if _objective_sense(meta) == "max" else -1
     ok = [r for r in rows if r["status"] in ("optimal", "acceptable") and math.isfinite(r[versus])]
     out = [r for r in ok if not any(sv * o[versus] >= sv * r[versus] and so * o["objective"] >= so * r["objective"]

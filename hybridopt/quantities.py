@@ -192,13 +192,18 @@ def per(numerator: str, denominator: str) -> str:
     return f"{num} per {den or 'unit'}".strip()
 
 
+#: a displayed value below this (in its display unit) is shown as 0
+TINY = 1e-6
+
+
 def fmt(v: float, digits: int = 4) -> str:
     """A number for a person: thousands separated at >= 1000, else ``digits`` significant digits; a small
-    value keeps its digits (a 0.48 lb tank reads 0.48, not 0); "-" for a missing one."""
+    value keeps its digits (a 0.48 lb tank reads 0.48, not 0) down to :data:`TINY`, below which it is 0;
+    "-" for a missing one."""
     if v is None or not math.isfinite(v):
         return "-"
     a = abs(v)
-    if a == 0:
+    if a < TINY:  # IPOPT's round-off of a zero (a range of 3.853e-09 km), not a number to read
         return "0"
     if a >= 1000:
         return f"{v:,.0f}"

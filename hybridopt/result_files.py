@@ -345,7 +345,10 @@ def study_meta(result: Any, system: str = "us", provenance: dict[str, Any] | Non
             "objective": p.objective, "sense": p.sense, "names": list(result.names), "units": system,
             "branches": result.branches, "interrupted": result.interrupted,
             "wall_time": {"value": result.wall_time, "unit": "s"},
-            "points": len(result.rows), **{k: v for k, v in result.meta.items() if k != "anchors"},
+            "points": len(result.rows),
+            # a front's second-quantity sense is "versus_sense": "sense" stays the objective's (issue 26: a
+            # study.yaml said "sense: max" beside "objective: gross_mass")
+            **{("versus_sense" if k == "sense" else k): v for k, v in result.meta.items() if k != "anchors"},
             "kinds": {c: _column_kind(c, p) for c in cols if c not in TEXT_COLUMNS}}
 
 

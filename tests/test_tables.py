@@ -103,3 +103,16 @@ def test_xlsx_without_openpyxl_is_exit_2_before_solving(tmp_path, capsys, monkey
     assert main(["solve", "quickstart", "--output", str(tmp_path / "o"), "--xlsx"]) == 2
     assert 'pip install "hybridopt-vtol[xlsx]"' in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+def test_a_front_records_the_objective_sense_and_the_second_quantity_sense_apart():
+    """A Pareto study.yaml used to say 'sense: max' (the second quantity's) next to 'objective: gross_mass'."""
+    from types import SimpleNamespace
+
+    from hybridopt.result_files import study_meta
+
+    p = load_problem(shipped.resolve("lightest_400lb"))
+    res = SimpleNamespace(problem=p, rows=[], kind="pareto", names=["range"], branches=[], interrupted=False,
+                          wall_time=0.0, meta={"versus": "range", "sense": "max", "anchors": {}})
+    meta = study_meta(res)
+    assert (meta["objective"], meta["sense"], meta["versus_sense"]) == ("gross_mass", "min", "max")
