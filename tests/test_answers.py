@@ -144,3 +144,24 @@ def test_binding_limits_of_a_solve_in_words():
     active = text[text.index("active constraints"):text.index("top sensitivities")]
     assert "gear ratio at the lower end of its allowed range, 0.2 (set by design.gear_ratio" in active
     assert not _raw(active), active
+
+
+#: shipped problems made infeasible by a payload four times theirs (a sample of every architecture and kind)
+SAMPLED = ["quickstart", "lightest_400lb", "mission_500lb_10km", "ic_engine_400lb", "hybrid_400lb",
+           "hybrid_mission_dropoff", "hot_and_high_series_hybrid", "section5_ic_engine", "vehicle_griff300"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", SAMPLED)
+def test_sampled_infeasible_cases_read_in_words(name):
+    """Every line of the summary of an infeasible sampled case (its branches, its limits, its legs) in words."""
+    p = load_problem(shipped.resolve(name), allow_large_sweep=True)
+    p = dataclasses.replace(p, payload=4 * p.payload, sweep={}, pareto={}, off_design=(),
+                            mission_payload=None if p.mission_payload is None else 4 * p.mission_payload)
+    res = solve(p, speed_sweep=False)
+    text = report.summary(res, p.units)
+    if res.best is None:  # the whole summary is the answer: branches, legs, limits
+        assert "no branch found a feasible design" in text and not _raw(text), _raw(text)
+    elif "active constraints" in text:  # still flies: its binding limits in words (output names are rows)
+        active = text[text.index("active constraints"):text.index("top sensitivities")]
+        assert not _raw(active), _raw(active)
