@@ -47,13 +47,15 @@ def extents(fig: Any) -> list[tuple[Any, Any]]:
     return [(t, t.get_window_extent(renderer)) for t in texts(fig)]
 
 
-def _renderer(fig: Any) -> Any:
-    """The figure drawn once (on an Agg canvas where a closed figure has none) and its renderer."""
+def _renderer(fig: Any, draw: bool = True) -> Any:
+    """The figure's renderer (on an Agg canvas where a closed figure has none), the figure drawn once first
+    where ``draw`` (a text's extent needs no draw: the save path skips it, the check draws as the file will)."""
     if not hasattr(fig.canvas, "get_renderer"):
         from matplotlib.backends.backend_agg import FigureCanvasAgg
 
         FigureCanvasAgg(fig)
-    fig.canvas.draw()
+    if draw:
+        fig.canvas.draw()
     return fig.canvas.get_renderer()
 
 
@@ -74,23 +76,51 @@ def overlaps(fig: Any) -> list[tuple[str, str]]:
     return out
 
 
-def declutter(fig: Any, step: float = 4.0, tries: int = 60) -> None:
-    """Move each annotation of ``fig`` that overlaps another text up (then down) by ``step`` points until it is
-    clear or ``tries`` steps were made; the arrowless offset annotations of the plots only."""
+def declutter(fig: Any, step: float = 4.0, tries: int = 80) -> None:
+    """Place each annotation of ``fig`` at the offset nearest its own (up or down by ``step`` points, at most
+    ``tries`` places) where it overlaps no text placed before it; a too-wide axes title is wrapped first."""
     from matplotlib.text import Annotation
 
+    if _wrap_titles(fig):
+        fig.tight_layout()  # a wrapped title is taller: lay the figure out again around it
     notes = [t for ax in getattr(fig, "axes", ()) for t in ax.texts if isinstance(t, Annotation) and t.get_visible()
              and t.get_text().strip()]
     if not notes:
         return
-    renderer = _renderer(fig)
-    for note in notes:
+    renderer = _renderer(fig)  # drawn: a legend at loc="best" is placed by the draw
+    placed = [t.get_window_extent(renderer) for t in texts(fig) if t not in notes]
+    # greedy, the largest first (it has the fewest places to go): each at the nearest offset clear of every
+    # text placed so far
+    for note in sorted(notes, key=lambda t: -len(t.get_text())):
         x0, y0 = note.xyann
         for k in range(tries):
+            n = (k + 1) // 2
+            note.xyann = (x0, y0 + (n if k % 2 else -n) * step)
             box = note.get_window_extent(renderer)
-            others = [o.get_window_extent(renderer) for o in texts(fig) if o is not note]
-            if not any(_overlap(box, o) for o in others):
+            inside = fig.bbox.x0 <= box.x0 and box.x1 <= fig.bbox.x1 and fig.bbox.y0 <= box.y0 and box.y1 <= fig.bbox.y1
+            if inside and not any(_overlap(box, o) for o in placed):
                 break
-            # alternate above and below, farther each time: the nearest free place
-            n = k // 2 + 1
-            note.xyann = (x0, y0 + (n if k % 2 == 0 else -n) * step)
+        else:  # no clear place within reach: where it was asked for
+            note.xyann = (x0, y0)
+        placed.append(note.get_window_extent(renderer))
+
+
+def _wrap_titles(fig: Any) -> bool:
+    """Wrap each axes title wider than its axes (a long problem name would run over the tick labels beside
+    it) onto as many lines as it needs; whether any was wrapped."""
+    import textwrap
+
+    axes = [ax for ax in getattr(fig, "axes", ()) if ax.get_visible() and ax.get_title()]
+    if not axes:
+        return False
+    renderer = _renderer(fig, draw=False)
+    wrapped = False
+    for ax in axes:
+        title = ax.title
+        width, room = title.get_window_extent(renderer).width, ax.get_window_extent(renderer).width
+        if width > room > 0:
+            chars = max(20, int(len(title.get_text()) * room / width * 0.95))
+            title.set_text(textwrap.fill(title.get_text().replace("\n", " "), chars))
+            wrapped = True
+    return wrapped
+

@@ -6,6 +6,7 @@ bottom, and curves differ by line style and marker as well as colour (readable i
 from __future__ import annotations
 
 import math
+import textwrap
 from collections.abc import Sequence
 from pathlib import Path
 from types import SimpleNamespace
@@ -247,6 +248,9 @@ def sweep_plot(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
         for r in rows:
             groups.setdefault((r["branch"], *(r[k] for k in others)), []).append(r)
         starred = crossed = False
+        # the binding limits written at the best point of all only: one per curve crowded the plot (issue 26)
+        feasible = [r for r in rows if r["status"] in OK and math.isfinite(r["objective"])]
+        overall = pick(feasible, key=lambda r: r["objective"]) if feasible else None
         for key, grp in groups.items():
             xs = [_disp(r[x_name], kx, system) for r in grp]
             ys = [_disp(r["objective"], ky, system) if r["status"] in OK else math.nan for r in grp]
@@ -257,12 +261,14 @@ def sweep_plot(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
             ok = [r for r in grp if r["status"] in OK and math.isfinite(r["objective"])]
             if ok:
                 b = pick(ok, key=lambda r: r["objective"])
-                active = f" (active: {b['active']})" if b.get("active") else ""
+                # the first binding limit, wrapped: a long label would squeeze the axes in the layout
+                active = ("\n" + textwrap.fill(f"(limited by {b['active'].split('; ')[0]})", 48)
+                          if b.get("active") and b is overall else "")
                 ax.plot([_disp(b[x_name], kx, system)], [_disp(b["objective"], ky, system)],
                         label=None if starred else "best point of each curve", **OPTIMUM)
                 ax.annotate(f"{fmt(_disp(b['objective'], ky, system), 4)}{active}",
                             (_disp(b[x_name], kx, system), _disp(b["objective"], ky, system)),
-                            textcoords="offset points", xytext=(6, 6), fontsize=6)
+                            textcoords="offset points", xytext=(6, -6), fontsize=6, va="top")
                 starred = True
             bad = [_disp(r[x_name], kx, system) for r in grp if r["status"] not in OK]
             _infeasible_marks(ax, bad, line.get_color(), None if crossed or not bad else "infeasible")
@@ -270,7 +276,10 @@ def sweep_plot(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
         ax.set_xlabel(axis_label(x_name, kx, system))
         ax.set_ylabel(axis_label(meta["objective"], ky, system))
         ax.set_title(meta["name"])
-        ax.legend(fontsize=7)
+        if len(groups) > 4:  # many curves: the legend beside the axes, leaving the curves' labels room
+            ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        else:
+            ax.legend(fontsize=7)
         fig.tight_layout()
         return _save(fig, folder, "sweep", formats)
 
