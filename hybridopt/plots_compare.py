@@ -140,7 +140,7 @@ def map_plot(result: Any, path: Path, system: str = "us") -> Path:
     architecture."""
     from matplotlib.colors import ListedColormap
 
-    from hybridopt.plots_line_map import finish, line_map_plot
+    from hybridopt.plots_line_map import line_map_plot
 
     if result.y.flat:  # a one-axis map: a line plot
         return line_map_plot(result, path, system)
@@ -179,6 +179,17 @@ def map_plot(result: Any, path: Path, system: str = "us") -> Path:
         finish(fig, ax, path, (label(x.name, x.kind, system), label(y.name, y.kind, system)),
                f"Architecture map: {cmp.sense} {cmp.objective} (contours: winner's margin)", 6)
     return path
+
+
+def finish(fig: Any, ax: Any, path: Path, labels: tuple[str, str], title: str, legend_size: float) -> None:
+    """A map figure's axis labels, title and legend (outside the axes, on the right); laid out, saved, closed."""
+    ax.set_xlabel(labels[0])
+    ax.set_ylabel(labels[1])
+    ax.set_title(title)
+    ax.legend(fontsize=legend_size, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    fig.tight_layout()
+    save_figure_atomic(fig, path)
+    plt.close(fig)
 
 
 def _finite(v: float) -> bool:

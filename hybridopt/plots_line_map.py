@@ -12,7 +12,6 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from hybridopt.outputs import save_figure_atomic  # noqa: E402
 from hybridopt.plots import STYLE  # noqa: E402
 from hybridopt.quantities import kind_of, label, to_display  # noqa: E402
 
@@ -33,7 +32,7 @@ def _spans(xs: list[float], winners: list[str]) -> list[tuple[float, float, str]
 
 def line_map_plot(result: Any, path: Path, system: str = "us") -> Path:
     """Draw the one-axis map of ``result`` (:class:`hybridopt.archmap.MapResult`) to ``path``."""
-    from hybridopt.plots_compare import _color
+    from hybridopt.plots_compare import _color, finish
 
     cmp, x = result.comparison, result.x
     okind = kind_of(cmp.objective)
@@ -54,14 +53,3 @@ def line_map_plot(result: Any, path: Path, system: str = "us") -> Path:
         finish(fig, ax, path, (label(x.name, x.kind, system), label(f"{cmp.objective} ({cmp.sense})", okind, system)),
                f"Architecture map: {cmp.sense} {cmp.objective}, shaded by the winner", 7)
     return path
-
-
-def finish(fig: Any, ax: Any, path: Path, labels: tuple[str, str], title: str, legend_size: float) -> None:
-    """A map figure's axis labels, title and legend (outside the axes, on the right); laid out, saved, closed."""
-    ax.set_xlabel(labels[0])
-    ax.set_ylabel(labels[1])
-    ax.set_title(title)
-    ax.legend(fontsize=legend_size, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    fig.tight_layout()
-    save_figure_atomic(fig, path)
-    plt.close(fig)

@@ -17,7 +17,6 @@ from hybridopt import (
     figure_text,
     outputs,
     plots_compare,
-    plots_line_map,
     plots_mission,
     report,
     report_compare,
@@ -29,7 +28,7 @@ from hybridopt.archmap import Axis, MapResult
 from hybridopt.problem import load_problem
 from hybridopt.studies import pareto, run_sweep
 
-MODULES = (plotmod, plots_compare, plots_mission, plots_line_map)
+MODULES = (plotmod, plots_compare, plots_mission)  # plots_line_map saves through plots_compare.finish
 
 
 @pytest.fixture
