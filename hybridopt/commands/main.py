@@ -61,11 +61,14 @@ def _parser() -> argparse.ArgumentParser:
         else:
             p.add_argument("file", help="problem file (YAML) or the name of a shipped problem (`hybridopt "
                            "problems`), see docs/problem-files.md")
-        p.add_argument("--units", choices=("us", "si"), default="us",
-                       help="display units of the summary, plots and result files")
+        p.add_argument("--units", choices=("us", "si"), default=None,
+                       help="display units of the summary, plots and result files (default: the file's 'units' "
+                            "key, else us)")
         p.add_argument("--output", type=chk.text("a folder path"),
                        help="output folder (default: <the file's 'output'>/<command>, e.g. out/quickstart/solve)")
         p.add_argument("--no-plots", action="store_true", help="write the result files only")
+        p.add_argument("--xlsx", action="store_true", help="also write tables.xlsx: every CSV table of the run as "
+                       "a sheet of one workbook (needs openpyxl: pip install \"hybridopt-vtol[xlsx]\")")
         p.add_argument("--format", default="png", type=chk.formats, help="plot formats, comma separated (png,pdf)")
         p.add_argument("--verbose", action="store_true", help="show IPOPT's iteration log")
         p.add_argument("--allow-large-sweep", action="store_true", help=f"confirm a sweep or front of more than "
@@ -177,6 +180,7 @@ def _main_guarded(argv: Sequence[str] | None) -> int:
 
 def _main(argv: Sequence[str] | None) -> int:
     args = _parser().parse_args(argv)
+    chk.check_xlsx(args)
     if getattr(args, "json", False) and getattr(args, "verbose", False):
         raise chk.UsageError("--json and --verbose exclude each other (IPOPT's log would go to stdout, where the "
                              "JSON document is)")
@@ -203,6 +207,7 @@ def _main(argv: Sequence[str] | None) -> int:
     except ProblemError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    args.units = chk.display_units(args, problems)
     formats = tuple(f.strip() for f in args.format.split(",") if f.strip())
     if cli_compare.handles(args, problems):  # a comparison file, or the map of one
         return cli_compare.comparison(args, problems[0])
@@ -408,28 +413,17 @@ def _plot(args: argparse.Namespace) -> int:
     targets = [folder] if any((folder / f).exists() for f in RESULT_FILES) else sorted(
         d for d in folder.glob("*") if d.is_dir() and any((d / f).exists() for f in RESULT_FILES))
     if not targets:
-        print(f"error: {folder}: no result.yaml, study.yaml or sensitivity.yaml (a folder written by hybridopt "
-              "solve/sweep/pareto/sensitivity, or a folder of such folders)", file=sys.stderr)
+        print(f"error: {folder}: no result.yaml, study.yaml, sensitivity.yaml or map.yaml (a folder written by "
+              "hybridopt solve/sweep/pareto/sensitivity/map, or a folder of such folders)", file=sys.stderr)
         return 2
     for t in targets:
         outputs.check_output_folder(t)  # redrawing writes into the folder read
-    written = [w for t in targets for w in _redraw(t, formats)]
+    from hybridopt.output.redraw import redraw
+
+    written = [w for t in targets for w in redraw(t, formats)]
     con.wrote(written)
     con.emit({"command": "plot", "exit_status": 0, "folders": targets, "written": written})
     return 0
-
-
-def _redraw(folder: Path, formats: tuple[str, ...]) -> list[Path]:
-    from hybridopt.output import report
-    from hybridopt.output.plots import standard as plots
-
-    if (folder / "study.yaml").exists():
-        meta, rows = report.read_study(folder)
-        return plots.study_plots(meta, rows, folder, formats)
-    if (folder / "result.yaml").exists():
-        return plots.result_plots(folder, formats)
-    meta, rows = report.read_sensitivity(folder)
-    return plots.sensitivity_bars(rows, folder / "sensitivity", f"{meta['name']}: {meta['branch']}", formats)
 
 
 def _transmission(args: argparse.Namespace) -> int:

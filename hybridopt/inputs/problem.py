@@ -44,8 +44,10 @@ TOP_KEYS = {
     "variants": "mapping of model variants (MODEL_NOTES V1-V8) of the architecture",
     "solver": f"mapping {{multistart: int in [1, {limits.MAX_MULTISTART}], verbose: bool}}",
     "output": "output folder (relative to the current directory), default out/<file stem>",
-    "sweep": "mapping name -> list of values or {from, to, points}; names: payload, a design variable or a "
-             f"parameter; several names give the full factorial, the last one varies fastest; at most "
+    "sweep": "mapping name -> list of values or {from, to, points}; names: payload, a design variable, a "
+             "parameter (in its own unit), conditions.altitude|temperature_offset|battery_temperature or "
+             "battery.specific_energy (e.g. 250 Wh/kg); several names give the full factorial, the last one varies "
+             f"fastest; at most "
              f"{limits.MAX_SWEEP_POINTS} points unless confirmed (--allow-large-sweep)",
     "pareto": "mapping {versus: quantity or payload, sense: max|min, points: int >= 3}: the Pareto front of the "
               "objective against a second quantity (epsilon constraint)",
@@ -56,14 +58,16 @@ TOP_KEYS = {
                   "fuel_fraction, objective, sweep, conditions, vertical_takeoff_landing}",
     "conditions": "the design condition {altitude, temperature_offset, battery_temperature}, e.g. "
                   "{altitude: 2000 m, temperature_offset: 20 K}; default sea level ISA",
-    "map": "architecture map of a comparison: {x: {NAME: {from, to, points}}, y: {NAME: {from, to, points}}}; "
-           "names: payload, a parameter, a design variable, mission.<segment name>.distance|duration",
+    "map": "architecture map of a comparison: {x: {NAME: {from, to, points}}, y: {NAME: {from, to, points}}} (or "
+           "x alone: a one-axis map); names: payload, a parameter, a design variable, battery.specific_energy, "
+           "conditions.*, mission.<segment name>.distance|duration",
     "vertical_takeoff_landing": "true (default) or false: every mission takes off at its takeoff mass and lands at "
                                 "its landing mass vertically, checked as hovers against the design's limits",
     "safety": "failure requirements {rotor_out: true | [rotors], control_margin: 5 %, engine_out: {hover: 2 min, "
               "descend_from: 150 m}} (docs/safety.md)",
     "sizing": "drive and battery margins {thrust_to_weight: 1.6, climb_rate: 2 m/s} at the design mass "
               "(docs/safety.md)",
+    "units": "display units of the summary, plots and result files: us (default) or si; the --units flag wins",
 }
 
 
@@ -94,6 +98,7 @@ class Problem:
     off_design: tuple[dict[str, Any], ...] = ()
     conditions: dict[str, float] = field(default_factory=dict)  # the given design condition (SI: m, K)
     requirements: Any = None  # failures.Requirements of safety: and sizing: (None: the report's hover sizing)
+    units: str = "us"  # the display system (problem-file key ``units``; the CLI's --units wins)
 
     @property
     def arch(self) -> ModuleType:
@@ -213,4 +218,12 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         overrides=overrides, sweep=sweep, pareto=studies.pareto(ctx, data.get("pareto"), A, bool(sweep)),
         mission=mission, mission_payload=mission_payload,
         off_design=studies.off_design(ctx, data, payload, params, vertical),
-        conditions=conditions, requirements=requirements)
+        conditions=conditions, requirements=requirements, units=display_units(ctx, data))
+
+
+def display_units(ctx: Ctx, data: Mapping[str, Any]) -> str:
+    """The ``units`` key: the display system, ``us`` (default) or ``si``."""
+    value = data.get("units", "us")
+    if value not in ("us", "si"):
+        raise ctx.err("units", f"must be us or si, got {value!r}")
+    return str(value)

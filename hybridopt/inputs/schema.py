@@ -36,13 +36,14 @@ def json_schema() -> dict[str, Any]:
         "required": ["architecture", "payload"],
         "properties": {
             "name": {"type": "string", "description": TOP_KEYS["name"]},
+            "units": {"enum": ["us", "si"], "description": TOP_KEYS["units"]},
             "architecture": {"anyOf": [{"enum": architectures.names()}, {"const": "all"},
                                        {"type": "array", "items": {"enum": architectures.names()}, "minItems": 1,
                                         "uniqueItems": True}],
                              "description": TOP_KEYS["architecture"] + "; a list or 'all': a comparison"},
             "vertical_takeoff_landing": {"type": "boolean", "default": True,
                                          "description": TOP_KEYS["vertical_takeoff_landing"]},
-            "map": {"type": "object", "description": TOP_KEYS["map"], "required": ["x", "y"],
+            "map": {"type": "object", "description": TOP_KEYS["map"], "required": ["x"],
                     "additionalProperties": False, "properties": {
                         "x": {"type": "object", "minProperties": 1, "maxProperties": 1},
                         "y": {"type": "object", "minProperties": 1, "maxProperties": 1}}},

@@ -27,13 +27,17 @@ def branch_of(problem: Problem, sol: Solution) -> Any:
     return next(b for b in problem.branches() if b.name == sol.branch)
 
 
-def vertical_limit(sol: Solution) -> str:
-    """'vertical takeoff' / 'vertical landing' (with the violated limits) when a mission's hover check at takeoff
-    or landing is among the violated constraints of ``sol``; else ''."""
+def vertical_limit(sol: Solution, problem: Problem | None = None) -> str:
+    """'vertical takeoff' / 'vertical landing' (with the violated limits in words, in ``problem``'s display
+    units) when a mission's hover check at takeoff or landing is among the violated constraints of ``sol``;
+    else ''."""
+    from hybridopt.output.answers import phrases
+
     for where in ("takeoff", "landing"):
-        names = [n.split(".", 2)[2] for n, _ in sol.violated if n.startswith(f"mission.{where}.")]
+        names = [n for n, _ in sol.violated if n.startswith(f"mission.{where}.")]
         if names:
-            return f"vertical {where} infeasible ({', '.join(names[:3])})"
+            words = phrases(names, sol, problem=problem, system=getattr(problem, "units", "us"), count=3)
+            return f"vertical {where} infeasible ({'; '.join(words)})"
     return ""
 
 

@@ -19,6 +19,7 @@ from typing import Any
 import yaml
 
 from hybridopt.components.parameters import Parameters
+from hybridopt.inputs.problem_doc import as_solved
 from hybridopt.missions.profile import FIELDS, mission_profile
 from hybridopt.output import yaml_text
 from hybridopt.output.provenance import provenance as _provenance
@@ -255,6 +256,7 @@ def result_dict(result: Any, system: str = "us", provenance: dict[str, Any] | No
         "problem": {"name": p.name, "source": p.source, "architecture": p.architecture,
                     "payload": quantity(p.payload, "mass", system), "objective": p.objective, "sense": p.sense,
                     "constraints": list(p.constraint_text), "overrides": p.overrides},
+        "problem_as_solved": as_solved(p),  # every default filled in: what was solved, not only the file's hash
         "status": result.status,
         "best_branch": best.branch if best else None,
         "best_n_rotors": branch_of(p, best).n_rotors if best else None,
@@ -301,6 +303,11 @@ def write_result(result: Any, folder: str | Path, *, plots: bool = True, system:
     folder = make_folder(folder)
     data = result_dict(result, system, provenance)
     written = [write_text_atomic(folder / "result.yaml", _yaml_text(data))]
+    from hybridopt.output.report_compare import write_payload_range
+    from hybridopt.output.tables import write_summary_csv
+
+    written.append(write_summary_csv(result, folder, system))  # one row per branch, to paste
+
     if result.best is not None:  # the payload-range (payload-endurance) CSV of every off-design payload sweep
         written += write_payload_range(result, folder, system)
     if plots and result.best is not None:
@@ -328,8 +335,21 @@ def study_meta(result: Any, system: str = "us", provenance: dict[str, Any] | Non
             "objective": p.objective, "sense": p.sense, "names": list(result.names), "units": system,
             "branches": result.branches, "interrupted": result.interrupted,
             "wall_time": {"value": result.wall_time, "unit": "s"},
-            "points": len(result.rows), **{k: v for k, v in result.meta.items() if k != "anchors"},
-            "kinds": {c: kind_of(c if c != "objective" else p.objective) for c in cols if c not in TEXT_COLUMNS}}
+            "points": len(result.rows),
+            # a front's second-quantity sense is "versus_sense": "sense" stays the objective's (issue 26: a
+            # study.yaml said "sense: max" beside "objective: gross_mass")
+            **{("versus_sense" if k == "sense" else k): v for k, v in result.meta.items() if k != "anchors"},
+            "kinds": {c: _column_kind(c, p) for c in cols if c not in TEXT_COLUMNS}}
+
+
+def _column_kind(column: str, problem: Any) -> str:
+    """The display kind of a study column: a swept parameter's from its declared unit (``rho`` in kg/m^3,
+    ``cell_capacity`` in mAh), else the name's (the objective's for ``objective``)."""
+    from hybridopt.util.quantities import parameter_kind
+
+    if column in problem.params.names():
+        return parameter_kind(column, problem.params.info(column)["unit"]) or kind_of(column)
+    return kind_of(column if column != "objective" else problem.objective)
 
 
 def study_csv(rows: list[dict[str, Any]], kinds: dict[str, str], system: str = "us") -> str:

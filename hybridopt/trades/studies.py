@@ -19,9 +19,12 @@ from dataclasses import dataclass, field, replace
 from typing import Any, TextIO
 
 from hybridopt.architectures.blocks import epsilon_parameter
+from hybridopt.inputs.axes import SPECIFIC_ENERGY
+from hybridopt.inputs.axes import apply as apply_specific_energy
 from hybridopt.inputs.conditions import SWEEP_NAMES
 from hybridopt.inputs.problem import Problem
 from hybridopt.optimizer.nlp import Solution
+from hybridopt.output.answers import active_words
 from hybridopt.solvers import robust as solving
 from hybridopt.solvers.infeasibility import reasons
 from hybridopt.solvers.orchestrator import _bounds, problem_parameters, problem_solver, solve_branch
@@ -122,6 +125,8 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
                 params[SWEEP_NAMES[k]] = v
                 if f"mission.{SWEEP_NAMES[k]}" in solver.nlp.parameters:
                     params[f"mission.{SWEEP_NAMES[k]}"] = v
+            elif k == SPECIFIC_ENERGY:  # the equivalent cell's capacity (hybridopt.inputs.axes)
+                apply_specific_energy(params, v, problem.params)
             elif k in solver.nlp.parameters:
                 params[k] = v
             elif k in solver.nlp.variables:
@@ -136,7 +141,7 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
         row = {**point, "branch": branch.name, "status": sol.status,
                "objective": sol.objective if sol.success else math.nan, "iterations": sol.iterations,
                "violated": reasons(sol, problem) if not sol.success else "",
-               "active": "; ".join(n for n, _ in sol.active[:3]) if sol.success else ""}
+               "active": "; ".join(active_words(sol, problem, problem.units, count=3)) if sol.success else ""}
         row.update({k: (sol.values[k] if sol.success else math.nan) for k in keys
                     if k in sol.values and k not in point})
         rows.append(row)

@@ -6,8 +6,10 @@ bottom, and curves differ by line style and marker as well as colour (readable i
 from __future__ import annotations
 
 import math
+import textwrap
 from collections.abc import Sequence
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 import matplotlib
@@ -15,6 +17,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from hybridopt.output.answers import active_words, phrases  # noqa: E402
 from hybridopt.output.plots.style import STYLE  # noqa: E402
 from hybridopt.output.result import branch_of  # noqa: E402
 from hybridopt.util.files import save_figure_atomic  # noqa: E402
@@ -136,7 +139,7 @@ def standard_plots(result: Any, folder: Path, system: str = "us") -> list[Path]:
     if result.speed_sweep and result.speed_sweep.get("speed"):
         out.append(performance_vs_speed(result.speed_sweep, folder / "performance_vs_speed.png",
                                         f"{p.name}: {best.branch}", p.arch.SPEED_PANELS, optimum=best.values,
-                                        active=[n for n, _ in best.active], system=system))
+                                        active=active_words(best, p, system, count=3), system=system))
     # the profile plots of the design mission and of each off-design case (a problem may have the latter only)
     from hybridopt.missions.profile import mission_profile
     from hybridopt.output.plots.mission import mission_profile_plot
@@ -179,7 +182,9 @@ def result_plots(folder: Path, formats: tuple[str, ...] = ("png",)) -> list[Path
         if sweep.get("speed"):
             out.append(performance_vs_speed(sweep, Path(folder) / f"performance_vs_speed.{fmt_}", title,
                                             arch.SPEED_PANELS, optimum=values,
-                                            active=[a["name"] for a in best.get("active_constraints", [])],
+                                            active=phrases([a["name"] for a in best.get("active_constraints", [])],
+                                                           SimpleNamespace(values=values, parameters={}),
+                                                           binding=True, system=system, count=3),
                                             system=system))
         if profile:
             out.append(mission_profile_plot(profile, Path(folder) / f"mission_profile.{fmt_}", title, system))
@@ -236,6 +241,9 @@ def sweep_plot(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
         for r in rows:
             groups.setdefault((r["branch"], *(r[k] for k in others)), []).append(r)
         starred = crossed = False
+        # the binding limits written at the best point of all only: one per curve crowded the plot (issue 26)
+        feasible = [r for r in rows if r["status"] in OK and math.isfinite(r["objective"])]
+        overall = pick(feasible, key=lambda r: r["objective"]) if feasible else None
         for key, grp in groups.items():
             xs = [_disp(r[x_name], kx, system) for r in grp]
             ys = [_disp(r["objective"], ky, system) if r["status"] in OK else math.nan for r in grp]
@@ -246,12 +254,14 @@ def sweep_plot(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
             ok = [r for r in grp if r["status"] in OK and math.isfinite(r["objective"])]
             if ok:
                 b = pick(ok, key=lambda r: r["objective"])
-                active = f" (active: {b['active']})" if b.get("active") else ""
+                # the first binding limit, wrapped: a long label would squeeze the axes in the layout
+                active = ("\n" + textwrap.fill(f"(limited by {b['active'].split('; ')[0]})", 48)
+                          if b.get("active") and b is overall else "")
                 ax.plot([_disp(b[x_name], kx, system)], [_disp(b["objective"], ky, system)],
                         label=None if starred else "best point of each curve", **OPTIMUM)
                 ax.annotate(f"{fmt(_disp(b['objective'], ky, system), 4)}{active}",
                             (_disp(b[x_name], kx, system), _disp(b["objective"], ky, system)),
-                            textcoords="offset points", xytext=(6, 6), fontsize=6)
+                            textcoords="offset points", xytext=(6, -6), fontsize=6, va="top")
                 starred = True
             bad = [_disp(r[x_name], kx, system) for r in grp if r["status"] not in OK]
             _infeasible_marks(ax, bad, line.get_color(), None if crossed or not bad else "infeasible")
@@ -259,7 +269,10 @@ def sweep_plot(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
         ax.set_xlabel(axis_label(x_name, kx, system))
         ax.set_ylabel(axis_label(meta["objective"], ky, system))
         ax.set_title(meta["name"])
-        ax.legend(fontsize=7)
+        if len(groups) > 4:  # many curves: the legend beside the axes, leaving the curves' labels room
+            ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        else:
+            ax.legend(fontsize=7)
         fig.tight_layout()
         return _save(fig, folder, "sweep", formats)
 
@@ -296,10 +309,13 @@ def weights_plot(meta: dict[str, Any], rows: list[dict[str, Any]], folder: Path,
 
 
 def _objective_sense(meta: dict[str, Any]) -> str:
-    """The sense of a study's objective (its meta's ``sense`` is the second quantity's for a front)."""
+    """The sense of a study's objective (in a front's files before issue 26, ``sense`` was the second
+    quantity's: then the objective's named sense)."""
     from hybridopt import architectures
     from hybridopt.missions.mission import MISSION_OBJECTIVES
 
+    if "versus_sense" in meta:
+        return str(meta["sense"])
     arch = architectures.get(meta["architecture"])
     return {**MISSION_OBJECTIVES, **arch.OBJECTIVES}.get(meta["objective"], ("max",))[0]
 
@@ -308,7 +324,7 @@ def envelope(meta: dict[str, Any], rows: list[dict[str, Any]]) -> list[dict[str,
     """The feasible rows of a front not dominated by any other branch's (the best-branch envelope), sorted by
     the second quantity."""
     versus = meta["names"][0]
-    sv = 1 if (meta.get("sense") or "max") == "max" else -1
+    sv = 1 if (meta.get("versus_sense", meta.get("sense")) or "max") == "max" else -1
     so = 1 if _objective_sense(meta) == "max" else -1
     ok = [r for r in rows if r["status"] in ("optimal", "acceptable") and math.isfinite(r[versus])]
     out = [r for r in ok if not any(sv * o[versus] >= sv * r[versus] and so * o["objective"] >= so * r["objective"]
