@@ -17,16 +17,15 @@ from hybridopt.inputs.loader import load_problem
 from hybridopt.inputs.map_axes import Axis
 from hybridopt.output import report, report_compare
 from hybridopt.output.plots import compare as plots_compare
-from hybridopt.output.plots import figure_text
+from hybridopt.output.plots import figure_text, style
 from hybridopt.output.plots import mission as plots_mission
 from hybridopt.output.plots import standard as plotmod
 from hybridopt.output.result import MapResult
 from hybridopt.solvers.orchestrator import solve
 from hybridopt.trades import archmap
 from hybridopt.trades.studies import pareto, run_sweep
-from hybridopt.util import files as outputs
 
-MODULES = (plotmod, plots_compare, plots_mission)  # plots_line_map saves through plots_compare.finish
+MODULES = (plotmod, plots_compare, plots_mission)  # the one-axis map saves through plots_compare.finish
 
 
 @pytest.fixture
@@ -103,7 +102,7 @@ def test_figures_are_200_dpi(tmp_path):
     import matplotlib.pyplot as plt
 
     fig = plt.figure(figsize=(3, 2))
-    outputs.save_figure_atomic(fig, tmp_path / "f.png")
+    style.save_figure_atomic(fig, tmp_path / "f.png")
     assert matplotlib.image.imread(tmp_path / "f.png").shape[:2] == (400, 600)
 
 

@@ -13,8 +13,9 @@ import yaml
 
 from hybridopt.output import report, yaml_text
 from hybridopt.output.result import OK
+from hybridopt.output.tables import _number, csv_text
 from hybridopt.util.files import make_folder, write_text_atomic
-from hybridopt.util.quantities import display_unit, label, to_display
+from hybridopt.util.quantities import display_unit, kind_of, label, to_display
 
 TABLE = (("gross_mass", "gross"), ("empty_mass", "empty"), ("battery_mass", "battery"), ("fuel_mass", "fuel"),
          ("mission.battery_charge_used", "charge used"), ("fuel_used", "fuel used"), ("mission_time", "time"))
@@ -131,7 +132,6 @@ def write_comparison(res: Any, folder: str | Path, *, plots: bool = True, system
     """``result.yaml`` (with ``comparison:``), each architecture's own result folder, the grouped mass
     breakdown and the payload-range plots of every architecture on one plot per off-design sweep."""
     folder = make_folder(folder)
-    from hybridopt.output.tables import write_comparison_csv
 
     written = [write_text_atomic(folder / "result.yaml", yaml_text.dump(comparison_dict(res))),
                write_comparison_csv(res, folder, system)]
@@ -207,3 +207,33 @@ def write_map(result: Any, folder: str | Path, *, plots: bool = True, system: st
 
         written.append(plots_compare.map_plot(result, folder / "map.png", system))
     return written
+
+
+def comparison_table(res: Any, system: str = "us") -> tuple[list[str], list[list[str]]]:
+    """(header, rows) of ``comparison.csv``: one row per architecture, its best branch, objective and the
+    comparison table's quantities (units in the header), its verdict in words; the winner marked."""
+    cmp = res.comparison
+    win, margin = res.winner
+    okind = kind_of(cmp.objective)
+    kinds = {n: kind_of(n) for n, _ in TABLE}
+    head = ["architecture", "winner", "status", "best branch", label(f"{cmp.objective} ({cmp.sense})", okind,
+                                                                     system)]
+    head += [label(n, kinds[n], system) if n != "mission.battery_charge_used" else "battery charge used [%]"
+             for n, _ in TABLE] + ["margin of the winner [%]", "verdict"]
+    rows = []
+    for arch, r in res.results.items():
+        b = r.best
+        row = [arch, "yes" if arch == win else "", r.status, b.branch if b else "",
+               _number(b.objective if b else None, okind, system)]
+        for n, _ in TABLE:
+            v = b.values.get(n) if b is not None else None
+            row.append(_number(100 * v if n == "mission.battery_charge_used" and v is not None else v,
+                               "dimensionless" if n == "mission.battery_charge_used" else kinds[n], system))
+        row += [f"{margin:.4g}" if arch == win and math.isfinite(margin) else "", arch_verdict(r, system)]
+        rows.append(row)
+    return head, rows
+
+
+def write_comparison_csv(res: Any, folder: Path, system: str = "us") -> Path:
+    """``comparison.csv`` of a comparison (:func:`comparison_table`)."""
+    return write_text_atomic(Path(folder) / "comparison.csv", csv_text(*comparison_table(res, system)))

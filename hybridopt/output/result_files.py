@@ -303,7 +303,6 @@ def write_result(result: Any, folder: str | Path, *, plots: bool = True, system:
     folder = make_folder(folder)
     data = result_dict(result, system, provenance)
     written = [write_text_atomic(folder / "result.yaml", _yaml_text(data))]
-    from hybridopt.output.report_compare import write_payload_range
     from hybridopt.output.tables import write_summary_csv
 
     written.append(write_summary_csv(result, folder, system))  # one row per branch, to paste

@@ -73,33 +73,6 @@ def summary_table(result: Any, system: str = "us") -> tuple[list[str], list[list
     return head, rows
 
 
-def comparison_table(res: Any, system: str = "us") -> tuple[list[str], list[list[str]]]:
-    """(header, rows) of ``comparison.csv``: one row per architecture, its best branch, objective and the
-    comparison table's quantities (units in the header), its verdict in words; the winner marked."""
-    from hybridopt.output.report_compare import TABLE, arch_verdict
-
-    cmp = res.comparison
-    win, margin = res.winner
-    okind = kind_of(cmp.objective)
-    kinds = {n: kind_of(n) for n, _ in TABLE}
-    head = ["architecture", "winner", "status", "best branch", label(f"{cmp.objective} ({cmp.sense})", okind,
-                                                                     system)]
-    head += [label(n, kinds[n], system) if n != "mission.battery_charge_used" else "battery charge used [%]"
-             for n, _ in TABLE] + ["margin of the winner [%]", "verdict"]
-    rows = []
-    for arch, r in res.results.items():
-        b = r.best
-        row = [arch, "yes" if arch == win else "", r.status, b.branch if b else "",
-               _number(b.objective if b else None, okind, system)]
-        for n, _ in TABLE:
-            v = b.values.get(n) if b is not None else None
-            row.append(_number(100 * v if n == "mission.battery_charge_used" and v is not None else v,
-                               "dimensionless" if n == "mission.battery_charge_used" else kinds[n], system))
-        row += [f"{margin:.4g}" if arch == win and math.isfinite(margin) else "", arch_verdict(r, system)]
-        rows.append(row)
-    return head, rows
-
-
 def csv_text(head: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
     """The CSV text of a table."""
     buf = io.StringIO()
@@ -112,11 +85,6 @@ def csv_text(head: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
 def write_summary_csv(result: Any, folder: Path, system: str = "us") -> Path:
     """``summary.csv`` of a solve (:func:`summary_table`)."""
     return write_text_atomic(Path(folder) / "summary.csv", csv_text(*summary_table(result, system)))
-
-
-def write_comparison_csv(res: Any, folder: Path, system: str = "us") -> Path:
-    """``comparison.csv`` of a comparison (:func:`comparison_table`)."""
-    return write_text_atomic(Path(folder) / "comparison.csv", csv_text(*comparison_table(res, system)))
 
 
 class XlsxUnavailable(RuntimeError):

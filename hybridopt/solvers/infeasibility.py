@@ -17,35 +17,6 @@ from typing import Any
 
 from hybridopt.util import expressions, units
 
-#: limit groups (last word of the group name) -> (output read at the last point, parameter or output holding
-#: the limit, words)
-_LIMITS: dict[str, tuple[str, str, str]] = {
-    "motor_current_limit": ("motor_current", "motor_current_max", "motor current"),
-    "c_rate": ("c_rate", "c_rate_max", "battery C-rate"),
-    "throttle_limit": ("throttle", "1", "engine throttle"),
-    "engine_redline": ("piston_speed", "piston_speed_redline", "mean piston speed"),
-    "motor_torque_limit": ("motor_torque", "motor_torque_max", "motor torque"),
-    "generator_torque_limit": ("generator_torque", "generator_torque_max", "generator torque"),
-}
-#: other groups -> what their violation means
-_WORDS: dict[str, str] = {
-    "closure": "the sizing does not close: the components would weigh more than the gross mass they are sized for",
-    "stable_root": "the sizing does not close on a stable root (the mass loop diverges)",
-    "battery": "the battery cannot deliver the power (cell power above its maximum U_c^2/(4 R_c))",
-    "battery_root": "the battery cannot deliver the power (cell power above its maximum U_c^2/(4 R_c))",
-    "momentum": "the rotors cannot produce the thrust (momentum theory has no solution)",
-    "trim": "the rotors cannot trim (blade-element thrust below the required thrust)",
-    "trim_branch": "the rotors cannot trim on the physical root",
-    "engine_sizing": "the engine cannot deliver the hover torque at its sizing throttle",
-    "engine_rising_branch": "the engine would be sized past the peak of its torque map (D1)",
-    "engine_torque": "the engine cannot deliver the required torque",
-    "generator_power": "the generator cannot deliver the required power",
-    "generator_min_speed": "the generator cannot run fast enough for its power",
-    "hover_fuel": "hover burns more fuel than is loaded",
-    "battery_charge": "the battery charge does not last the mission",
-    "ratio_split": "the gear ratio cannot be split into the transmission's stages",
-}
-
 
 def limit_words(sol: Any, system: str = "us", problem: Any = None) -> list[str]:
     """The violated physical limits of one solution, in words with values and units (largest first), e.g.

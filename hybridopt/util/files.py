@@ -112,9 +112,6 @@ def save_figure_atomic(fig: Any, path: str | Path, **kw: Any) -> Path:
     path = Path(path)
     kw.setdefault("format", path.suffix.lstrip(".").lower() or "png")
     kw.setdefault("dpi", FIGURE_DPI)
-    from hybridopt.output.plots.figure_text import declutter
-
-    declutter(fig)  # annotations off every other text (the one text placed at data coordinates)
     if kw["format"] == "png":  # zlib level 1: the same pixels, files as small (flat plot colours), half the time
         kw.setdefault("pil_kwargs", {"compress_level": 1})
     # ``tight_layout`` leaves a placeholder layout engine on the figure, and savefig then draws the whole

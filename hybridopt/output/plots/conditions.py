@@ -13,8 +13,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from hybridopt.output.plots.style import save_figure_atomic  # noqa: E402
 from hybridopt.util import units  # noqa: E402
-from hybridopt.util.files import save_figure_atomic  # noqa: E402
 
 _HATCH = {"battery_electric": "", "ic_engine": "//", "series_hybrid": ".."}
 _SHADE = {"battery_electric": "0.25", "ic_engine": "0.55", "series_hybrid": "0.8"}

@@ -1,6 +1,6 @@
 """The text of a drawn figure: where each label is (its drawn extent in pixels), which labels overlap, and
 the one rule that keeps them apart: annotations (the values and limits written beside points) are moved off
-any other text before a figure is saved (:func:`hybridopt.util.files.save_figure_atomic`).
+any other text before a figure is saved (:func:`hybridopt.output.plots.style.save_figure_atomic`).
 
 Titles, axis labels, tick labels and legends are laid out by matplotlib (``tight_layout``, the legend's own
 layout) and are only checked; an annotation is the one text placed at data coordinates, where two curves' best

@@ -18,9 +18,11 @@ import numpy as np  # noqa: E402
 from hybridopt.architectures import blocks, matching  # noqa: E402
 from hybridopt.components import engine  # noqa: E402
 from hybridopt.components.parameters import DeSmidt2020, Parameters  # noqa: E402
-from hybridopt.output.plots.style import STYLE  # noqa: E402
+from hybridopt.output.plots.style import (
+    STYLE,  # noqa: E402
+    save_figure_atomic,  # noqa: E402
+)
 from hybridopt.util import units  # noqa: E402
-from hybridopt.util.files import save_figure_atomic  # noqa: E402
 from hybridopt.util.quantities import axis_label, display_unit, fmt, to_display  # noqa: E402
 
 

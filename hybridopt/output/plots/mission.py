@@ -16,8 +16,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from hybridopt.output.plots.style import STYLE  # noqa: E402
-from hybridopt.util.files import save_figure_atomic  # noqa: E402
+from hybridopt.output.plots.style import (
+    STYLE,  # noqa: E402
+    save_figure_atomic,  # noqa: E402
+)
 from hybridopt.util.quantities import display_unit, fmt, to_display, words  # noqa: E402
 
 

@@ -13,8 +13,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from hybridopt.output.plots.style import save_figure_atomic  # noqa: E402
 from hybridopt.util import units  # noqa: E402
-from hybridopt.util.files import save_figure_atomic  # noqa: E402
 
 _SHADE = {"none": "0.9", "rotor out (every failure)": "0.6", "rotor out (1-4, PPNNPN)": "0.75",
           "engine out": "0.4", "rotor and engine out": "0.15"}

@@ -18,9 +18,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from hybridopt.output.answers import active_words, phrases  # noqa: E402
-from hybridopt.output.plots.style import STYLE  # noqa: E402
+from hybridopt.output.plots.style import (
+    STYLE,  # noqa: E402
+    save_figure_atomic,  # noqa: E402
+)
 from hybridopt.output.result import branch_of  # noqa: E402
-from hybridopt.util.files import save_figure_atomic  # noqa: E402
 from hybridopt.util.quantities import (  # noqa: E402
     axis_label,
     display_unit,

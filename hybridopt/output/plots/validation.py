@@ -18,8 +18,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from hybridopt.output.plots.style import STYLE  # noqa: E402
-from hybridopt.util.files import save_figure_atomic  # noqa: E402
+from hybridopt.output.plots.style import (
+    STYLE,  # noqa: E402
+    save_figure_atomic,  # noqa: E402
+)
 
 Series = tuple[str, Sequence[float], Sequence[float]]
 #: a reference mark: {"kind": "point"|"hband"|"vband"|"hline"|"vline", "x"/"y"/"lo"/"hi": ..., "label": ...}
