@@ -15,7 +15,7 @@ import pytest
 from hybridopt.inputs import shipped
 from hybridopt.inputs.loader import load_problem
 from hybridopt.inputs.problem import problem_from_dict
-from hybridopt.output import answers, report, report_compare
+from hybridopt.output import answers, report, report_compare, result_files
 from hybridopt.solvers import orchestrator as api
 from hybridopt.solvers.orchestrator import solve
 
@@ -135,7 +135,7 @@ def test_off_design_sweep_rows_in_words(tmp_path):
             "off_design": [{"name": "pr", "mission": [{"cruise": "max"}], "objective": "range",
                             "sweep": {"payload": {"from": "300 lb", "to": "500 lb", "points": 3}}}]}
     res = solve(problem_from_dict(over), speed_sweep=False)
-    (path,) = report_compare.write_payload_range(res, Path(tmp_path))
+    (path,) = result_files.write_payload_range(res, Path(tmp_path))
     rows = list(csv.reader(path.open()))
     bad = [r for r in rows[1:] if r[3] != "optimal"]
     assert bad and all(r[4] and not _raw(r[4]) for r in bad), bad

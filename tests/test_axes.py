@@ -9,8 +9,9 @@ import dataclasses
 import pytest
 
 from hybridopt.commands.main import main
+from hybridopt.components import battery
 from hybridopt.components.parameters import DeSmidt2020
-from hybridopt.inputs import shipped
+from hybridopt.inputs import map_axes, shipped
 from hybridopt.inputs.loader import load_problem
 from hybridopt.inputs.problem import ProblemError, problem_from_dict
 from hybridopt.output import report_compare
@@ -68,8 +69,8 @@ def test_one_axis_specific_energy_map(tmp_path):
     for p in cmp.problems.values():
         p.off_design = ()
     del cmp.problems["series_hybrid"]
-    x = archmap.axes_from_flags(cmp, cmp.source, [("x", "battery.specific_energy=200Wh/kg:400Wh/kg:3")])["x"]
-    res = archmap.run_map(cmp, x, archmap.one_axis(cmp))
+    x = map_axes.axes_from_flags(cmp, cmp.source, [("x", "battery.specific_energy=200Wh/kg:400Wh/kg:3")])["x"]
+    res = archmap.run_map(cmp, x, map_axes.one_axis(cmp))
     be = [r["battery_electric.objective"] for r in res.rows]
     ic = [r["ic_engine.objective"] for r in res.rows]
     assert len(res.rows) == 3 and be == sorted(be, reverse=True) and be[0] > be[-1]
@@ -83,5 +84,5 @@ def test_one_axis_specific_energy_map(tmp_path):
 
     meta = yaml.safe_load((tmp_path / "map.yaml").read_text())
     assert next(iter(meta)) == "provenance" and meta["y"] is None
-    assert DeSmidt2020.specific_energy == pytest.approx(128.5 * WH_KG, rel=1e-3)  # the report's cell
+    assert battery.pack_specific_energy(DeSmidt2020) == pytest.approx(128.5 * WH_KG, rel=1e-3)  # the report's cell
     assert dataclasses.is_dataclass(res.x)

@@ -12,7 +12,7 @@ from pathlib import Path
 import matplotlib.image
 import pytest
 
-from hybridopt.inputs import shipped
+from hybridopt.inputs import map_axes, shipped
 from hybridopt.inputs.loader import load_problem
 from hybridopt.inputs.map_axes import Axis
 from hybridopt.output import report, report_compare
@@ -73,7 +73,7 @@ def _map(one_axis: bool) -> MapResult:
     cmp = load_problem(shipped.resolve("map_payload_distance"))
     archs = cmp.architectures
     x = Axis("payload", tuple((a, "payload") for a in archs), "mass", tuple(45.0 * i for i in range(1, 6)))
-    y = archmap.one_axis(cmp) if one_axis else Axis(
+    y = map_axes.one_axis(cmp) if one_axis else Axis(
         "mission.outbound.distance", tuple((a, "mission.1.cruise.set.distance") for a in archs), "distance",
         tuple(8e3 * j for j in range(1, 5)))
     rows = []

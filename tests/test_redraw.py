@@ -11,7 +11,7 @@ from test_tables import SMALL
 
 from hybridopt.commands.main import main
 from hybridopt.inputs.compare import comparison_from_dict
-from hybridopt.output import redraw, report_compare
+from hybridopt.output import redraw, report_compare, result_files
 from hybridopt.trades.compare import solve_comparison
 
 
@@ -38,7 +38,7 @@ def test_a_payload_range_csv_reads_back_and_redraws(tmp_path):
             for i in range(4)]
     case = {"name": "pr", "sweep": {"payload": [r["payload"] for r in rows]}, "objective": "range"}
     result = SimpleNamespace(problem=SimpleNamespace(off_design=[case]), off_design_sweeps={"pr": rows})
-    (path,) = report_compare.write_payload_range(result, tmp_path, "si")
+    (path,) = result_files.write_payload_range(result, tmp_path, "si")
     back, obj, system = redraw.payload_rows(path)
     assert (obj, system) == ("range", "si") and [r["status"] for r in back] == [r["status"] for r in rows]
     assert [r["payload"] for r in back] == pytest.approx([r["payload"] for r in rows], rel=1e-5)

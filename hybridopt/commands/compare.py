@@ -77,7 +77,7 @@ def run_map(args: argparse.Namespace, cmp: Any) -> int:
         print(f"error: {cmp.source}: map: give --x (and --y for two axes) as NAME=from:to:N, or a 'map' key in "
               "the file", file=sys.stderr)
         return 2
-    axes.setdefault("y", archmap.one_axis(cmp))  # --x alone: a one-axis map (a line plot)
+    axes.setdefault("y", map_axes.one_axis(cmp))  # --x alone: a one-axis map (a line plot)
     folder = folder_for(args, cmp, "map")
     outputs.check_output_folder(folder)
     res = archmap.run_map(cmp, axes["x"], axes["y"], workers=args.workers, scheduler=args.scheduler,

@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Callable, MutableMapping
 from typing import Any
 
+from hybridopt.components import battery
 from hybridopt.components.parameters import Parameters
 
 #: the axis name, in sweeps (``sweep:``, ``--set``) and maps (``map.x``, ``--x``)
@@ -26,7 +27,7 @@ def reader(ctx: Any, params: Parameters) -> Callable[[str, Any], float]:
 
     def read(key: str, value: Any) -> float:
         e = float(ctx.qty(key, value, "specific_energy"))
-        ctx.check(key, params.with_specific_energy(e).cell_capacity, params.range("cell_capacity"), value, "C",
+        ctx.check(key, battery.with_specific_energy(params, e).cell_capacity, params.range("cell_capacity"), value, "C",
                   " (as the cell capacity it gives, see docs/problem-files.md#battery)")
         return e
 
@@ -36,4 +37,4 @@ def reader(ctx: Any, params: Parameters) -> Callable[[str, Any], float]:
 def apply(values: MutableMapping[str, float], specific_energy: float, params: Parameters) -> None:
     """Set the NLP parameter values ``values`` of a point at specific energy ``specific_energy`` [J/kg]: the
     equivalent cell's capacity [C] of cells of ``params``' voltage and mass."""
-    values["cell_capacity"] = params.with_specific_energy(specific_energy).cell_capacity
+    values["cell_capacity"] = battery.with_specific_energy(params, specific_energy).cell_capacity

@@ -144,6 +144,8 @@ def phrase(group: str, sol: Any, *, binding: bool = False, problem: Any = None, 
         at = f", {quantity_text(v, kind_of(var), system)}" if math.isfinite(v) else ""
         end = "end of its allowed range" if side == "end" else f"{side} end of its allowed range"
         return f"{var.replace('_', ' ')} at the {end}{at} (set by design.{var} or its default)"
+    if group.startswith("rotor_out."):
+        return _rotor_out(group, binding)
     last = group.split(".")[-1].replace(" (numeric check of the design)", "")
     if group in ("mission.fuel", "mission.battery_charge"):
         return _energy(sol, last.replace("battery_charge", "charge"), binding, system)
@@ -157,6 +159,25 @@ def phrase(group: str, sol: Any, *, binding: bool = False, problem: Any = None, 
         return WORDS[last] + where(group, mission)
     # an equation of the model without words of its own: its last word, never the dotted group name
     return f"a model condition ({last.replace('_', ' ')}) is not met{where(group, mission)}"
+
+
+def _rotor_out(group: str, binding: bool) -> str:
+    """A rotor-out allocation row (``rotor_out.<failed rotor>.<hover | margin corner>.<row>``, issue 28) in words:
+    which rotor is out, what the remaining rotors must hold, at the trimmed hover or with the control margin."""
+    parts = group.split(".")
+    rotor, case, row = parts[1], parts[2] if len(parts) > 3 else "hover", parts[-1]
+    at = "in the hover" if case == "hover" else "with the control margin"
+    if row in ("roll", "pitch", "yaw"):
+        text = f"no allocation holds {row} {at}"
+    elif row == "thrust":
+        text = f"the remaining rotors cannot hold the hover thrust {at}"
+    elif row.startswith("limit"):
+        text = f"rotor {row.removeprefix('limit')} would pass its thrust limit (motor torque and current) {at}"
+    elif row == "battery_power":
+        text = f"the battery cannot deliver the power {at}"
+    else:
+        text = f"the allocation's {row.replace('_', ' ')} row is not held {at}"
+    return f"rotor {rotor} out: {text}" + (" (binding)" if binding else "")
 
 
 def phrases(groups: Iterable[str], sol: Any, *, binding: bool = False, problem: Any = None, system: str = "us",
