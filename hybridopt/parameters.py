@@ -131,6 +131,25 @@ class Parameters:
     fuel_density: float = _p(720.0, "kg/m^3", "Tables 5/6 (E8)", "fuel density rho_f")
     tank_mass_slope: float = _p(42.72, "g/L", "Eq 85", "fuel tank mass per litre")
     tank_mass_offset: float = _p(30.65, "g", "Eq 85", "fuel tank mass offset", valid=non_negative(30650.0))
+    # real-vehicle terms (issue 25, docs/calibration.md): the report has none of them, so their defaults are
+    # the report's model exactly (0 kg, fraction 1, factor 1); a calibration to published vehicles sets them
+    fixed_equipment_mass: float = _p(
+        0.0, "kg", "issue 25 (not in the report: calibrated to published vehicles)",
+        "fixed equipment mass m_fe carried by the structure (avionics, landing gear, payload interface)",
+        valid=non_negative(1000.0))
+    arm_mass_per_rotor: float = _p(
+        0.0, "kg", "issue 25 (booms and motor mounts: a few percent of gross per rotor on heavy-lift multirotors)",
+        "arm/boom mass per rotor m_arm (N m_arm added to the carried mass)", valid=non_negative(200.0))
+    pack_cell_fraction: float = _p(
+        1.0, "-", "issue 25 (cell-to-pack mass ratio of Li-ion packs, 0.7-0.85)",
+        "mass of the cells over the mass of the pack f_pack (housing, BMS, wiring: 1 = bare cells)",
+        valid=Range(0.3, 1.0))
+    usable_depth_of_discharge: float = _p(
+        1.0, "-", "issue 25 (usable DoD 0.8-0.9 of a flight pack with reserve)",
+        "fraction of each cell's charge the mission may use (scales Q_c at every point)", valid=Range(0.3, 1.0))
+    engine_installation_factor: float = _p(
+        1.0, "-", "issue 25; Raymer, Aircraft Design (installed engine 2.575 W_dry^0.922 lb: 1.65-1.9 at 50-300 lb)",
+        "installed over dry engine mass k_inst (cooling, exhaust, mounts, starter)", valid=Range(1.0, 3.0))
 
     def replace(self, **overrides: float | str) -> Parameters:
         """A copy with some values replaced (SI floats, or quantity strings such as ``tip_speed_hover="600

@@ -110,13 +110,14 @@ def design_point(gross_mass: Any, battery_mass: Any, payload_mass: Any, ratio: A
     sz = blocks.electric_drive_sizing(tq_max, drive["motor_speed"], ratio, branch.geared, drive["esc_output_power"], P)
     m_m, k_m, m_gb, m_esc = sz["motor_mass"], sz["motor_torque_constant"], sz["gearbox_mass"], sz["esc_mass"]
     per_rotor = hov["rotor_mass"] + m_gb + m_m
-    carried = N * per_rotor + m_esc + payload_mass + battery_mass
+    m_eq = structure.equipment_mass(N, fixed=P.fixed_equipment_mass, per_rotor=P.arm_mass_per_rotor)
+    carried = N * per_rotor + m_esc + m_eq + payload_mass + battery_mass
     m_s = structure.structural_mass(carried, fraction=P.structural_fraction)
     return {
         "rotor_radius": hov["rotor_radius"], "rotor_diameter": 2 * hov["rotor_radius"],
         "disk_area": hov["disk_area"], "rotor_mass": hov["rotor_mass"], "motor_mass": m_m,
         "gearbox_mass": m_gb, "esc_mass": m_esc, "structure_mass": m_s,
-        "empty_mass": N * per_rotor + m_esc + m_s, "mass_sum": carried + m_s,
+        "empty_mass": N * per_rotor + m_esc + m_eq + m_s, "mass_sum": carried + m_s,
         "motor_torque_max": tq_max, "motor_torque_constant": k_m,
         "motor_kv": 1 / k_m, "gear_efficiency": eta,
         "hover.rotor_speed": hov["rotor_speed"], "hover.rotor_torque": hov["rotor_torque"],

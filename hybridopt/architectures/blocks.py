@@ -39,13 +39,12 @@ def declare_parameters(nlp: NLP, params: Parameters) -> SimpleNamespace:
     air at the design condition (``air_density``, ``engine_lapse``, ``speed_of_sound``) as expressions of the
     parameters ``rho``, ``altitude``, ``temperature_offset`` and ``engine_flat_rating_altitude``: a sweep over
     the altitude or the temperature offset is new parameter values for one built solver."""
-    ns = {}
-    for name in params.names():
-        info = params.info(name)
-        ns[name] = nlp.parameter(name, getattr(params, name), kind=kind_of_unit(info["unit"]),
-                                 doc=info["doc"])
-    P = SimpleNamespace(**ns)
-    return at_condition(P)
+    ns = {name: nlp.parameter(name, getattr(params, name), kind=kind_of_unit(params.info(name)["unit"]),
+                              doc=params.info(name)["doc"]) for name in params.names()}
+    # the pack (issue 25): a cell's share of the pack mass m_c / f_pack and its usable charge Q_c DoD (1, 1: the report)
+    ns.update(cell_mass=ns["cell_mass"] / ns["pack_cell_fraction"],
+              cell_capacity=ns["cell_capacity"] * ns["usable_depth_of_discharge"])
+    return at_condition(SimpleNamespace(**ns))
 
 
 def at_condition(P: Params, altitude: Any = None, temperature_offset: Any = None,
@@ -342,7 +341,7 @@ def engine_sizing_block(nlp: NLP, torque: Any, omega: Any, P: Params, guess_disp
                                           stroke_bore=P.stroke_bore, n_cylinders=P.n_cylinders),
               lb=0.0, scale=10.0, doc="smaller engine: map torque rising with displacement (D1)")
     return {"engine_displacement": v,
-            "engine_mass": engine.engine_mass(v, mass_density=P.engine_mass_density),
+            "engine_mass": engine.engine_mass(v, mass_density=P.engine_mass_density * P.engine_installation_factor),
             "engine_max_power": engine.max_power(v, power_density=P.engine_power_density),
             "engine_stroke": engine.stroke(v, stroke_bore=P.stroke_bore, n_cylinders=P.n_cylinders)}
 

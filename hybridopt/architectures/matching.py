@@ -74,7 +74,8 @@ def subsystem_masses(generator_torque_max: Any, engine_torque_design: Any, displ
     torque (E7), 0 when ``geared`` is False (direct drive, D4); m_egg = m_e + m_gb,I + m_g (Eq 114).
     """
     m_g = electric_machine.mass(generator_torque_max, coeff=P.machine_mass_coeff, exponent=P.machine_mass_exp)
-    m_e = engine.engine_mass(displacement, mass_density=P.engine_mass_density)
+    m_e = engine.engine_mass(displacement, mass_density=P.engine_mass_density,
+                             installation_factor=P.engine_installation_factor)
     m_gb = gears.stage_mass(engine_torque_design, ratio, k_gear=blocks.gear_constant(P)) if geared else 0.0 * m_g
     return {"generator_mass": m_g, "engine_mass": m_e, "gearbox_I_mass": m_gb, "egg_mass": m_e + m_gb + m_g,
             "generator_torque_constant": electric_machine.torque_constant(m_g, b_k=P.machine_kv_coeff)}

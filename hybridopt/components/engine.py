@@ -49,12 +49,14 @@ def max_power(displacement: Scalar, *, power_density: float = _P.engine_power_de
     return power_density * displacement
 
 
-def engine_mass(displacement: Scalar, *, mass_density: float = _P.engine_mass_density) -> Scalar:
-    """Engine mass m_e [kg] of a displacement [m^3] (Eq 70: 37.53 kg/L).
+def engine_mass(displacement: Scalar, *, mass_density: float = _P.engine_mass_density,
+                installation_factor: float = _P.engine_installation_factor) -> Scalar:
+    """Installed engine mass m_e [kg] of a displacement [m^3] (Eq 70: 37.53 kg/L, times k_inst).
 
-    displacement V_disp [m^3], mass_density [kg/m^3].
+    displacement V_disp [m^3], mass_density [kg/m^3], installation_factor k_inst [-] (installed over dry
+    mass: cooling, exhaust, mounts; 1 in the report, issue 25).
     """
-    return mass_density * displacement
+    return installation_factor * mass_density * displacement
 
 
 def stroke(displacement: Scalar, *, stroke_bore: float = _P.stroke_bore,

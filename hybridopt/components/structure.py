@@ -13,3 +13,14 @@ def structural_mass(carried_mass: Scalar, *, fraction: float = _P.structural_fra
     fraction f_sm [-] (0.25, Tables 2/5/6).
     """
     return fraction * carried_mass
+
+
+def equipment_mass(n_rotors: Scalar, *, fixed: float = _P.fixed_equipment_mass,
+                   per_rotor: float = _P.arm_mass_per_rotor) -> Scalar:
+    """m_eq = m_fe + N_r m_arm [kg]: the fixed equipment (avionics, landing gear, payload interface) and the
+    arms/booms that the report's model has no mass for (issue 25; 0 with the report's parameters).
+
+    n_rotors N_r [-]; fixed m_fe [kg]; per_rotor m_arm [kg per rotor]. The structure carries it: it is added
+    to the bracket of Eqs 53/86/104 and to the empty mass.
+    """
+    return fixed + n_rotors * per_rotor

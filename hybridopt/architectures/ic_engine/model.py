@@ -150,9 +150,11 @@ def design_point(gross_mass: Any, fuel_mass: Any, payload_mass: Any, ratio: Any,
                                       k_gear=k_gear)
     m_gb = transmission.total_mass(branch.layout, n_i, n_ii, n_iii, h["engine_power"], h["engine_speed"],
                                    k_gear=k_gear)
-    m_e = engine.engine_mass(displacement, mass_density=P.engine_mass_density)
+    m_e = engine.engine_mass(displacement, mass_density=P.engine_mass_density,
+                             installation_factor=P.engine_installation_factor)
     m_ft = fuel.tank_mass(fuel_mass, density=P.fuel_density, slope=P.tank_mass_slope, offset=P.tank_mass_offset)
-    carried = N * h["rotor_mass"] + m_gb + m_e + m_ft + payload_mass + fuel_mass
+    m_eq = structure.equipment_mass(N, fixed=P.fixed_equipment_mass, per_rotor=P.arm_mass_per_rotor)
+    carried = N * h["rotor_mass"] + m_gb + m_e + m_ft + m_eq + payload_mass + fuel_mass
     m_s = structure.structural_mass(carried, fraction=P.structural_fraction)  # Eq 86
     eta_e = engine.efficiency(h["engine_speed"], h["engine_torque"], displacement, v_tq=P.piston_speed_torque,
                               power_density=P.engine_power_density, stroke_bore=P.stroke_bore,
@@ -162,7 +164,7 @@ def design_point(gross_mass: Any, fuel_mass: Any, payload_mass: Any, ratio: Any,
     return {
         "rotor_radius": h["rotor_radius"], "rotor_diameter": 2 * h["rotor_radius"], "disk_area": h["disk_area"],
         "rotor_mass": h["rotor_mass"], "engine_mass": m_e, "transmission_mass": m_gb, "fuel_tank_mass": m_ft,
-        "structure_mass": m_s, "empty_mass": N * h["rotor_mass"] + m_gb + m_e + m_ft + m_s,
+        "structure_mass": m_s, "empty_mass": N * h["rotor_mass"] + m_gb + m_e + m_ft + m_eq + m_s,
         "mass_sum": carried + m_s,
         "stage_mass_I": stage[0], "stage_mass_II": stage[1], "stage_mass_III": stage[2],
         "engine_max_power": engine.max_power(displacement, power_density=P.engine_power_density),

@@ -209,9 +209,10 @@ def design_point(gross_mass: Any, fuel_mass: Any, payload_mass: Any, ratio_I: An
     m_ft = fuel.tank_mass(fuel_mass, density=P.fuel_density, slope=P.tank_mass_slope, offset=P.tank_mass_offset)
     per_rotor = hov["rotor_mass"] + m_gb2 + m_m
     egg = sub["engine_mass"] + sub["gearbox_I_mass"] + sub["generator_mass"]
-    carried = N * per_rotor + m_esc + egg + m_ft + payload_mass + fuel_mass + m_b
+    m_eq = structure.equipment_mass(N, fixed=P.fixed_equipment_mass, per_rotor=P.arm_mass_per_rotor)
+    carried = N * per_rotor + m_esc + egg + m_ft + m_eq + payload_mass + fuel_mass + m_b
     m_s = structure.structural_mass(carried, fraction=P.structural_fraction)
-    empty = N * per_rotor + m_esc + egg + m_ft + m_s
+    empty = N * per_rotor + m_esc + egg + m_ft + m_eq + m_s
     om_e, tq_e = st["engine_speed"], st["engine_torque"]
     eta_e = engine.efficiency(om_e, tq_e, displacement, v_tq=P.piston_speed_torque,
                               power_density=P.engine_power_density, stroke_bore=P.stroke_bore,
