@@ -21,6 +21,7 @@ from hybridopt import architectures, limits, safe_yaml
 from hybridopt import conditions as cond
 from hybridopt import problem_checks as checks
 from hybridopt import problem_studies as studies
+from hybridopt import problem_vehicles as vehicles
 from hybridopt.parameters import DeSmidt2020, Parameters
 from hybridopt.problem_checks import SOLVER_KEYS, Ctx, ProblemError
 from hybridopt.problem_studies import sweep_dimension
@@ -33,7 +34,8 @@ PARAMETER_SETS: dict[str, Parameters] = {"DeSmidt2020": DeSmidt2020}
 TOP_KEYS = {
     "name": "a title for the study (string)",
     "architecture": "the propulsion architecture (see docs/problem-files.md)",
-    "parameters": f"parameter set name, one of {list(PARAMETER_SETS)} (default DeSmidt2020)",
+    "parameters": f"parameter set name, one of {list(PARAMETER_SETS)} (default DeSmidt2020), or a calibration "
+                  "file written by hybridopt calibrate (e.g. calibration.yaml, relative to this file)",
     "overrides": "mapping of parameter name -> value with unit, e.g. {structural_fraction: 0.3}",
     "battery": "the battery by pack-level specific energy instead of cell data, e.g. {specific_energy: 250 Wh/kg}",
     "payload": "design payload, a positive mass such as '400 lb' (required)",
@@ -60,6 +62,10 @@ TOP_KEYS = {
            "names: payload, a parameter, a design variable, mission.<segment name>.distance|duration",
     "vertical_takeoff_landing": "true (default) or false: every mission takes off at its takeoff mass and lands at "
                                 "its landing mass vertically, checked as hovers against the design's limits",
+    "published": "a real vehicle's published figures, e.g. {gross_mass: 600 kg, range: 40 km} (hybridopt calibrate)",
+    "source": "where the published figures are from: {title, publisher, date, url}",
+    "uncertainty": "standard deviations of parameters, e.g. {cell_capacity: 5 %, structural_fraction: 0.02}, or "
+                   "{from: calibration.yaml}: every output gets a first-order sigma",
 }
 
 
@@ -89,6 +95,9 @@ class Problem:
     mission_payload: float | None = None
     off_design: tuple[dict[str, Any], ...] = ()
     conditions: dict[str, float] = field(default_factory=dict)  # the given design condition (SI: m, K)
+    published: dict[str, float] = field(default_factory=dict)  # a real vehicle's published figures (SI)
+    reference: dict[str, str] = field(default_factory=dict)  # their source (title, publisher, date, url)
+    uncertainty: Any = None  # hybridopt.problem_vehicles.Uncertainty of the parameters, or None
 
     @property
     def arch(self) -> ModuleType:
@@ -156,6 +165,11 @@ def _architecture(ctx: Ctx, data: Mapping[str, Any]) -> tuple[str, ModuleType, P
         raise ctx.err("architecture", f"unknown architecture {arch!r}; {did_you_mean(arch, architectures.names())}"
                       f"allowed: {architectures.names()}")
     pset = data.get("parameters", "DeSmidt2020")
+    if vehicles.is_calibration_file(pset):  # a calibrated set: the report's values with the fitted ones
+        base = vehicles.calibrated(ctx, DeSmidt2020, pset)
+        overrides = checks.overrides(ctx, data, base, arch)
+        params, overrides = checks.battery(ctx, data, base.replace(**overrides) if overrides else base, overrides)
+        return arch, architectures.get(arch), params, overrides
     if not isinstance(pset, str) or pset not in PARAMETER_SETS:
         raise ctx.err("parameters", f"unknown parameter set {pset!r}; {did_you_mean(pset, PARAMETER_SETS)}"
                       f"allowed: {list(PARAMETER_SETS)}")
@@ -222,7 +236,8 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         overrides=overrides, sweep=sweep, pareto=studies.pareto(ctx, data.get("pareto"), A, bool(sweep)),
         mission=mission, mission_payload=mission_payload,
         off_design=studies.off_design(ctx, data, payload, params, vertical),
-        conditions=conditions)
+        conditions=conditions, published=vehicles.published(ctx, data), reference=vehicles.source(ctx, data),
+        uncertainty=vehicles.uncertainty(ctx, data, params))
 
 
 def json_schema() -> dict[str, Any]:

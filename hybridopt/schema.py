@@ -43,7 +43,11 @@ def json_schema() -> dict[str, Any]:
                     "additionalProperties": False, "properties": {
                         "x": {"type": "object", "minProperties": 1, "maxProperties": 1},
                         "y": {"type": "object", "minProperties": 1, "maxProperties": 1}}},
-            "parameters": {"enum": list(PARAMETER_SETS), "default": "DeSmidt2020"},
+            "parameters": {"anyOf": [{"enum": list(PARAMETER_SETS)}, {"type": "string", "pattern": r"\.ya?ml$"}],
+                           "default": "DeSmidt2020", "description": TOP_KEYS["parameters"]},
+            "published": {"type": "object", "description": TOP_KEYS["published"]},
+            "source": {"type": "object", "description": TOP_KEYS["source"]},
+            "uncertainty": {"type": "object", "description": TOP_KEYS["uncertainty"]},
             "overrides": {"type": "object", "additionalProperties": False,
                           "properties": {n: {**quantity, "description": f"{DeSmidt2020.info(n)['doc']} "
                                              f"[{DeSmidt2020.info(n)['unit']}]"} for n in DeSmidt2020.names()}},

@@ -16,4 +16,11 @@ branches: {n_rotors: 8, drive: [geared, direct]}
 mission:
   - cruise: {distance: 16 km, speed: free}
 objective: gross_mass
+published: {range: 16 km}
+source:
+  title: Controversial Chinese drone maker DJI debuts a cargo carrier
+  publisher: The Register
+  date: 2023-08-22
+  url: https://forums.theregister.com/forum/all/2023/08/22/dji_flykart_30_cargo_drone/
+  note: 30 kg over 16 km with two batteries (also Yicai, 2023-09-26)
 output: out/vehicle_dji_flycart30

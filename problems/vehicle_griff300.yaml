@@ -13,4 +13,11 @@ design:
 branches: {n_rotors: 8, drive: [geared, direct]}
 objective: hover_endurance
 constraints: [gross_mass <= 300 kg]
+published: {gross_mass: 300 kg, empty_mass: 75 kg, hover_endurance: 45 min}
+source:
+  title: New drone can hoist 500 pounds
+  publisher: UAS Vision
+  date: 2016-12-29
+  url: https://uasvision.com/2016/12/29/new-drone-can-hoist-500-pounds
+  note: 225 kg payload, about 75 kg own weight, up to 45 min (also newsogoos, https://newsogoos.com/publication/10682)
 output: out/vehicle_griff300

@@ -18,4 +18,11 @@ off_design:
     payload: 0 kg
     mission: [{cruise: max}]
     objective: range
+published: {range: 30 km}
+source:
+  title: BAE Systems T-650 heavy-lift drone
+  publisher: New Atlas
+  date: 2021-09
+  url: https://newatlas.com/drones/bae-systems-t-650-heavy-lift-drone/
+  note: 300 kg over 30 km, 80 km without payload (planned figures)
 output: out/vehicle_malloy_t650

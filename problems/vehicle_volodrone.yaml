@@ -14,4 +14,10 @@ branches: {n_rotors: [4, 8], drive: [geared, direct]}
 mission:
   - cruise: {distance: 40 km, speed: free}
 objective: gross_mass
+published: {gross_mass: 600 kg, range: 40 km}
+source:
+  title: Volocopter conducts first public VoloDrone flight
+  publisher: AVweb
+  date: 2021-10
+  url: https://avweb.com/recent-updates/unmanned-vehicles/volocopter-conducts-first-public-volodrone-flight
 output: out/vehicle_volodrone
