@@ -1,5 +1,5 @@
 """Command line: ``hybridopt solve | sweep | pareto | sensitivity | plot | problems | schema | validate |
-transmission | match`` (also ``python -m hybridopt``).
+transmission | match | calibrate`` (also ``python -m hybridopt``).
 
 Exit status: 0 solved; 1 infeasible or failed (the result file says why); 2 bad input (one message, no
 traceback, nothing written); 130 interrupted (the points solved so far are written).
@@ -15,8 +15,8 @@ from pathlib import Path
 from typing import Any
 
 import hybridopt
+from hybridopt import cli_calibrate, cli_compare, interrupts, limits, units
 from hybridopt import cli_checks as chk
-from hybridopt import cli_compare, interrupts, limits, units
 from hybridopt.cli_output import Console, folder_for, notice_overwrite
 
 EPILOG = """examples:
@@ -100,6 +100,7 @@ def _parser() -> argparse.ArgumentParser:
     common(se)
     se.add_argument("--top", type=chk.integer(1), help="show only the N largest (default: all)")
     _other_commands(sub)
+    cli_calibrate.add_parser(sub)
     return ap
 
 
@@ -176,12 +177,9 @@ def _main(argv: Sequence[str] | None) -> int:
         return _transmission(args)
     if args.command == "match":
         return _match(args)
-    if args.command == "validate":
-        return _validate(args)
-    if args.command == "problems":
-        return _problems(args)
-    if args.command == "plot":
-        return _plot(args)
+    simple = {"validate": _validate, "problems": _problems, "plot": _plot, "calibrate": cli_calibrate.run}
+    if args.command in simple:
+        return simple[args.command](args)
     from hybridopt.problem import ProblemError
 
     try:

@@ -1,0 +1,136 @@
+"""``hybridopt calibrate FILE... --parameters NAME,NAME [--output DIR]``: fit model parameters to published
+vehicles (:mod:`hybridopt.calibration`) and write ``calibration.yaml``.
+
+The file's layout (issue 25): ``parameters: {NAME: {value, unit, standard_error}}`` (declared units, SI),
+``correlation`` (the parameters' correlation matrix, rows in the order of ``parameters``), ``vehicles: [{name,
+file, fitted, published, before, after, leave_one_out}]`` (each a mapping of quantity to ``{value, unit}``) and
+``summary: {median_error, worst_error, leave_one_out_median_error, leave_one_out_worst_error}`` (fractions), then
+the provenance. A problem file uses it with ``parameters: calibration.yaml``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+from typing import Any
+
+from hybridopt import cli_checks as chk
+from hybridopt.parameters import Parameters
+
+#: the most parameters one calibration fits (the issue's "at most about 6")
+MAX_PARAMETERS = 8
+
+
+def add_parser(sub: Any) -> None:
+    """The ``calibrate`` sub-command's arguments."""
+    c = sub.add_parser("calibrate", help="fit model parameters to published vehicles (problem files with a "
+                       "published: block); writes calibration.yaml")
+    c.add_argument("files", nargs="+", help="problem files (YAML) or shipped problem names of the vehicles")
+    c.add_argument("--parameters", required=True, type=_names, help="parameters to fit, comma separated, e.g. "
+                   "fixed_equipment_mass,structural_fraction")
+    c.add_argument("--output", default="out/calibration", type=chk.text("a folder path"),
+                   help="folder for calibration.yaml (default out/calibration)")
+    c.add_argument("--verbose", action="store_true", help=argparse.SUPPRESS)
+    c.add_argument("--quiet", action="store_true", help="print nothing but errors")
+
+
+def _names(text: str) -> tuple[str, ...]:
+    names = tuple(n.strip() for n in text.split(",") if n.strip())
+    allowed = Parameters.names()
+    bad = [n for n in names if n not in allowed]
+    if bad:
+        from hybridopt.suggest import did_you_mean
+
+        raise argparse.ArgumentTypeError(f"unknown parameter {bad[0]!r}; {did_you_mean(bad[0], allowed)}"
+                                         f"allowed: {', '.join(allowed)}")
+    if not names or len(set(names)) != len(names) or len(names) > MAX_PARAMETERS:
+        raise argparse.ArgumentTypeError(f"give 1 to {MAX_PARAMETERS} different parameter names")
+    return names
+
+
+def _qty(value: float, quantity: str) -> dict[str, Any] | None:
+    from hybridopt.quantities import KINDS, kind_of
+
+    unit = {"mass": "kg", "length": "km", "time": "min", "power": "kW"}.get(KINDS[kind_of(quantity)].dimension, "")
+    factor = {"km": 1e3, "min": 60.0, "kW": 1e3}.get(unit, 1.0)
+    return {"value": value / factor if math.isfinite(value) else None, "unit": unit}
+
+
+def _number(v: float) -> float | None:
+    return float(v) if math.isfinite(v) else None
+
+
+def document(result: dict[str, Any]) -> dict[str, Any]:
+    """calibration.yaml's content from :func:`hybridopt.calibration.calibrate`'s answer."""
+    from hybridopt.provenance import provenance
+
+    fit = result["fit"]
+    se = fit.standard_errors
+    pars = {n: {"value": float(v), "unit": Parameters.info(n)["unit"], "standard_error": _number(s)}
+            for n, v, s in zip(fit.names, fit.theta, se, strict=True)}
+    vehicles = []
+    for row in result["rows"]:
+        pr, q = row["problem"], row["quantity"]
+        vehicles.append({
+            "name": pr.name, "file": Path(pr.source).name, "fitted": row["fitted"],
+            "published": {k: _qty(v, k) for k, v in pr.published.items()},
+            "before": {q: _qty(row["before"], q)}, "after": {q: _qty(row["after"], q)},
+            "leave_one_out": {q: _qty(row["leave_one_out"], q)}})
+    summary = {k: _number(v) for k, v in result["summary"].items()}
+    return {"parameters": pars, "correlation": [[float(x) for x in r] for r in fit.correlation],
+            "vehicles": vehicles, "summary": summary,
+            "fit": {"iterations": fit.iterations, "converged": fit.converged,
+                    "residuals": [float(x) for x in fit.residuals]},
+            "provenance": provenance()}
+
+
+def run(args: argparse.Namespace) -> int:
+    """The command: load the vehicles, fit, write calibration.yaml (exit 2 on bad input, 1 if no fit)."""
+    from hybridopt import calibration, outputs, yaml_text
+    from hybridopt.problem import ProblemError
+
+    try:
+        problems = chk.load_problems(args)
+    except ProblemError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    for pr in problems:
+        if not hasattr(pr, "published"):
+            print(f"error: {pr.source}: a comparison file cannot be calibrated (one architecture per file)",
+                  file=sys.stderr)
+            return 2
+    folder = outputs.check_output_folder(args.output)
+    try:
+        result = calibration.calibrate(problems, args.parameters)
+    except ValueError as e:
+        print(f"error: no calibration: {e}", file=sys.stderr)
+        return 1
+    doc = document(result)
+    outputs.make_folder(folder)
+    path = outputs.write_text_atomic(folder / "calibration.yaml", yaml_text.dump(doc))
+    if not args.quiet:
+        _summary(doc, path)
+    return 0
+
+
+def _summary(doc: dict[str, Any], path: Path) -> None:
+    print("hybridopt calibrate: " + ", ".join(f"{n} = {p['value']:.5g} {p['unit']}"
+                                              + (f" +- {p['standard_error']:.2g}" if p["standard_error"] else "")
+                                              for n, p in doc["parameters"].items()))
+    for v in doc["vehicles"]:
+        (q, b), = v["before"].items()
+        pub = v["published"].get(q, {}).get("value")
+        a, lo = v["after"][q]["value"], v["leave_one_out"][q]["value"]
+
+        def f(x: float | None) -> str:
+            return "-" if x is None else f"{x:.0f}"
+
+        print(f"  {v['name'][:48]:<48} {q:<11} published {f(pub):>6}  before {f(b['value']):>6}  after "
+              f"{f(a):>6}  leave-one-out {f(lo):>6} {b['unit']}" + ("" if v["fitted"] else "  (not fitted)"))
+    s = doc["summary"]
+    print(f"  |predicted/published - 1| of the fitted: median {s['median_error']:.1%}, worst {s['worst_error']:.1%}; "
+          f"leave-one-out median {s['leave_one_out_median_error']:.1%}, worst {s['leave_one_out_worst_error']:.1%} "
+          f"(report's model: {s['before_median_error']:.1%}, {s['before_worst_error']:.1%})")
+    print(f"wrote: {path}")

@@ -1,0 +1,93 @@
+"""hybridopt calibrate (issue 25): the Levenberg-Marquardt fit, its standard errors and leave-one-out against
+the closed-form least squares of a log-linear model, then the command on real problem files (bad input, the
+file format, ``parameters: calibration.yaml``)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+import yaml
+
+from hybridopt import calibration as cal
+from hybridopt.cli import main
+from hybridopt.parameters import DeSmidt2020
+from hybridopt.problem import ProblemError, load_problem
+
+ROOT = Path(__file__).resolve().parents[1]
+NAMES = ("fixed_equipment_mass", "structural_fraction")
+RNG = np.random.default_rng(7)
+# ln y_i = c_i + X_i . theta: the log residuals are linear, so the fit, its covariance and leave-one-out are
+# those of ordinary least squares (closed form)
+X = RNG.uniform(0.0, 1.0, (7, 2)) * np.array([0.01, 2.0])
+C = RNG.uniform(5.0, 6.5, 7)
+TRUE = np.array([40.0, 0.32])
+PUB = np.exp(C + X @ TRUE + RNG.normal(0.0, 0.05, 7))
+
+
+def _vehicles(idx=range(7)):
+    return [SimpleNamespace(params=DeSmidt2020, published={"gross_mass": float(PUB[i])}, constraints=(), i=i)
+            for i in idx]
+
+
+def _model(pr, q, names, theta, gradient=True):
+    assert q == "gross_mass" and tuple(names) == NAMES
+    y = math.exp(C[pr.i] + X[pr.i] @ np.asarray(theta))
+    return cal.Prediction(y, X[pr.i].copy() if gradient else None)
+
+
+def _ols(idx):
+    A, b = X[idx], np.log(PUB[idx]) - C[idx]
+    theta = np.linalg.lstsq(A, b, rcond=None)[0]
+    r = A @ theta - b
+    return theta, r @ r / (len(idx) - 2) * np.linalg.inv(A.T @ A)
+
+
+def test_fit_is_least_squares_with_its_covariance():
+    f = cal.fit(_vehicles(), NAMES, evaluate=_model)
+    theta, cov = _ols(list(range(7)))
+    assert f.converged
+    np.testing.assert_allclose(f.theta, theta, rtol=1e-6)
+    np.testing.assert_allclose(f.standard_errors, np.sqrt(np.diag(cov)), rtol=1e-5)
+    assert abs(f.correlation[0, 1] - cov[0, 1] / math.sqrt(cov[0, 0] * cov[1, 1])) < 1e-5
+
+
+def test_leave_one_out_predicts_each_vehicle_from_the_others():
+    vs = _vehicles()
+    full = cal.fit(vs, NAMES, evaluate=_model)
+    loo = cal.leave_one_out(vs, NAMES, full, evaluate=_model)
+    for k in range(7):
+        theta, _ = _ols([i for i in range(7) if i != k])
+        assert loo[k] == pytest.approx(math.exp(C[k] + X[k] @ theta), rel=1e-6)
+
+
+def test_errors_are_fractions_and_a_missing_prediction_is_the_worst():
+    e = cal.errors([110.0, 80.0, math.nan], [100.0, 100.0, 100.0])
+    assert e["median"] == pytest.approx(0.2) and e["worst"] == math.inf
+
+
+def test_bad_parameter_name_is_exit_2(capsys):
+    code = main(["calibrate", str(ROOT / "problems/vehicle_volodrone.yaml"), "--parameters", "fixed_equipment_mas"])
+    assert code == 2 and "did you mean 'fixed_equipment_mass'" in capsys.readouterr().err
+
+
+def test_calibration_file_sets_the_parameters_and_overrides_apply_on_top(tmp_path):
+    (tmp_path / "calibration.yaml").write_text(yaml.safe_dump({"parameters": {
+        "fixed_equipment_mass": {"value": 55.0, "unit": "kg", "standard_error": 5.0},
+        "structural_fraction": {"value": 0.3, "unit": "-", "standard_error": 0.01}},
+        "correlation": [[1.0, -0.5], [-0.5, 1.0]]}))
+    text = (ROOT / "problems/vehicle_volodrone.yaml").read_text()
+    (tmp_path / "v.yaml").write_text(text + "parameters: calibration.yaml\noverrides: {structural_fraction: 0.28}\n"
+                                     "uncertainty: {from: calibration.yaml, cell_capacity: 5 %}\n")
+    pr = load_problem(tmp_path / "v.yaml")
+    assert pr.params.fixed_equipment_mass == 55.0 and pr.params.structural_fraction == 0.28
+    u = pr.uncertainty
+    assert u.names == ("fixed_equipment_mass", "structural_fraction", "cell_capacity")
+    assert u.sigma[2] == pytest.approx(0.05 * DeSmidt2020.cell_capacity)
+    assert u.covariance[0, 1] == pytest.approx(-0.5 * 5.0 * 0.01) and u.covariance[0, 2] == 0.0
+    (tmp_path / "w.yaml").write_text(text + "parameters: nothere.yaml\n")
+    with pytest.raises(ProblemError, match="parameters: cannot read the calibration file 'nothere.yaml'"):
+        load_problem(tmp_path / "w.yaml")
