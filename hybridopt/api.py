@@ -222,6 +222,10 @@ def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, p
     no branch is feasible and ``explain``, ``infeasibility`` says why in words: each user constraint with the
     best value the others allow (one more solve per constraint), else the physical limits met. ``processes``
     2: half the branches solved by a forked child (the same solutions; ``hybridopt solve`` does)."""
+    if problem.chance:  # issue 25: posed first-order, iterated on the best branch
+        from hybridopt.uncertainty import solve_with_chance
+
+        return solve_with_chance(problem)
     branches = problem.branches()
     sols = _solve_branches(problem, branches, processes)
     solved = [s for s in sols if s.success]
@@ -229,6 +233,10 @@ def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, p
         sols = [s if s.success else _retry_from(problem, br, s, solved) for br, s in zip(branches, sols, strict=True)]
     best = best_of(sols)
     res = ProblemResult(problem, sols, best)
+    if problem.uncertainty is not None:  # issue 25: a first-order sigma on every output of every branch
+        from hybridopt.uncertainty import attach
+
+        attach(problem, res)
     if best is None and explain:
         from hybridopt.infeasibility import explain as why
 

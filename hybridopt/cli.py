@@ -252,6 +252,7 @@ def _solve(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> 
         con.say(report.summary(result, args.units))
         notice_overwrite(con, folder)
         written = report.write_result(result, folder, plots=not args.no_plots, system=args.units, plotter=plotter)
+    written += cli_calibrate.monte_carlo(args, result, Path(folder), con)  # --monte-carlo N (issue 25)
     con.wrote(written)
     code = 0 if result.best is not None else 1
     con.emit(lambda: {"command": "solve", "exit_status": code, "folder": folder, "written": written,

@@ -34,6 +34,7 @@ def add_parser(sub: Any) -> None:
                    help="folder for calibration.yaml (default out/calibration)")
     c.add_argument("--verbose", action="store_true", help=argparse.SUPPRESS)
     c.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    add_monte_carlo(sub)
 
 
 def _names(text: str) -> tuple[str, ...]:
@@ -134,3 +135,57 @@ def _summary(doc: dict[str, Any], path: Path) -> None:
           f"leave-one-out median {s['leave_one_out_median_error']:.1%}, worst {s['leave_one_out_worst_error']:.1%} "
           f"(report's model: {s['before_median_error']:.1%}, {s['before_worst_error']:.1%})")
     print(f"wrote: {path}")
+
+
+def add_monte_carlo(sub: Any) -> None:
+    """``hybridopt solve FILE --monte-carlo N``: the flag on the solve command."""
+    s = sub.choices["solve"]
+    s.add_argument("--monte-carlo", type=chk.integer(2), metavar="N", help="with an uncertainty: section, check "
+                   "the first-order sigmas by solving the best branch at N sampled parameter sets "
+                   "(monte_carlo.yaml, monte_carlo.csv)")
+    s.add_argument("--seed", type=chk.integer(0), default=0, help="random seed of --monte-carlo (default 0)")
+
+
+def monte_carlo(args: argparse.Namespace, result: Any, folder: Path, con: Any) -> list[Path]:
+    """The --monte-carlo check of a solve: sample statistics next to the first-order sigmas, written to the
+    solve's folder; nothing without the flag, an uncertainty section or a design."""
+    from hybridopt import outputs, uncertainty, yaml_text
+    from hybridopt.quantities import to_display
+
+    n, problem = getattr(args, "monte_carlo", None), result.problem
+    if not n:
+        return []
+    if problem.uncertainty is None or result.best is None:
+        con.say("--monte-carlo: nothing to check (no uncertainty: section, or no design)")
+        return []
+    mc = uncertainty.monte_carlo(problem, result, n, seed=args.seed, outputs=("gross_mass", "range"),
+                                 workers=getattr(args, "workers", None) or 1)
+    doc: dict[str, Any] = {"samples": mc["samples"], "solved": mc["solved"], "seed": args.seed, "outputs": {}}
+    lines = [f"monte carlo ({mc['solved']} of {n} samples solved): sample sigma vs first order"]
+    for k, st in mc["outputs"].items():
+        kind = result.best.kinds.get(k, "dimensionless")
+
+        def d(v: float, kind: str = kind) -> float | None:
+            if not math.isfinite(v):
+                return None
+            return float(to_display(v, kind, args.units)[0] - to_display(0.0, kind, args.units)[0])
+
+        unit = to_display(1.0, kind, args.units)[1]
+        doc["outputs"][k] = {"unit": unit, "nominal": d(st["nominal"]), "mean": d(st["mean"]),
+                             "sigma": d(st["sigma"]), "first_order_sigma": d(st["first_order_sigma"])}
+        ratio = st["sigma"] / st["first_order_sigma"] if st["first_order_sigma"] else math.nan
+        lines.append(f"  {k:<24} sigma {d(st['sigma']) or math.nan:.4g} {unit} (first order "
+                     f"{d(st['first_order_sigma']) or math.nan:.4g}; ratio {ratio:.3f})")
+    if problem.chance:  # the chance constraint's share of samples met by the frozen design
+        q, op, bound, prob = problem.chance[0]
+        ch = uncertainty.chance_monte_carlo(problem, result.best, n, seed=args.seed,
+                                            workers=getattr(args, "workers", None) or 1)
+        doc["chance"] = {"constraint": f"P({q} {op} {bound:g} m) >= {prob:g}", **ch}
+        lines.append(f"  chance constraint P({q} {op} {bound:g} m) >= {prob:g}: met by {ch['probability']:.2%} of "
+                     f"{ch['solved']} frozen-design samples")
+    con.say("\n".join(lines))
+    names = list(problem.uncertainty.names) + list(mc["outputs"])
+    csv = ",".join(["status", *names]) + "\n" + "".join(
+        ",".join([r["status"], *(f"{r.get(c, math.nan):.10g}" for c in names)]) + "\n" for r in mc["rows"])
+    return [outputs.write_text_atomic(folder / "monte_carlo.yaml", yaml_text.dump(doc)),
+            outputs.write_text_atomic(folder / "monte_carlo.csv", csv)]

@@ -98,6 +98,7 @@ class Problem:
     published: dict[str, float] = field(default_factory=dict)  # a real vehicle's published figures (SI)
     reference: dict[str, str] = field(default_factory=dict)  # their source (title, publisher, date, url)
     uncertainty: Any = None  # hybridopt.problem_vehicles.Uncertainty of the parameters, or None
+    chance: tuple[tuple[str, str, float, float], ...] = ()  # (quantity, op, SI bound, probability)
 
     @property
     def arch(self) -> ModuleType:
@@ -223,7 +224,8 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
 
         mission = replace(mission, vertical=design_checks(mission, mission_payload))
     objective, sense = checks.objective(ctx, data, A, mission)
-    cons, ctext = checks.constraints(ctx, data, A, mission)
+    plain = {**data, "constraints": [c for c in data.get("constraints") or [] if not vehicles.is_chance(c)]}
+    cons, ctext = checks.constraints(ctx, plain if "constraints" in data else data, A, mission)
     variants = checks.variants(ctx, data, A)
     checks.variant_quantities(ctx, A, variants, objective, cons, design)
     multistart, verbose = checks.solver(ctx, data)
@@ -237,7 +239,8 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         mission=mission, mission_payload=mission_payload,
         off_design=studies.off_design(ctx, data, payload, params, vertical),
         conditions=conditions, published=vehicles.published(ctx, data), reference=vehicles.source(ctx, data),
-        uncertainty=vehicles.uncertainty(ctx, data, params))
+        uncertainty=(unc := vehicles.uncertainty(ctx, data, params)),
+        chance=vehicles.chance(ctx, data, unc is not None))
 
 
 def json_schema() -> dict[str, Any]:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import datetime
 import math
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -161,3 +162,36 @@ def uncertainty(ctx: Ctx, data: Mapping[str, Any], params: Parameters) -> Uncert
         corr[i:i + len(b), i:i + len(b)] = b
         i += len(b)
     return Uncertainty(tuple(names), tuple(sig), tuple(tuple(float(x) for x in row) for row in corr))
+
+
+_CHANCE = re.compile(r"^\s*P\(\s*([A-Za-z_][\w.]*)\s*(>=|<=)\s*([^)]+?)\s*\)\s*>=\s*([0-9.eE+-]+\s*%?)\s*$")
+
+
+def is_chance(text: Any) -> bool:
+    """Whether a ``constraints`` entry is a chance constraint ``P(q >= b) >= p``."""
+    return isinstance(text, str) and text.strip().startswith("P(")
+
+
+def chance(ctx: Ctx, data: Mapping[str, Any], has_uncertainty: bool) -> tuple[tuple[str, str, float, float], ...]:
+    """The chance constraints of the ``constraints`` list: (quantity, op, SI bound, probability)."""
+    out = []
+    for i, c in enumerate(data.get("constraints") or []):
+        if not is_chance(c):
+            continue
+        key = f"constraints[{i}]"
+        m = _CHANCE.match(c)
+        if m is None:
+            raise ctx.err(key, f"cannot read {c!r}; write a chance constraint as 'P(range >= 30 km) >= 0.95'")
+        q, op, bound, prob = m.groups()
+        if q != "range" or op != ">=":
+            raise ctx.err(key, "a chance constraint bounds the frozen design's range from below: "
+                          "'P(range >= 30 km) >= 0.95'")
+        p = float(prob.rstrip("% ")) / (100.0 if prob.strip().endswith("%") else 1.0)
+        if not 0.5 <= p < 1.0:
+            raise ctx.err(key, f"the probability must be in [0.5, 1), got {prob!r}")
+        if not has_uncertainty:
+            raise ctx.err(key, "a chance constraint needs an uncertainty: section (the parameters' sigmas)")
+        out.append((q, op, ctx.qty(key, bound, KINDS[kind_of(q)].dimension), p))
+    if len(out) > 1:
+        raise ctx.err("constraints", "at most one chance constraint")
+    return tuple(out)

@@ -30,7 +30,10 @@ def _row(sol: Solution, name: str, system: str, label: str | None = None) -> str
     if name not in sol.values:
         return None
     v, u = sol.display(name, system)
-    return f"  {label or name:<28} {_fmt(v):>12} {u}".rstrip()
+    s = sol.sigma.get(name) if sol.sigma else None  # with uncertainty: "872 +- 41 lb"
+    top = to_display(sol.values[name] + s, sol.kinds.get(name, "dimensionless"), system)[0] if s else v
+    pm = f" +- {_fmt(top - v)}" if s else ""
+    return f"  {label or name:<28} {_fmt(v):>12}{pm} {u}".rstrip()
 
 
 def fmt_objective(sol: Solution, system: str = "us") -> str:

@@ -193,6 +193,17 @@ def _finite(v: Any) -> Any:
     return (v if math.isfinite(v) else None) if isinstance(v, float) else v
 
 
+def _with_sigma(sol: Any, name: str, v: float, system: str) -> dict[str, Any]:
+    """``{value, unit}`` of an output, with ``sigma`` (same unit) where the problem has an ``uncertainty``."""
+    kind = sol.kinds.get(name, kind_of(name))
+    q = quantity(v, kind, system)
+    sig = sol.sigma.get(name) if getattr(sol, "sigma", None) else None
+    if sig is not None:
+        top = quantity(v + sig, kind, system)["value"]
+        q["sigma"] = _finite(top - q["value"]) if top is not None and q["value"] is not None else None
+    return q
+
+
 def solution_dict(sol: Any, params: Parameters, system: str = "us") -> dict[str, Any]:
     """One solved branch for ``result.yaml``: values, parameters and sensitivities as ``{value, unit}`` in the
     display units of ``system``; constraint residuals and multipliers in the SI unit of each constraint."""
@@ -207,7 +218,7 @@ def solution_dict(sol: Any, params: Parameters, system: str = "us") -> dict[str,
                       # an infeasible or failed branch has no objective value (its last iterate is no design)
                       **quantity(sol.objective if sol.success else None, sol.objective_kind, system)},
         "iterations": sol.iterations, "wall_time": {"value": sol.wall_time, "unit": "s"},
-        "values": {k: quantity(v, sol.kinds.get(k, kind_of(k)), system) for k, v in sol.values.items()},
+        "values": {k: _with_sigma(sol, k, v, system) for k, v in sol.values.items()},
         "parameters": par,
         "sensitivities": {r["name"]: {"value": _finite(r["per_user_unit"]), "unit": r["unit"]} for r in sens},
         "log_sensitivities": {r["name"]: {"value": _finite(r["log_sensitivity"]), "unit": "% per %"}

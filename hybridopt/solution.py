@@ -130,6 +130,7 @@ class Solution:
     branch: str = ""  # the branch's display name (results, CSV)
     branch_value: Any = field(default=None, repr=False, compare=False)  # the Branch itself (look-ups)
     extra: dict[str, Any] = field(default_factory=dict)
+    sigma: dict[str, float] = field(default_factory=dict, repr=False)  # first-order sigma (SI), with uncertainty
 
     def __getitem__(self, name: str) -> float:
         return self.values[name]

@@ -1,0 +1,179 @@
+"""Uncertainty on every answer (issue 25): first-order standard deviations of the outputs from the exact
+sensitivities, their Monte Carlo check, and first-order chance constraints.
+
+A problem's ``uncertainty`` gives the parameters' covariance Sigma (:class:`hybridopt.problem_vehicles.
+Uncertainty`). With J = dy/dp the exact sensitivities of the optimum (:mod:`hybridopt.parametric`; the design
+re-optimised for each parameter value, as the Monte Carlo's samples are), the first-order covariance of the
+outputs is J Sigma J^T (the delta method, e.g. JCGM 100:2008 "GUM", Eq 13); each output's sigma is the root of
+its diagonal entry. The Monte Carlo draws the parameters from N(p, Sigma) (clipped to their physical ranges)
+and solves every sample on the study runner (:func:`hybridopt.studies.run_points`).
+
+A chance constraint ``P(range >= b) >= P`` is on the frozen design (its sizing decisions fixed, the rest of the
+vehicle sized by the model at the true parameters, flown as far as it goes): posed first-order as
+``range - z sigma >= b``, z the standard normal quantile of P and sigma the frozen design's first-order sigma
+(exact: the envelope theorem of its range). sigma depends on the design, so the bound is iterated to a fixed
+point: solve with ``range >= b + z sigma``, recompute sigma at the new design, re-solve (a few solves).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+from statistics import NormalDist
+from typing import Any
+
+import numpy as np
+
+from hybridopt import api
+from hybridopt.parameters import Parameters
+from hybridopt.parametric import output_sensitivities
+
+#: relative change of the chance margin that ends the fixed-point iteration; its iteration cap
+CHANCE_TOL, CHANCE_ITERATIONS = 1e-4, 12
+
+
+def output_sigmas(problem: Any, sol: Any, options: Any = None) -> dict[str, float]:
+    """First-order standard deviation [SI] of every output of a solution of ``problem`` (NaN: no design)."""
+    u = problem.uncertainty
+    br = api.branch_of(problem, sol)
+    solver = api.problem_solver(problem, br, options)
+    sens = output_sensitivities(solver, sol, list(u.names), api._bounds(problem, br, solver))
+    cov = u.covariance
+    return {k: float(math.sqrt(max(float(g @ cov @ g), 0.0))) if np.all(np.isfinite(g)) else math.nan
+            for k, g in sens.items()}
+
+
+def attach(problem: Any, result: Any) -> None:
+    """Set ``sigma`` (output name -> SI standard deviation) on every successful branch solution."""
+    if problem.uncertainty is None:
+        return
+    for sol in result.solutions:
+        if sol.success:
+            sol.sigma = output_sigmas(problem, sol)
+
+
+def samples(problem: Any, n: int, seed: int = 0) -> list[dict[str, float]]:
+    """``n`` parameter points drawn from N(p, Sigma) of the problem's uncertainty, clipped to their ranges."""
+    u = problem.uncertainty
+    mean = np.array([getattr(problem.params, k) for k in u.names])
+    draws = np.random.default_rng(seed).multivariate_normal(mean, u.covariance, size=n, method="eigh")
+    for j, k in enumerate(u.names):
+        r = Parameters.range(k)
+        lo = r.lo + (1e-9 * max(abs(r.lo), 1.0) if r.lo_open else 0.0)
+        hi = r.hi - (1e-9 * max(abs(r.hi), 1.0) if r.hi_open else 0.0)
+        draws[:, j] = np.clip(draws[:, j], lo, hi)
+    return [dict(zip(u.names, map(float, row), strict=True)) for row in draws]
+
+
+def monte_carlo(problem: Any, result: Any, n: int, *, seed: int = 0, outputs: Sequence[str] = (),
+                workers: int | None = 1) -> dict[str, Any]:
+    """The best branch solved at ``n`` sampled parameter sets: each output's sample mean and standard deviation
+    next to the first-order sigma, and the rows (SI)."""
+    from hybridopt import studies
+
+    best = result.best
+    if problem.chance:  # the chance design's own problem: its range bound at the fixed point's margin
+        q, op, bound, _ = problem.chance[0]
+        margin = best.extra["chance"]["margin"]
+        problem = dataclasses.replace(problem, chance=(), constraints=(*problem.constraints, (q, op, bound + margin)))
+    bi = [b.name for b in problem.branches()].index(best.branch)
+    names = list(dict.fromkeys([*outputs, problem.objective]))
+    rows, interrupted = studies.run_points(problem, [(bi, samples(problem, n, seed))], workers=workers,
+                                           record=names)
+    ok = [r for r in rows if r["status"] in ("optimal", "acceptable")]
+    sig = getattr(best, "sigma", None) or output_sigmas(problem, best)
+    stats = {}
+    for k in names:
+        v = np.array([r[k] for r in ok if k in r and math.isfinite(r[k])])
+        stats[k] = {"nominal": float(best[k]), "first_order_sigma": sig.get(k, math.nan),
+                    "mean": float(v.mean()) if v.size else math.nan,
+                    "sigma": float(v.std(ddof=1)) if v.size > 1 else math.nan}
+    return {"samples": n, "solved": len(ok), "interrupted": interrupted, "outputs": stats, "rows": rows}
+
+
+def z_value(probability: float) -> float:
+    """Standard normal quantile of ``probability`` (1.645 at 0.95)."""
+    return NormalDist().inv_cdf(probability)
+
+
+def frozen_problem(problem: Any, design: Any, quantity: str = "range") -> Any:
+    """The frozen design as a problem: its sizing decisions (the architecture's ``SIZING_VARIABLES``: battery
+    mass and gear ratio, fuel load, ...) fixed at ``design``'s values on its branch, the rest of the vehicle
+    sized by the model at the (sampled) parameters, flown for the most ``quantity`` (the cruise speed free)."""
+    br = api.branch_of(problem, design)
+    fixed = {k: {"fixed": float(design[k])} for k in problem.arch.SIZING_VARIABLES
+             if k in design.values and k not in br.inactive}
+    spec = {k: (getattr(br, k),) for k in problem.branch_spec if hasattr(br, k)}
+    return dataclasses.replace(problem, design={**problem.design, **fixed}, objective=quantity, sense="max",
+                               constraints=(), constraint_text=(), chance=(), branch_spec=spec or problem.branch_spec,
+                               sweep={}, pareto={}, off_design=())
+
+
+def frozen_sigma(problem: Any, design: Any, quantity: str = "range") -> tuple[Any, float]:
+    """The frozen design's most ``quantity`` (:func:`frozen_problem`) and its first-order sigma (envelope
+    theorem: the objective's sensitivities are exact)."""
+    fp = frozen_problem(problem, design, quantity)
+    off = api.solve_branch(fp, api.branch_of(problem, design))
+    if not off.success:
+        return off, math.nan
+    u = problem.uncertainty
+    g = np.array([off.sensitivities[k] for k in u.names])
+    return off, float(math.sqrt(max(float(g @ u.covariance @ g), 0.0)))
+
+
+def solve_chance(problem: Any, quantity: str, op: str, bound: float, probability: float) -> dict[str, Any]:
+    """The problem with ``P(quantity op bound) >= probability`` posed first-order (module doc): ``quantity`` of
+    the frozen design (:func:`frozen_case`) at least ``bound + z sigma``, iterated to a fixed point (each
+    iterate a solve with the constraint ``quantity >= bound + z sigma`` of the last design's sigma). Returns the
+    design, the margin z sigma, the frozen design's case solution and the history."""
+    z = z_value(probability)
+    margin, history, off, sol = 0.0, [], None, None
+    for _ in range(CHANCE_ITERATIONS):
+        pr = dataclasses.replace(problem, constraints=(*problem.constraints, (quantity, op, bound + margin)))
+        res = api.solve(pr, speed_sweep=False, explain=False)
+        if res.best is None:
+            return {"solution": None, "margin": margin, "history": history, "z": z}
+        sol = res.best
+        off, sigma = frozen_sigma(problem, sol, quantity)
+        if not math.isfinite(sigma):
+            break
+        history.append({"margin": z * sigma, "sigma": sigma, "value": float(off[quantity])})
+        done = abs(z * sigma - margin) <= CHANCE_TOL * max(abs(bound), 1e-9)
+        margin = z * sigma
+        if done:
+            break
+    return {"solution": sol, "margin": margin, "history": history, "z": z, "frozen": off, "problem": pr}
+
+
+def chance_monte_carlo(problem: Any, design: Any, n: int, seed: int = 0, workers: int | None = 1
+                       ) -> dict[str, Any]:
+    """The frozen design (:func:`frozen_problem`) at ``n`` sampled parameter sets on the study runner: the share
+    of samples whose ``quantity`` meets the chance constraint's bound."""
+    from hybridopt import studies
+
+    q, op, bound, _ = problem.chance[0]
+    fp = frozen_problem(problem, design, q)
+    rows, _ = studies.run_points(fp, [(0, samples(problem, n, seed))], workers=workers, record=[q])
+    v = np.array([r[q] for r in rows if r["status"] in ("optimal", "acceptable") and math.isfinite(r[q])])
+    return {"samples": n, "solved": int(v.size), "probability": float((v >= bound).mean()) if v.size else math.nan,
+            "mean": float(v.mean()) if v.size else math.nan, "sigma": float(v.std(ddof=1)) if v.size > 1 else math.nan}
+
+
+def solve_with_chance(problem: Any) -> Any:
+    """:func:`hybridopt.api.solve` of a problem with a chance constraint: the first-order chance design of its
+    best branch (:func:`solve_chance`), the margin and the frozen design's case in ``extra["chance"]``."""
+    q, op, bound, prob = problem.chance[0]
+    plain = dataclasses.replace(problem, chance=())
+    got = solve_chance(plain, q, op, bound, prob)
+    sol = got["solution"]
+    if sol is None:
+        return api.solve(plain, speed_sweep=False)
+    sol.extra["chance"] = {"constraint": f"P({q} {op} {bound:g} SI) >= {prob:g}", "z": got.get("z"),
+                           "margin": got["margin"], "iterations": len(got["history"]),
+                           "frozen_design_value": got["history"][-1]["value"] if got["history"] else None,
+                           "frozen_design_sigma": got["history"][-1]["sigma"] if got["history"] else None}
+    res = api.ProblemResult(problem, [sol], sol if sol.success else None)
+    if problem.uncertainty is not None and sol.success:
+        sol.sigma = output_sigmas(got["problem"], sol)
+    return res

@@ -1,0 +1,97 @@
+"""Uncertainty on every answer (issue 25): the first-order sigmas (J Sigma J^T from the exact sensitivities)
+against Monte Carlo samples of the same model, the first-order chance constraint against the share of samples
+that meet it, the result file's sigma entries and the bad input of the uncertainty section.
+
+The Monte Carlo tolerance: the issue's 10 % plus three standard errors of a sample standard deviation,
+3 / sqrt(2 (n - 1)) (normal samples); of a sampled probability, 3 sqrt(p (1 - p) / n) plus the issue's 1 point.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from hybridopt import api
+from hybridopt import uncertainty as U
+from hybridopt.problem import ProblemError, load_problem, problem_from_dict
+from hybridopt.result_files import solution_dict
+
+PROBLEMS = Path(__file__).resolve().parents[1] / "problems"
+
+
+def _check(file: str, n: int, tol: float) -> dict:
+    pr = load_problem(PROBLEMS / file)
+    res = api.solve(pr, speed_sweep=False, explain=False)
+    mc = U.monte_carlo(pr, res, n, outputs=("gross_mass", pr.objective))
+    assert mc["solved"] == n
+    for k in ("gross_mass", pr.objective):
+        st = mc["outputs"][k]
+        assert st["sigma"] == pytest.approx(st["first_order_sigma"], rel=tol), k
+    return {"problem": pr, "result": res}
+
+
+def _tol(n: int) -> float:
+    return 0.10 + 3.0 / math.sqrt(2 * (n - 1))
+
+
+@pytest.mark.parametrize("file", ["uncertainty_quickstart.yaml", "uncertainty_hybrid_dropoff.yaml"])
+def test_first_order_sigma_matches_a_small_monte_carlo(file):
+    _check(file, 120, _tol(120))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("file", ["uncertainty_quickstart.yaml", "uncertainty_hybrid_dropoff.yaml"])
+def test_first_order_sigma_matches_5000_samples_within_10_percent(file):
+    _check(file, 5000, 0.10)
+
+
+def _chance(n: int, tol: float) -> None:
+    pr = load_problem(PROBLEMS / "chance_range_30km.yaml")
+    res = api.solve(pr, speed_sweep=False, explain=False)
+    best = res.best
+    info = best.extra["chance"]
+    # the design meets the first-order bound: frozen range - z sigma = 30 km at the fixed point
+    assert info["frozen_design_value"] - info["z"] * info["frozen_design_sigma"] == pytest.approx(30e3, rel=1e-3)
+    mc = U.chance_monte_carlo(pr, best, n)
+    assert mc["solved"] == n
+    assert mc["probability"] == pytest.approx(0.95, abs=tol)
+
+
+def test_chance_constraint_is_met_by_a_small_monte_carlo():
+    _chance(250, 0.01 + 3 * math.sqrt(0.95 * 0.05 / 250))
+
+
+@pytest.mark.slow
+def test_chance_constraint_is_met_by_5000_samples_within_one_point():
+    _chance(5000, 0.01)
+
+
+def test_result_file_values_carry_sigma_and_the_summary_shows_it():
+    from hybridopt.report import summary
+
+    pr = load_problem(PROBLEMS / "uncertainty_quickstart.yaml")
+    res = api.solve(pr, speed_sweep=False, explain=False)
+    d = solution_dict(res.best, pr.params, "si")
+    g = d["values"]["gross_mass"]
+    assert g["unit"] == "kg" and g["sigma"] == pytest.approx(res.best.sigma["gross_mass"], rel=1e-9)
+    assert all("sigma" in v for v in d["values"].values())
+    assert f"+- {res.best.sigma['gross_mass'] / 0.45359237:.4g}" in summary(res, "us")
+
+
+BASE = {"architecture": "battery_electric", "payload": "400 lb", "objective": "range"}
+
+
+@pytest.mark.parametrize("section, message", [
+    ({"uncertainty": {"fixed_equipment_mass": "5 %"}}, "a relative sigma needs a positive percentage and a nonzero"),
+    ({"uncertainty": {"cell_capaciti": "5 %"}}, "did you mean 'cell_capacity'"),
+    ({"uncertainty": {"cd0": -0.001}}, "must be positive"),
+    ({"constraints": ["P(range >= 30 km) >= 0.95"]}, "needs an uncertainty: section"),
+    ({"uncertainty": {"cd0": "5 %"}, "constraints": ["P(range >= 30 km) >= 1.5"]}, "must be in [0.5, 1)"),
+    ({"published": {"gross_weight": "600 kg"}}, "published.gross_weight: unknown key"),
+])
+def test_bad_uncertainty_input_names_the_key(section, message):
+    with pytest.raises(ProblemError) as e:
+        problem_from_dict({**BASE, **section}, source="p.yaml")
+    assert message in str(e.value)
