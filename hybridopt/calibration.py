@@ -111,6 +111,22 @@ def _clip(names: Sequence[str], theta: np.ndarray) -> np.ndarray:
     return out
 
 
+def _pushed_out(names: Sequence[str], theta: np.ndarray, direction: np.ndarray) -> np.ndarray:
+    """The parameters on a bound of their range that ``direction`` points out of."""
+    bound = _clip(names, np.where(direction > 0, np.inf, -np.inf))  # the bound each direction heads for
+    return (np.abs(theta - bound) <= 1e-12 * np.maximum(1.0, np.abs(theta))) & (direction != 0)
+
+
+def _step(A: np.ndarray, g: np.ndarray, mu: float, held: np.ndarray) -> np.ndarray:
+    """The damped Gauss-Newton step in the scaled parameters, 0 for the held ones."""
+    step = np.zeros(len(g))
+    free = ~held
+    if free.any():
+        Af = A[np.ix_(free, free)]
+        step[free] = -np.linalg.solve(Af + mu * (np.diag(np.diag(Af)) + 1e-12 * np.eye(int(free.sum()))), g[free])
+    return step
+
+
 def _evaluate(vehicles: Sequence[Problem], names: Sequence[str], theta: np.ndarray,
               evaluate: Callable[..., Prediction]) -> tuple[np.ndarray, np.ndarray] | None:
     """Residuals and Jacobian of every vehicle at ``theta`` (None if a vehicle has no design there)."""
@@ -127,7 +143,7 @@ def _evaluate(vehicles: Sequence[Problem], names: Sequence[str], theta: np.ndarr
 
 
 def fit(vehicles: Sequence[Problem], names: Sequence[str], theta0: Sequence[float] | None = None, *,
-        evaluate: Callable[..., Prediction] = predict, tol: float = 1e-9) -> Fit:
+        evaluate: Callable[..., Prediction] = predict, tol: float = 1e-7) -> Fit:
     """Levenberg-Marquardt fit of ``names`` to the vehicles' published quantities (see the module doc).
 
     ``theta0``: the starting values (default: the first vehicle's parameter values). Raises ``ValueError``
@@ -145,21 +161,23 @@ def fit(vehicles: Sequence[Problem], names: Sequence[str], theta0: Sequence[floa
         history.append(cost)
         Js = J * s  # in scaled parameters u = theta / s
         A, g = Js.T @ Js, Js.T @ r
+        # a parameter on a bound of its range that the step would push out of it is held there (projected)
+        held = _pushed_out(names, theta, -g)
         while True:
-            step = -np.linalg.solve(A + mu * (np.diag(np.diag(A)) + 1e-12 * np.eye(len(names))), g)
+            step = _step(A, g, mu, held)
             trial = _clip(names, theta + s * step)
             got = _evaluate(vehicles, names, trial, evaluate)
             if got is not None and 0.5 * float(got[0] @ got[0]) < cost:
                 break
             mu *= 10.0
-            if mu > 1e8:
+            if mu > 1e6:
                 got = None
                 break
         if got is None:  # no step lowers the cost: a (bounded) minimum
             converged = True
             break
         new_cost = 0.5 * float(got[0] @ got[0])
-        small = np.max(np.abs((trial - theta) / s)) < 1e-7 or cost - new_cost < tol * max(cost, 1e-12)
+        small = np.max(np.abs((trial - theta) / s)) < 1e-6 or cost - new_cost < tol * max(cost, 1e-12)
         theta, (r, J), cost, mu = trial, got, new_cost, max(mu / 10.0, 1e-9)
         if small:
             converged = True

@@ -189,6 +189,9 @@ def chance(ctx: Ctx, data: Mapping[str, Any], has_uncertainty: bool) -> tuple[tu
         p = float(prob.rstrip("% ")) / (100.0 if prob.strip().endswith("%") else 1.0)
         if not 0.5 <= p < 1.0:
             raise ctx.err(key, f"the probability must be in [0.5, 1), got {prob!r}")
+        if "mission" in data:
+            raise ctx.err(key, "a chance constraint is for a problem without mission: (the frozen design flown as "
+                          "far as it goes)")
         if not has_uncertainty:
             raise ctx.err(key, "a chance constraint needs an uncertainty: section (the parameters' sigmas)")
         out.append((q, op, ctx.qty(key, bound, KINDS[kind_of(q)].dimension), p))

@@ -24,6 +24,7 @@ from hybridopt.provenance import file_sha256, provenance
 from hybridopt.validation import common
 from hybridopt.validation.battery_electric import battery_electric_rows
 from hybridopt.validation.common import CLOSEST, CLOSEST_LABEL, closest
+from hybridopt.validation.fleet import fleet_lines
 from hybridopt.validation.ic_engine import ic_engine_rows
 from hybridopt.validation.section5 import ARCHS, section5_rows
 from hybridopt.validation.series_hybrid import series_hybrid_rows
@@ -52,7 +53,9 @@ def validate(problems: str | Path | None = None, output: str | Path = "results")
     rows = (transmission_rows(figdir) + battery_electric_rows(problems, figdir) + ic_engine_rows(problems, figdir)
             + series_hybrid_rows(problems, figdir) + section5_rows(problems, figdir))
     vehicles = vehicle_rows(problems)
+    fleet = fleet_lines(problems, output, figdir)  # before the table: it lists the figures
     lines = table_lines(rows, figdir, vehicles, LEFT_OUT)
+    lines[-3:-3] = fleet
     write_text_atomic(output / "validation.json", json_rows(rows, vehicles))
     # the provenance beside the table (not in it): regenerating the same numbers leaves validation.md unchanged
     record = {**provenance(), "problem_files": {p.name: file_sha256(p) for p in sorted(problems.glob("*.yaml"))}}

@@ -55,6 +55,43 @@ VEHICLES: tuple[dict[str, Any], ...] = (
      "source": "The Register 2023-08-22 (https://forums.theregister.com/forum/all/2023/08/22/dji_flykart_30_cargo_"
                "drone/); Yicai 2023-09 (https://yicaiglobal.com/news/djis-first-cargo-drone-begins-operation-in-"
                "chinas-huangshan-resort)"},
+    {"vehicle": "Volocopter 2X (electric, 18 rotors, two seats)", "file": "vehicle_volocopter_2x",
+     "published": "160 kg payload, about 27 km; 450 kg maximum takeoff mass", "compare": ("gross_mass", 450 * KG),
+     "posed": "lightest battery-electric design (N_r 4 or 8) carrying 160 kg over 27 km",
+     "why": "as the VoloDrone: no reserve, cabin, redundancy or parachute in the report's model",
+     "source": "informacja-lokalna.pl 2025-09, quoting the Volocopter 2X specification of 2017-04"},
+    {"vehicle": "Volocopter VoloCity (electric, 18 rotors, two seats)", "file": "vehicle_volocity",
+     "published": "200 kg payload over 35 km; 700 kg operating, 900 kg maximum takeoff mass",
+     "compare": ("gross_mass", 900 * KG),
+     "posed": "lightest battery-electric design (N_r 4 or 8) carrying 200 kg over 35 km",
+     "why": "a certifiable (EASA SC-VTOL enhanced) passenger aircraft: cabin, redundancy and reserves the "
+            "report's model does not have; twice the 2X's mass for a similar mission",
+     "source": "paultan.org 2019-09-17 (https://paultan.org/2019/09/17/volocopter-conducts-its-first-urban-flight-"
+               "in-europe/)"},
+    {"vehicle": "EHang 216 (electric, 16 rotors, two seats)", "file": "vehicle_ehang216",
+     "published": "220 kg payload, about 35 km at that payload; takeoff mass not in the source used",
+     "compare": ("gross_mass", math.nan),
+     "posed": "lightest battery-electric design (N_r 4 or 8) carrying 220 kg over 35 km",
+     "why": "a feasibility check only (no published takeoff mass in the source used)",
+     "source": "autoevolution 2022-02-25"},
+    {"vehicle": "Workhorse SureFly (series hybrid, 8 rotors on 4 arms, two seats)", "file": "vehicle_surefly",
+     "published": "400 lb payload up to 70 mi; 1,500 lb maximum takeoff weight; 200 hp engine",
+     "compare": ("gross_mass", 1500 * units.LB),
+     "posed": "lightest series-hybrid design (N_r 4 or 8) carrying 400 lb over 70 mi",
+     "why": "the published engine (200 hp) is about five times the tool's, which sizes it for hover at 95 % "
+            "throttle only; the published takeoff weights disagree (680 kg, 1,500 lb and 2,400 lb are all "
+            "reported)",
+     "source": "Helicopter Investor 2018-05 (https://www.helicopterinvestor.com/news/93061/workhorse-flies-"
+               "surefly-522/); AOPA 2018-01-04"},
+    {"vehicle": "SKYF (gasoline engine on 2 lift rotors, electric control rotors)", "file": "vehicle_skyf",
+     "published": "250 kg payload over 350 km (or 8 h); a 250 kg vehicle; 220 hp engine",
+     "compare": ("empty_mass", 250 * KG),
+     "posed": "lightest IC-engine quadrotor (collective pitch) carrying 250 kg over 350 km",
+     "why": "two large engine-driven rotors plus eight electric control rotors, not the report's four-rotor "
+            "transmission; the maker also claims 650 kg lifts over short distances, which asks for more engine "
+            "than the 250 kg mission",
+     "source": "Gizmodo en Espanol 2017-12 (https://es.gizmodo.com/drones-al-estilo-ruso-autonomo-con-motor-a-"
+               "gasolina-y-1820702738); New Atlas (https://newatlas.com/guinness-world-record/57628/)"},
 )
 
 #: left out, with the reason (no figure that poses a problem)
@@ -72,6 +109,8 @@ def _predicted(res: Any, what: str) -> tuple[float, str]:
     txt = f"{best.branch}: gross {gross:.0f} kg, battery {units.convert(best['battery_mass'], 'kg'):.0f} kg"
     if what == "gross_mass":
         return best["gross_mass"], txt
+    if what == "empty_mass":
+        return best["empty_mass"], txt + f", empty {units.convert(best['empty_mass'], 'kg'):.0f} kg"
     if what == "hover_endurance":
         return best["hover_endurance"], txt + f", hover endurance {best['hover_endurance'] / 60:.1f} min"
     off = dict(res.off_design)
