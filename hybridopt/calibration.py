@@ -101,7 +101,8 @@ def _scales(names: Sequence[str], theta0: np.ndarray) -> np.ndarray:
     return np.array([abs(v) if v else 0.01 * Parameters.range(n).hi for n, v in zip(names, theta0, strict=True)])
 
 
-def _clip(names: Sequence[str], theta: np.ndarray) -> np.ndarray:
+def inside_ranges(names: Sequence[str], theta: np.ndarray) -> np.ndarray:
+    """``theta`` with each parameter moved into its physical range (just inside an open end)."""
     out = theta.copy()
     for j, n in enumerate(names):
         r = Parameters.range(n)
@@ -113,7 +114,7 @@ def _clip(names: Sequence[str], theta: np.ndarray) -> np.ndarray:
 
 def _pushed_out(names: Sequence[str], theta: np.ndarray, direction: np.ndarray) -> np.ndarray:
     """The parameters on a bound of their range that ``direction`` points out of."""
-    bound = _clip(names, np.where(direction > 0, np.inf, -np.inf))  # the bound each direction heads for
+    bound = inside_ranges(names, np.where(direction > 0, np.inf, -np.inf))  # the bound each direction heads for
     return (np.abs(theta - bound) <= 1e-12 * np.maximum(1.0, np.abs(theta))) & (direction != 0)
 
 
@@ -150,7 +151,7 @@ def fit(vehicles: Sequence[Problem], names: Sequence[str], theta0: Sequence[floa
     when a vehicle has no design at the start."""
     names = tuple(names)
     base = vehicles[0].params
-    theta = _clip(names, np.array([getattr(base, n) for n in names] if theta0 is None else theta0, dtype=float))
+    theta = inside_ranges(names, np.array([getattr(base, n) for n in names] if theta0 is None else theta0, dtype=float))
     s = _scales(names, np.array([getattr(base, n) for n in names], dtype=float))
     got = _evaluate(vehicles, names, theta, evaluate)
     if got is None:
@@ -165,7 +166,7 @@ def fit(vehicles: Sequence[Problem], names: Sequence[str], theta0: Sequence[floa
         held = _pushed_out(names, theta, -g)
         while True:
             step = _step(A, g, mu, held)
-            trial = _clip(names, theta + s * step)
+            trial = inside_ranges(names, theta + s * step)
             got = _evaluate(vehicles, names, trial, evaluate)
             if got is not None and 0.5 * float(got[0] @ got[0]) < cost:
                 break

@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from hybridopt import api
-from hybridopt.parameters import Parameters
+from hybridopt.calibration import inside_ranges
 from hybridopt.parametric import output_sensitivities
 
 #: relative change of the chance margin that ends the fixed-point iteration; its iteration cap
@@ -58,11 +58,7 @@ def samples(problem: Any, n: int, seed: int = 0) -> list[dict[str, float]]:
     u = problem.uncertainty
     mean = np.array([getattr(problem.params, k) for k in u.names])
     draws = np.random.default_rng(seed).multivariate_normal(mean, u.covariance, size=n, method="eigh")
-    for j, k in enumerate(u.names):
-        r = Parameters.range(k)
-        lo = r.lo + (1e-9 * max(abs(r.lo), 1.0) if r.lo_open else 0.0)
-        hi = r.hi - (1e-9 * max(abs(r.hi), 1.0) if r.hi_open else 0.0)
-        draws[:, j] = np.clip(draws[:, j], lo, hi)
+    draws = np.array([inside_ranges(u.names, row) for row in draws])
     return [dict(zip(u.names, map(float, row), strict=True)) for row in draws]
 
 
