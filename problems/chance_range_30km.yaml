@@ -1,7 +1,8 @@
 # A chance constraint (issue 25): the lightest battery-electric quadrotor for 400 lb whose range is at least
-# 30 km with 95 % probability when eight model parameters vary by 5 % (standard deviation). Posed first order:
-# the frozen design's range (flown as far as it goes) at least 30 km + z sigma, z = 1.645, iterated to a fixed
-# point; check it with hybridopt solve chance_range_30km --monte-carlo 5000 (the share of samples that reach 30 km).
+# 30 km with 95 % probability when eight model parameters vary by 5 % (standard deviation). Posed first order in
+# ln(range): the frozen design's range (flown as far as it goes) r with ln r - z sigma / r >= ln 30 km, z = 1.645,
+# iterated to a fixed point; check it with hybridopt solve chance_range_30km --monte-carlo 5000 (the share of
+# samples that reach 30 km).
 name: battery-electric quadrotor, P(range >= 30 km) >= 0.95
 architecture: battery_electric
 payload: 400 lb

@@ -52,8 +52,9 @@ def _chance(n: int, tol: float) -> None:
     res = api.solve(pr, speed_sweep=False, explain=False)
     best = res.best
     info = best.extra["chance"]
-    # the design meets the first-order bound: frozen range - z sigma = 30 km at the fixed point
-    assert info["frozen_design_value"] - info["z"] * info["frozen_design_sigma"] == pytest.approx(30e3, rel=1e-3)
+    # the design meets the first-order bound: ln(frozen range) - z sigma / range = ln 30 km at the fixed point
+    r, s = info["frozen_design_value"], info["frozen_design_sigma"]
+    assert math.log(r) - info["z"] * s / r == pytest.approx(math.log(30e3), abs=2e-4)
     mc = U.chance_monte_carlo(pr, best, n)
     assert mc["solved"] == n
     assert mc["probability"] == pytest.approx(0.95, abs=tol)
