@@ -91,3 +91,29 @@ def test_calibration_file_sets_the_parameters_and_overrides_apply_on_top(tmp_pat
     (tmp_path / "w.yaml").write_text(text + "parameters: nothere.yaml\n")
     with pytest.raises(ProblemError, match="parameters: cannot read the calibration file 'nothere.yaml'"):
         load_problem(tmp_path / "w.yaml")
+
+
+def test_fleet_section_reads_the_calibration_file(tmp_path):
+    """validate's calibrated-vehicle section: the table's numbers and errors from calibration.yaml, the figure."""
+    from hybridopt.validation.fleet import fleet_lines
+
+    q = {"gross_mass": {"value": 600.0, "unit": "kg"}}
+    doc = {"parameters": {"fixed_equipment_mass": {"value": 100.0, "unit": "kg", "standard_error": 20.0}},
+           "vehicles": [{"name": "VoloDrone, 200 kg over 40 km", "file": "vehicle_volodrone.yaml", "fitted": True,
+                         "published": q, "before": {"gross_mass": {"value": 407.0, "unit": "kg"}},
+                         "after": {"gross_mass": {"value": 630.0, "unit": "kg"}},
+                         "leave_one_out": {"gross_mass": {"value": 690.0, "unit": "kg"}}}],
+           "summary": {"median_error": 0.05, "worst_error": 0.05, "leave_one_out_median_error": 0.15,
+                       "leave_one_out_worst_error": 0.15, "before_median_error": 0.32, "before_worst_error": 0.32}}
+    (tmp_path / "calibration.yaml").write_text(yaml.safe_dump(doc))
+    lines = fleet_lines(ROOT / "problems", tmp_path, tmp_path)
+    row = next(line for line in lines if line.startswith("| VoloDrone"))
+    assert "| 600 | 407 (-32%) | 630 (+5%) | 690 (+15%) | yes |" in row
+    assert (tmp_path / "vehicles_calibrated.png").stat().st_size > 0
+    assert any("`fixed_equipment_mass` 100%" in line for line in lines)  # the only term: all of the change
+
+
+def test_no_calibration_file_says_how_to_make_it(tmp_path):
+    from hybridopt.validation.fleet import COMMAND, fleet_lines
+
+    assert COMMAND in fleet_lines(ROOT / "problems", tmp_path, tmp_path)[-1]
