@@ -79,12 +79,35 @@ def with_parameters(problem: Problem, names: Sequence[str], theta: Sequence[floa
                                                                                 strict=True))))
 
 
+#: the fit's last solution per vehicle (problem file): its iterates re-solve that branch warm from it
+_WARM: dict[str, Any] = {}
+
+
+def _warm_solve(pr: Problem) -> Any:
+    """The vehicle's best solution: warm from the fit's last one on its branch, else every branch afresh."""
+    prev = _WARM.get(pr.source)
+    if prev is not None:
+        br = api.branch_of(pr, prev)
+        solver = api.problem_solver(pr, br)
+        sol = solver.solve(api.problem_parameters(pr), bounds=api._bounds(pr, br, solver), x0=prev, warm=prev)
+        if sol.success:
+            sol.branch, sol.branch_value = br.name, br
+            _WARM[pr.source] = sol
+            return sol
+    best = api.solve(pr, speed_sweep=False, explain=False).best
+    if best is not None:
+        _WARM[pr.source] = best
+    return best
+
+
 def predict(problem: Problem, quantity: str, names: Sequence[str] = (), theta: Sequence[float] = (),
             gradient: bool = True) -> Prediction:
-    """``quantity`` of the problem's best design at ``theta`` and its exact log gradient (NaN: no design)."""
+    """``quantity`` of the problem's best design at ``theta`` and its exact log gradient (NaN: no design).
+
+    With ``gradient`` (the fit's iterates) the branch of the vehicle's last solution is re-solved warm from it
+    (:func:`_warm_solve`); without (the reported predictions) every branch is solved afresh."""
     pr = with_parameters(problem, names, theta) if names else problem
-    res = api.solve(pr, speed_sweep=False, explain=False)
-    best = res.best
+    best = _warm_solve(pr) if gradient and names else api.solve(pr, speed_sweep=False, explain=False).best
     if best is None or quantity not in best.values:
         return Prediction(math.nan)
     value = float(best[quantity])
