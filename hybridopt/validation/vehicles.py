@@ -106,7 +106,8 @@ def _predicted(res: Any, what: str) -> tuple[float, str]:
         viol = sorted({n for s in res.solutions for n, _ in s.violated})
         return math.nan, "no design in any branch (violated: " + ", ".join(viol) + ")"
     gross = units.convert(best["gross_mass"], "kg")
-    txt = f"{best.branch}: gross {gross:.0f} kg, battery {units.convert(best['battery_mass'], 'kg'):.0f} kg"
+    store = ("battery", "battery_mass") if "battery_mass" in best.values else ("fuel", "fuel_mass")
+    txt = f"{best.branch}: gross {gross:.0f} kg, {store[0]} {units.convert(best[store[1]], 'kg'):.0f} kg"
     if what == "gross_mass":
         return best["gross_mass"], txt
     if what == "empty_mass":
