@@ -117,3 +117,20 @@ def test_no_calibration_file_says_how_to_make_it(tmp_path):
     from hybridopt.validation.fleet import COMMAND, fleet_lines
 
     assert COMMAND in fleet_lines(ROOT / "problems", tmp_path, tmp_path)[-1]
+
+
+def test_shipped_calibration_summary_is_its_vehicles_errors():
+    """results/calibration.yaml (hybridopt calibrate ... --output results): the summary's median and worst
+    errors are those of its fitted vehicles' published / after / leave-one-out values, in the issue's format."""
+    doc = yaml.safe_load((ROOT / "results/calibration.yaml").read_text())
+    assert all(set(p) == {"value", "unit", "standard_error"} for p in doc["parameters"].values())
+    fitted = [v for v in doc["vehicles"] if v["fitted"]]
+    assert len(fitted) >= 4
+    for key, name in (("after", ""), ("leave_one_out", "leave_one_out_")):
+        err = []
+        for v in fitted:
+            (q, pred), = v[key].items()
+            assert pred["unit"] == v["published"][q]["unit"] == "kg"
+            err.append(abs(pred["value"] / v["published"][q]["value"] - 1))
+        assert doc["summary"][f"{name}median_error"] == pytest.approx(float(np.median(err)), rel=1e-9)
+        assert doc["summary"][f"{name}worst_error"] == pytest.approx(max(err), rel=1e-9)

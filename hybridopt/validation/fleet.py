@@ -15,7 +15,7 @@ import yaml
 
 #: the command that writes the calibration the section reads (quoted in validation.md)
 COMMAND = ("hybridopt calibrate problems/vehicle_*.yaml --parameters "
-           "fixed_equipment_mass,engine_installation_factor --output results")
+           "fixed_equipment_mass,arm_mass_per_rotor --output results")
 
 
 def _v(entry: dict[str, Any] | None) -> float:
