@@ -28,11 +28,11 @@ def predicted_vs_published(rows: Sequence[Mapping[str, Any]], path: Path, unit: 
         xs = [lo, hi]
         ax.fill_between(xs, [0.8 * x for x in xs], [1.2 * x for x in xs], color="0.88", label="+-20 %")
         ax.plot(xs, xs, color="0.3", lw=1.0)
-        for key, marker, label in (("before", "o", "report's model"), ("after", "s", "calibrated"),
-                                   ("leave_one_out", "^", "leave-one-out")):
+        for key, marker, label, color in (("before", "o", "report's model", "0.35"), ("after", "s", "calibrated", "C0"),
+                                          ("leave_one_out", "^", "leave-one-out", "C1")):
             pts = [(p, r[key]) for p, r in zip(pub, rows, strict=True) if r[key] is not None and math.isfinite(r[key])]
             ax.scatter([p for p, _ in pts], [v for _, v in pts], marker=marker, label=label, zorder=3,
-                       facecolors="none" if key == "before" else None)
+                       facecolors="none" if key == "before" else color, edgecolors=color)
         for r in rows:
             ax.annotate(r["label"], (r["published"], r["after"]), fontsize=7, xytext=(4, -8),
                         textcoords="offset points")
