@@ -1,10 +1,11 @@
 hybridopt: 0.1.0
-git_commit: f8a2dc80c58a9ac8d638f053dedfcb1938d9db0d+dirty
-date_utc: '2026-12-17T01:57:06+00:00'
+git_commit: dbba82b63174dcc5b83faae41ff92a1b6917e3f4+dirty
+date_utc: '2026-12-23T19:30:50+00:00'
 python: 3.11.7
 casadi: 3.8.2
 ipopt: 3.14.19
 problem_files:
+  chance_range_30km.yaml: c67a608461e4acf5b16362e1a234bc307f6e884823ea77885bfcb2369c43a0c8
   compare_400lb_30mi.yaml: b5bc4acce40ba8fc382e4cbea3ae6c277009590d6035d3bffaab37b7db5885e1
   compare_section5.yaml: d6b5623b2a1349241430d53a2c80900a378e10b7ccc76c0353d998d84285a7f9
   fig11_12_direct_drive.yaml: a2668e997a61bd3943036e4518a301a8375d00c9a47cdc15026fa38d69ae6509
@@ -52,7 +53,14 @@ problem_files:
   section5_series_hybrid_free.yaml: a2c8b3cde89f94b2a51de17c6e9ee9f264e7db67a2c1561e36a720ae1b827811
   table3_endurance.yaml: 208984ecf6ad7b4882d55aaad2c84d749da0d2b8a1c1e7087fe35620e38cc7d7
   table3_range.yaml: 7128824394f3fe1d8e1cb309b1a0b271a1471d8221ec6c894932991e64aa7dab
-  vehicle_dji_flycart30.yaml: 4b08e5818e7e05f84ba2daa1775b877c63c73989b27c3a522cf77ce40be22d1f
-  vehicle_griff300.yaml: adc33cfcc757f3d111259a4ff76e9b0e26be737dcf73919adc9b0d630c2fb9a5
-  vehicle_malloy_t650.yaml: b61eae88468f7154580a3e6046b6eb1c8140136b5c5fdc013a5bbc25473bc3a7
-  vehicle_volodrone.yaml: 8b05b3f30b6e577e5d6b8b49bf0e1c42168dc581c4fbe507fa3d8ca21ae04924
+  uncertainty_hybrid_dropoff.yaml: 848e344caa6ee4bc74f93387583dd37b3c2b86e6faf9e38a372dd034dd3ab5e7
+  uncertainty_quickstart.yaml: 23e39a817e17242f9d162c0f2363558f9d92821b19c08ae3ffae86db25ba213a
+  vehicle_dji_flycart30.yaml: 17f9ea94c02f9eb7eff9bc9eae0b1768124f7f87d29eb085d6548527c34e2006
+  vehicle_ehang216.yaml: 7ec58f9f0dd703c89c8ec53557bfe71f6a3b4f6eb00df8f72c89d2ab4ffcf690
+  vehicle_griff300.yaml: 6542444219573b9b9dd0cc449746f0551f18f38b5f47ab0476d730e47b2fdd14
+  vehicle_malloy_t650.yaml: e613b60d870e7008166c5d9f4bd0c83eea8c56a16dbe324fcf4f79ae210a5aa4
+  vehicle_skyf.yaml: b37e5c42e9e834311d1e2050a420d19ce25f72d23a7d27f596b2f0a9dbfb1589
+  vehicle_surefly.yaml: efd86fcc508d21321d29d5c7f64b6a62256a630b31a9c779df7c63107d93ba62
+  vehicle_volocity.yaml: 9858bd359a07b70dbdf6113be2023bca81f89bf24b25f4738a163dc69d2021b0
+  vehicle_volocopter_2x.yaml: c31dfad5d326fac648318014c4806b1f995cfce553645b6ba49439784ac64025
+  vehicle_volodrone.yaml: cf9173e17758d0ebe45034a1c3cd721db52f8d484b64ea6ba67612afec6e030e
