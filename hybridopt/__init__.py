@@ -77,9 +77,9 @@ def solve(problem: Any, *, speed_sweep: bool = True, explain: bool = True) -> An
     ``speed_sweep`` also computes the performance-vs-speed curves; ``explain`` the nearest feasible bounds
     when no branch is feasible.
     """
-    from hybridopt.solvers import orchestrator
+    from hybridopt.trades import uncertainty  # the orchestrator's solve, with the problem's uncertainty
 
-    return orchestrator.solve(problem, speed_sweep=speed_sweep, explain=explain)
+    return uncertainty.solve(problem, speed_sweep=speed_sweep, explain=explain)
 
 
 def sweep(problem: Any, values: Mapping[str, Sequence[float | str]] | None = None, *, workers: int | None = 1,

@@ -1,5 +1,5 @@
 """Command line: ``hybridopt solve | sweep | pareto | sensitivity | plot | problems | schema | validate |
-transmission | match`` (also ``python -m hybridopt``).
+transmission | match | calibrate`` (also ``python -m hybridopt``).
 
 Exit status: 0 solved; 1 infeasible or failed (the result file says why); 2 bad input (one message, no
 traceback, nothing written); 130 interrupted (the points solved so far are written); 143 / 129 the same,
@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 import hybridopt
+from hybridopt.commands import calibrate as cli_calibrate
 from hybridopt.commands import checks as chk
 from hybridopt.commands import compare as cli_compare
 from hybridopt.commands.console import Console, folder_for, notice_overwrite
@@ -106,6 +107,7 @@ def _parser() -> argparse.ArgumentParser:
     common(se)
     se.add_argument("--top", type=chk.integer(1), help="show only the N largest (default: all)")
     _other_commands(sub)
+    cli_calibrate.add_parser(sub)
     return ap
 
 
@@ -194,12 +196,9 @@ def _main(argv: Sequence[str] | None) -> int:
         return _transmission(args)
     if args.command == "match":
         return _match(args)
-    if args.command == "validate":
-        return _validate(args)
-    if args.command == "problems":
-        return _problems(args)
-    if args.command == "plot":
-        return _plot(args)
+    simple = {"validate": _validate, "problems": _problems, "plot": _plot, "calibrate": cli_calibrate.run}
+    if args.command in simple:
+        return simple[args.command](args)
     from hybridopt.inputs.problem import ProblemError
 
     try:
@@ -259,7 +258,7 @@ def _problems(args: argparse.Namespace) -> int:
 def _solve(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> int:
     from hybridopt.output import provenance, report
     from hybridopt.solvers import forked
-    from hybridopt.solvers.orchestrator import solve
+    from hybridopt.trades.uncertainty import solve  # the orchestrator's, with sigmas and chance constraints
     from hybridopt.util import files as outputs
 
     con, folder = Console(args), folder_for(args, problem, "solve")
@@ -270,6 +269,7 @@ def _solve(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> 
         con.say(report.summary(result, args.units))
         notice_overwrite(con, folder)
         written = report.write_result(result, folder, plots=not args.no_plots, system=args.units, plotter=plotter)
+    written += cli_calibrate.monte_carlo(args, result, Path(folder), con)  # --monte-carlo N (issue 25)
     con.wrote(written)
     code = 0 if result.best is not None else 1
     con.emit(lambda: {"command": "solve", "exit_status": code, "folder": folder, "written": written,

@@ -20,7 +20,7 @@ from typing import Any
 from hybridopt import architectures
 from hybridopt.components import limits
 from hybridopt.components.parameters import DeSmidt2020, Parameters
-from hybridopt.inputs import checks, mission_checks, safety, studies
+from hybridopt.inputs import checks, mission_checks, safety, studies, vehicles
 from hybridopt.inputs import conditions as cond
 from hybridopt.inputs.checks import SOLVER_KEYS, Ctx, ProblemError
 from hybridopt.inputs.studies import sweep_dimension
@@ -33,7 +33,8 @@ PARAMETER_SETS: dict[str, Parameters] = {"DeSmidt2020": DeSmidt2020}
 TOP_KEYS = {
     "name": "a title for the study (string)",
     "architecture": "the propulsion architecture (see docs/problem-files.md)",
-    "parameters": f"parameter set name, one of {list(PARAMETER_SETS)} (default DeSmidt2020)",
+    "parameters": f"parameter set name, one of {list(PARAMETER_SETS)} (default DeSmidt2020), or a calibration "
+                  "file written by hybridopt calibrate (e.g. calibration.yaml, relative to this file)",
     "overrides": "mapping of parameter name -> value with unit, e.g. {structural_fraction: 0.3}",
     "battery": "the battery by pack-level specific energy instead of cell data, e.g. {specific_energy: 250 Wh/kg}",
     "payload": "design payload, a positive mass such as '400 lb' (required)",
@@ -68,6 +69,10 @@ TOP_KEYS = {
     "sizing": "drive and battery margins {thrust_to_weight: 1.6, climb_rate: 2 m/s} at the design mass "
               "(docs/safety.md)",
     "units": "display units of the summary, plots and result files: us (default) or si; the --units flag wins",
+    "published": "a real vehicle's published figures, e.g. {gross_mass: 600 kg, range: 40 km} (hybridopt calibrate)",
+    "source": "where the published figures are from: {title, publisher, date, url}",
+    "uncertainty": "standard deviations of parameters, e.g. {cell_capacity: 5 %, structural_fraction: 0.02}, or "
+                   "{from: calibration.yaml}: every output gets a first-order sigma",
 }
 
 
@@ -99,6 +104,10 @@ class Problem:
     conditions: dict[str, float] = field(default_factory=dict)  # the given design condition (SI: m, K)
     requirements: Any = None  # failures.Requirements of safety: and sizing: (None: the report's hover sizing)
     units: str = "us"  # the display system (problem-file key ``units``; the CLI's --units wins)
+    published: dict[str, float] = field(default_factory=dict)  # a real vehicle's published figures (SI)
+    reference: dict[str, str] = field(default_factory=dict)  # their source (title, publisher, date, url)
+    uncertainty: Any = None  # hybridopt.inputs.vehicles.Uncertainty of the parameters, or None
+    chance: tuple[tuple[str, str, float, float], ...] = ()  # (quantity, op, SI bound, probability)
 
     @property
     def arch(self) -> ModuleType:
@@ -146,6 +155,11 @@ def _architecture(ctx: Ctx, data: Mapping[str, Any]) -> tuple[str, ModuleType, P
         raise ctx.err("architecture", f"unknown architecture {arch!r}; {did_you_mean(arch, architectures.names())}"
                       f"allowed: {architectures.names()}")
     pset = data.get("parameters", "DeSmidt2020")
+    if vehicles.is_calibration_file(pset):  # a calibrated set: the report's values with the fitted ones
+        base = vehicles.calibrated(ctx, DeSmidt2020, pset)
+        overrides = checks.overrides(ctx, data, base, arch)
+        params, overrides = checks.battery(ctx, data, base.replace(**overrides) if overrides else base, overrides)
+        return arch, architectures.get(arch), params, overrides
     if not isinstance(pset, str) or pset not in PARAMETER_SETS:
         raise ctx.err("parameters", f"unknown parameter set {pset!r}; {did_you_mean(pset, PARAMETER_SETS)}"
                       f"allowed: {list(PARAMETER_SETS)}")
@@ -202,7 +216,8 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
 
         mission = replace(mission, vertical=design_checks(mission, mission_payload))
     objective, sense = checks.objective(ctx, data, A, mission)
-    cons, ctext = checks.constraints(ctx, data, A, mission)
+    plain = {**data, "constraints": [c for c in data.get("constraints") or [] if not vehicles.is_chance(c)]}
+    cons, ctext = checks.constraints(ctx, plain if "constraints" in data else data, A, mission)
     variants = checks.variants(ctx, data, A)
     checks.variant_quantities(ctx, A, variants, objective, cons, design)
     multistart, verbose = checks.solver(ctx, data)
@@ -218,7 +233,10 @@ def problem_from_dict(data: Any, *, source: str = "<dict>", lines: Mapping[str, 
         overrides=overrides, sweep=sweep, pareto=studies.pareto(ctx, data.get("pareto"), A, bool(sweep)),
         mission=mission, mission_payload=mission_payload,
         off_design=studies.off_design(ctx, data, payload, params, vertical),
-        conditions=conditions, requirements=requirements, units=display_units(ctx, data))
+        conditions=conditions, requirements=requirements, units=display_units(ctx, data),
+        published=vehicles.published(ctx, data), reference=vehicles.source(ctx, data),
+        uncertainty=(unc := vehicles.uncertainty(ctx, data, params)),
+        chance=vehicles.chance(ctx, data, unc is not None))
 
 
 def display_units(ctx: Ctx, data: Mapping[str, Any]) -> str:

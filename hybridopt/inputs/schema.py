@@ -47,7 +47,11 @@ def json_schema() -> dict[str, Any]:
                     "additionalProperties": False, "properties": {
                         "x": {"type": "object", "minProperties": 1, "maxProperties": 1},
                         "y": {"type": "object", "minProperties": 1, "maxProperties": 1}}},
-            "parameters": {"enum": list(PARAMETER_SETS), "default": "DeSmidt2020"},
+            "parameters": {"anyOf": [{"enum": list(PARAMETER_SETS)}, {"type": "string", "pattern": r"\.ya?ml$"}],
+                           "default": "DeSmidt2020", "description": TOP_KEYS["parameters"]},
+            "published": {"type": "object", "description": TOP_KEYS["published"]},
+            "source": {"type": "object", "description": TOP_KEYS["source"]},
+            "uncertainty": {"type": "object", "description": TOP_KEYS["uncertainty"]},
             "overrides": {"type": "object", "additionalProperties": False,
                           "properties": {n: {**quantity, "description": f"{DeSmidt2020.info(n)['doc']} "
                                              f"[{DeSmidt2020.info(n)['unit']}]"} for n in DeSmidt2020.names()}},
@@ -125,7 +129,7 @@ def _per_architecture(quantity: dict[str, Any]) -> list[dict[str, Any]]:
                 {"type": "object", "maxProperties": 1, "minProperties": 1, "additionalProperties": False,
                  "properties": {"maximize": quantity_or_expression, "minimize": quantity_or_expression}}]},
             "constraints": {"type": "array", "items": {
-                "type": "string", "pattern": r"^[^<>=]+(>=|<=|==)[^<>=]+$",
+                "type": "string", "pattern": r"^([^<>=]+(>=|<=|==)[^<>=]+|P\(range >= [^)]+\) >= [0-9.]+ ?%?)$",
                 "description": f"quantity (or expression of quantities) op value unit; quantities: "
                                f"{sorted(A.QUANTITIES)}"}},
             "variants": {"type": "object", "additionalProperties": False,
