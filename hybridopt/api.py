@@ -17,26 +17,41 @@ import numpy as np
 
 from hybridopt import architectures, grids, solving, units
 from hybridopt.nlp import Solution, Solver, best_of
-from hybridopt.parameters import Parameters
+from hybridopt.parameters import DeSmidt2020, Parameters
 from hybridopt.problem import Problem
 
 _CACHE: dict[tuple[Any, ...], Solver] = {}
+#: the starting values a problem's own build declares (:func:`problem_start`): a pure function of its key,
+#: kept so that a problem's repeated solves build it once; bounded (a long study's points)
+_DECLARED: dict[tuple[Any, ...], dict[str, float]] = {}
+_DECLARED_MAX = 256
 
 
 def clear_cache() -> None:
-    """Forget every built solver (a study that must not depend on earlier builds' starting values)."""
+    """Forget every built solver and declared start (memory only: no answer depends on them)."""
     _CACHE.clear()
+    _DECLARED.clear()
+
+
+def _frozen(values: Mapping[str, Any] | None) -> tuple[tuple[str, float], ...]:
+    """A hashable, order-free form of SI values (a build's guess)."""
+    return tuple(sorted((k, float(v)) for k, v in (values or {}).items() if v is not None))
 
 
 def get_solver(branch: Any, options: Any, guess: Mapping[str, float] | None = None,
                params: Parameters | None = None, architecture: str = "battery_electric") -> Solver:
-    """The (cached) solver of an architecture, branch and build options; built on first use only.
+    """The (cached) solver of an architecture, branch, build options, starting guess and parameter set; built on
+    first use only.
 
-    Parameter values are NLP parameters, so one build serves every parameter set, payload and bound.
+    Parameter values are NLP parameters, so one build serves every parameter set, payload and bound. ``guess``
+    and ``params`` set only the declared starting values and scales; they are part of the key, so a solver is
+    a pure function of the arguments (never of what the process built before). A problem's solvers are built
+    at the defaults (:func:`problem_solver`) and its starts computed from the problem (:func:`problem_start`).
     """
     # custom callables compare by identity; the key holds them (not their ids), so a new function can never
     # meet a solver built for a collected one at the same address
-    key = (architecture, branch, options, options.custom_objective, tuple(c[1] for c in options.custom_constraints))
+    key = (architecture, branch, options, options.custom_objective, tuple(c[1] for c in options.custom_constraints),
+           _frozen(guess), params)
     if key not in _CACHE:
         kwargs = {"params": params} if params is not None else {}
         _CACHE[key] = architectures.get(architecture).build(branch, options, guess=guess, **kwargs)
@@ -88,12 +103,43 @@ def mission_solver(problem: Problem, branch: Any, mission: Any, objective: str, 
     from hybridopt import mission as mission_mod
 
     options = options or problem.options()
+    if problem.verbose:  # IPOPT's output asked for: a build of the problem's own, not cached
+        return mission_mod.build(problem.architecture, branch, options, mission, problem.params,
+                                 guess=problem.initial(branch), objective=objective, sense=sense, verbose=True)
     key = ("mission", problem.architecture, branch, options, mission, objective, sense)
-    if key not in _CACHE or problem.verbose:
-        _CACHE[key] = mission_mod.build(problem.architecture, branch, options, mission, problem.params,
-                                        guess=problem.initial(branch), objective=objective, sense=sense,
-                                        verbose=problem.verbose)
+    if key not in _CACHE:
+        # built at the architecture's default guess and the report's parameters: the compiled solver (its
+        # scales and declared starts) never depends on which problem asked first; starts: problem_start
+        _CACHE[key] = mission_mod.build(problem.architecture, branch, options, mission, DeSmidt2020,
+                                        objective=objective, sense=sense)
     return _CACHE[key]
+
+
+def problem_start(problem: Problem, branch: Any, options: Any = None, mission: Any = None,
+                  objective: str | None = None, sense: str | None = None) -> dict[str, float]:
+    """SI starting value of every unknown of the problem's build for ``branch``: those a build with the
+    problem's own initial design values and parameters declares (the numeric twin's closed design and the
+    mission's points at it). A pure function of the problem (memoised): the start of a solve never depends on
+    the solvers built before. ``mission`` (default the problem's) and its ``objective``/``sense``: an
+    off-design mission's build."""
+    from hybridopt import mission as mission_mod
+
+    options = options or problem.options()
+    guess = problem.initial(branch)
+    mission = mission if mission is not None else problem.mission
+    objective, sense = objective or problem.objective, sense or problem.sense
+    key = (problem.architecture, branch, options, options.custom_objective,
+           tuple(c[1] for c in options.custom_constraints), mission, objective, sense, _frozen(guess), problem.params)
+    if key not in _DECLARED:
+        if mission is None:
+            built = problem.arch.build(branch, options, problem.params, guess=guess)
+        else:
+            built = mission_mod.build(problem.architecture, branch, options, mission, problem.params, guess=guess,
+                                      objective=objective, sense=sense)
+        if len(_DECLARED) >= _DECLARED_MAX:
+            _DECLARED.clear()
+        _DECLARED[key] = {n: float(v.init) for n, v in built.nlp.variables.items()}
+    return dict(_DECLARED[key])
 
 
 #: the mission's flight-condition parameters (hybridopt.mission) and the model parameters they default to
@@ -124,10 +170,9 @@ def problem_solver(problem: Problem, branch: Any, options: Any = None) -> Solver
     if problem.mission is not None:
         return mission_solver(problem, branch, problem.mission, problem.objective, problem.sense, options)
     options = options or problem.options()
-    guess = problem.initial(branch)
     if problem.verbose:
-        return problem.arch.build(branch, options, problem.params, guess=guess, verbose=True)
-    return get_solver(branch, options, guess=guess, architecture=problem.architecture)
+        return problem.arch.build(branch, options, problem.params, guess=problem.initial(branch), verbose=True)
+    return get_solver(branch, options, architecture=problem.architecture)  # at the defaults: see problem_start
 
 
 def _bounds(problem: Problem, branch: Any, solver: Solver) -> dict[str, tuple[float, float]]:
@@ -141,9 +186,11 @@ RETRY_STARTS = 7
 
 def _start(problem: Problem, branch: Any, design: Mapping[str, float], payload: float | None = None
            ) -> dict[str, float]:
-    """The architecture's numeric start (SI) at design values ``design``: poor at worst, never missing."""
-    return problem.arch.start_point(branch, design, problem.payload if payload is None else payload,
-                                    problem.params, problem.options())
+    """The architecture's numeric start (SI) at design values ``design`` over the problem's own start of every
+    unknown (:func:`problem_start`): poor at worst, never missing."""
+    return {**problem_start(problem, branch),
+            **problem.arch.start_point(branch, design, problem.payload if payload is None else payload,
+                                       problem.params, problem.options())}
 
 
 def _payload_walk(problem: Problem, branch: Any, solver: Solver, bounds: Mapping[str, tuple[float, float]],

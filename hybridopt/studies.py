@@ -19,7 +19,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, TextIO
 
 from hybridopt import grids, interrupts, solving
-from hybridopt.api import _bounds, problem_parameters, problem_solver, solve_branch
+from hybridopt.api import _bounds, problem_parameters, problem_solver, problem_start, solve_branch
 from hybridopt.architectures.blocks import epsilon_parameter
 from hybridopt.conditions import SWEEP_NAMES
 from hybridopt.infeasibility import reasons
@@ -102,8 +102,9 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
     branch = problem.branches()[branch_index]
     solver = problem_solver(problem, branch, options)
     base_bounds = _bounds(problem, branch, solver)
-    start = problem.arch.start_point(branch, problem.initial(branch), problem.payload, problem.params,
-                                     options or problem.options())
+    start = {**problem_start(problem, branch, options),
+             **problem.arch.start_point(branch, problem.initial(branch), problem.payload, problem.params,
+                                        options or problem.options())}
     start = {k: v for k, v in start.items() if k in solver.nlp.variables}
     rows = out if out is not None else []
     prev: Solution | None = None

@@ -198,7 +198,8 @@ def test_warm_start_reuses_solver_and_converges_faster():
     cold = s.solve(base)
     warm = s.solve({**base, "payload_mass": 310 * LB}, x0=cold, warm=cold)
     assert warm.success and warm.iterations <= cold.iterations
-    assert get_solver(GEARED, be.Options("range"), guess={"payload_mass": 1.0}) is s  # built once
+    same = get_solver(GEARED, be.Options("range"), guess={"payload_mass": 400 * LB, "battery_mass": 500 * LB})
+    assert same is s  # built once per key
 
 
 def test_v1_as_printed_variant_changes_the_answer():
