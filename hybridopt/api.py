@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt import architectures, grids, solving, units
+from hybridopt import architectures, grids, solving, strategy, units
 from hybridopt.nlp import Solution, Solver, best_of
 from hybridopt.parameters import DeSmidt2020, Parameters
 from hybridopt.problem import Problem
@@ -91,10 +91,13 @@ def _design_ranges(problem: Problem, branch: Any) -> dict[str, tuple[float, floa
             if "fixed" not in spec and name not in branch.inactive}
 
 
-def _starts(problem: Problem, branch: Any) -> list[dict[str, float]]:
-    """Design-value starts: the problem's initial values, plus ``multistart - 1`` redrawn ones."""
+def _starts(problem: Problem, branch: Any) -> tuple[list[dict[str, float]], list[dict[str, float]]]:
+    """Design-value starts (the default's, the further ones of a larger ``multistart``): the problem's initial
+    values, plus ``multistart - 1`` redrawn ones, the first of one fixed sequence (:func:`strategy.redraws`)."""
     g = problem.initial(branch)
-    return [g, *solving.perturbed_starts(g, _design_ranges(problem, branch), problem.multistart - 1, seed=0)]
+    mine, extra = strategy.redraws(lambda n: solving.perturbed_starts(g, _design_ranges(problem, branch), n, seed=0),
+                                   problem.multistart)
+    return [g, *mine], extra
 
 
 def mission_solver(problem: Problem, branch: Any, mission: Any, objective: str, sense: str,
@@ -182,6 +185,8 @@ def _bounds(problem: Problem, branch: Any, solver: Solver) -> dict[str, tuple[fl
 #: redrawn starts tried, after the problem's own, when no start of a branch succeeds (the campaign of
 #: results/reliability.md: with 3, multi-start 8 still found 5 of 316 "infeasible" problems feasible)
 RETRY_STARTS = 7
+#: their seed (the default strategy's redraws use seed 0)
+RETRY_SEED = 3
 
 
 def _start(problem: Problem, branch: Any, design: Mapping[str, float], payload: float | None = None
@@ -220,20 +225,30 @@ def branch_of(problem: Problem, sol: Solution) -> Any:
 
 
 def solve_branch(problem: Problem, branch: Any) -> Solution:
-    """Solve one branch of a problem by :func:`solving.solve_robust`: the problem's start(s) (multi-start if
-    asked), each consistent with the hover sizing; where none succeeds, redrawn starts and a walk up in
-    payload."""
+    """Solve one branch of a problem by :func:`strategy.solve_families`: the problem's default starts, each
+    consistent with the hover sizing, and its families (the series hybrid's "no battery"); where none
+    succeeds, redrawn starts and a walk up in payload; then a larger ``multistart``'s further starts."""
     solver = problem_solver(problem, branch)
     pv = problem_parameters(problem)
     bounds = _bounds(problem, branch, solver)
-    starts = [_start(problem, branch, s) for s in _starts(problem, branch)]
+    default, extra = _starts(problem, branch)
+    starts = [_start(problem, branch, s) for s in default]
+    # the fallbacks' redraws are one fixed sequence (never dependent on multistart: more starts only add)
     redrawn = solving.perturbed_starts(problem.initial(branch), _design_ranges(problem, branch), RETRY_STARTS,
-                                       seed=1 + problem.multistart)
+                                       seed=RETRY_SEED)
     fallbacks = [*(lambda s=s: solving.attempt(solver, pv, bounds, _start(problem, branch, s)) for s in redrawn),
                  _payload_walk(problem, branch, solver, bounds)]
-    best = solving.solve_robust(solver, pv, bounds, starts, fallbacks)
+    best = strategy.solve_families(solver, pv, bounds, starts, [_start(problem, branch, s) for s in extra],
+                                   fallbacks, _families(problem, branch, solver))
     best.branch, best.branch_value = branch.name, branch
     return best
+
+
+def _families(problem: Problem, branch: Any, solver: Solver) -> list[tuple[str, Any, list[Any]]]:
+    """:func:`strategy.families` of a branch with their starts (computed when tried)."""
+    g = problem.initial(branch)
+    return [(name, fixed, [lambda d=d: _start(problem, branch, {**g, **d}) for d in designs])
+            for name, fixed, designs in strategy.families(problem, solver)]
 
 
 def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:

@@ -64,12 +64,15 @@ def summary(result: Any, system: str = "us") -> str:
     lines.append("branches:")
     for s in result.solutions:
         mark = "*" if s is result.best else " "
-        starts = s.extra.get("starts", 1)
-        tried = f"{starts} starts, " if starts > 1 else ""
+        starts, solves = s.extra.get("starts", 1), s.extra.get("solves", 1)
+        tried = (f"{starts} starts, " if starts > 1 else "") + (f"{solves} solves, " if solves > 1 else "")
         # an infeasible or failed branch has no objective value to show
         what = f"{p.objective} = {_q(s.objective, s.objective_kind, system)}" if s.success else "no design"
+        # the branch's whole wall time (every start, family and fallback), not its last IPOPT solve's
+        wall = s.extra.get("wall_time_s", s.wall_time)
         lines.append(f" {mark} {s.branch:<28} {s.status:<11} {what}  ({tried}{s.iterations} it, "
-                     f"{1e3 * s.wall_time:.1f} ms)")
+                     f"{1e3 * wall:.1f} ms)")
+        lines += _family_lines(s, p.objective, system)
     best = result.best
     if best is None:
         lines.append("no branch found a feasible design:")
@@ -102,12 +105,29 @@ def summary(result: Any, system: str = "us") -> str:
     return "\n".join(lines)
 
 
+#: a battery lighter than this [kg] is no battery (the no-battery family's, or IPOPT's 1e-9 kg of one): "none"
+ABSENT_MASS = 1e-6
+
+
+def _family_lines(sol: Solution, objective: str, system: str) -> list[str]:
+    """The families of a branch (:mod:`hybridopt.strategy`): each one's status and objective, the reported
+    one marked."""
+    fams = sol.extra.get("families") or []
+    if len(fams) < 2:
+        return []
+    parts = [f"{f['family']} {f['status']}" + (f" {_q(f['objective'], sol.objective_kind, system)}"
+                                                if f["objective"] is not None else "")
+             + (" (reported)" if f["reported"] else "") for f in fams]
+    return [f"     families: {'; '.join(parts)}"]
+
+
 def _mass_lines(sol: Solution, items: list[tuple[str, str, bool]], n_rotors: int, system: str) -> list[str]:
     """The masses: the value column is always the total on the vehicle; a per-rotor item says how many and
     the mass of each (``rotor_mass, 4 rotors   32.35 lb  (8.087 lb each)``)."""
     out = ["masses (totals on the vehicle):"]
     for r in mass_rows(sol.values, items, n_rotors):
-        total = _q(r["total"], "mass", system)
+        total = "none" if r["name"] == "battery_mass" and abs(r["total"]) < ABSENT_MASS else \
+            _q(r["total"], "mass", system)
         if r["count"] > 1:
             name = f"{r['name']}, {r['count']} rotors"
             out.append(f"  {name:<28} {total:>15}  ({_q(r['each'], 'mass', system)} each)")
@@ -197,7 +217,9 @@ def mission_lines(sol: Solution, mission: Any, system: str = "us") -> list[str]:
             v, u = to_display(seg.speed, "speed", system)
             parts.insert(0, f"speed {_fmt(v)} {u} (fixed)")
         out.append(f"  {j}: {seg.label:<10} " + ", ".join(parts))
-    if "mission.battery_charge_used" in sol.values:
+    if "mission.battery_charge_used" in sol.values and abs(sol.values.get("battery_mass", 1.0)) < ABSENT_MASS:
+        out.append("  battery: none")
+    elif "mission.battery_charge_used" in sol.values:
         # + 0.0 turns the -0.0 of a hybrid's empty battery share (a tiny negative from IPOPT) into 0.0
         out.append(f"  battery charge used: {round(100 * sol['mission.battery_charge_used'], 1) + 0.0:.1f} %")
     if "fuel_used" in sol.values and sol["fuel_used"] > 0:

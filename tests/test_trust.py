@@ -27,8 +27,10 @@ def _same(a, b, rel=1e-9):
         assert b.values[k] == pytest.approx(a.values[k], rel=rel, abs=1e-12), k
 
 
-#: a short mission of the same structure (the fast test's)
-SHORT = {**LEG_60KM, "mission": [{"hover": "1 min"}, {"cruise": {"distance": "10 km", "name": "outbound"}}]}
+#: a short sea-level mission with a fixed battery share (the fast test's: no family to solve)
+SHORT = {"architecture": "series_hybrid", "payload": "300 kg", "branches": LEG_60KM["branches"],
+         "mission": [{"hover": "1 min"}, {"cruise": {"distance": "10 km", "name": "outbound"}}],
+         "objective": "gross_mass", "design": {"battery_power_fraction": 0.3}}
 
 
 @pytest.mark.parametrize("spec", [
@@ -51,3 +53,130 @@ def test_an_answer_does_not_depend_on_what_was_solved_before(spec):
     _same(fresh, api.solve_branch(problem, branch))
     api.clear_cache()
     _same(after, api.solve_branch(other, branch))  # a problem solved after another = its solve in a fresh cache
+
+
+def _gain(default, multi) -> float:
+    """How much better (relative, > 0) the multi-start answer is than the default's (sense-aware)."""
+    a, b = default.objective, multi.objective
+    return ((b - a) if default.sense == "max" else (a - b)) / max(abs(a), 1e-12)
+
+
+#: the Section 5 hybrid with its battery share free (problems/section5_series_hybrid_free.yaml, one branch)
+HYBRID_FREE = {"architecture": "series_hybrid", "payload": "400 lb",
+               "design": {"fuel_mass": "15 lb", "gear_ratio_I": {"min": 0.2, "max": 2.0, "initial": 2.0},
+                          "battery_power_fraction": {"min": 0, "max": 0.9, "initial": 0},
+                          "gear_ratio_II": {"min": 0.2, "max": 1.0, "initial": 0.3}},
+               "branches": {"n_rotors": 4, "stage_I": "geared", "stage_II": "direct"}}
+
+
+def test_the_hybrids_battery_is_a_family_both_solved_the_best_reported():
+    """A free battery share: the branch is solved as "battery assist" (the problem's bounds) and as "no
+    battery" (share 0), the best reported and the other listed. The no-battery family's optimum is the
+    problem with ``battery_power_fraction: 0`` solved by itself (1e-6), and the answer is no worse than either."""
+    problem = problem_from_dict(HYBRID_FREE)
+    sol = api.solve_branch(problem, problem.branches()[0])
+    fams = {f["family"]: f for f in sol.extra["families"]}
+    assert set(fams) == {"battery assist", "no battery"}
+    assert sum(f["reported"] for f in fams.values()) == 1
+    fixed = problem_from_dict({**HYBRID_FREE, "design": {**HYBRID_FREE["design"], "battery_power_fraction": 0}})
+    alone = api.solve_branch(fixed, fixed.branches()[0])
+    assert alone.success and "families" not in alone.extra  # a fixed share is no family choice
+    assert fams["no battery"]["objective"] == pytest.approx(alone.objective, rel=1e-6)
+    assert sol.objective >= max(f["objective"] for f in fams.values()) * (1 - 1e-12)  # range: max
+    assert sol.extra["solves"] >= 3 and sol.extra["wall_time_s"] > 0
+
+
+@pytest.mark.parametrize("spec", [
+    HYBRID_FREE,
+    {"architecture": "ic_engine", "payload": "400 lb", "branches": {"layout": "H"},
+     "design": {"fuel_mass": {"min": "5 lb", "max": "60 lb", "initial": "15 lb"}}},
+], ids=["hybrid", "ic"])
+def test_more_starts_never_lose_the_defaults_answer(spec):
+    """Issue 27: the default starts are a subset of every larger multistart and the best success is kept,
+    so multistart 6 is feasible where the default is and never worse than it (1e-9)."""
+    default = problem_from_dict(spec)
+    multi = problem_from_dict({**spec, "solver": {"multistart": 6}})
+    branch = default.branches()[0]
+    a, b = api.solve_branch(default, branch), api.solve_branch(multi, branch)
+    assert a.success and b.success
+    assert _gain(a, b) >= -1e-9
+    assert b.extra["starts"] >= a.extra["starts"] + 4
+
+
+@pytest.mark.slow
+def test_the_issues_out_and_back_is_feasible():
+    """Issue 29: 30 km out and 30 km back with 3 min hovers at 1500 m ISA+15 (300 kg, minimum gross mass) was
+    "infeasible" with the battery share free and feasible with ``battery_power_fraction: 0``: the no-battery
+    family now finds it, no heavier than that problem solved by itself."""
+    spec = {**LEG_60KM, "branches": {"n_rotors": 4, "stage_I": "geared", "stage_II": "geared"},
+            "mission": [{"hover": "3 min"}, {"cruise": {"distance": "30 km", "name": "outbound"}}, {"hover": "3 min"},
+                        {"cruise": {"distance": "30 km", "name": "return"}}, {"hover": "3 min"}]}
+    problem = problem_from_dict(spec)
+    sol = api.solve_branch(problem, problem.branches()[0])
+    fixed = problem_from_dict({**spec, "design": {"battery_power_fraction": 0}})
+    alone = api.solve_branch(fixed, fixed.branches()[0])
+    assert sol.success and alone.success
+    assert sol.objective <= alone.objective * (1 + 1e-9)
+
+
+@pytest.mark.slow
+def test_the_issues_60km_leg_is_not_the_slow_cruise_optimum():
+    """Issue 29: one 60 km leg gave 855.9 kg at 5.15 m/s; the issue measured 591.4 kg with the cruise speed
+    fixed at 40 m/s or multistart 8. The default now reaches at most that (measured 552.5 kg, all branches)."""
+    problem = problem_from_dict({k: v for k, v in LEG_60KM.items() if k != "branches"})
+    best = api.solve(problem, speed_sweep=False).best
+    assert best.success and best.objective <= 591.4 * (1 + 1e-3)
+    assert best["mission.1.cruise.speed"] > 20.0
+
+
+def test_an_absent_battery_reads_none():
+    """No 1e-9 kg batteries shown with a charge used: a hybrid without a battery share says "none"."""
+    from hybridopt import report
+
+    problem = problem_from_dict({**SHORT, "design": {"battery_power_fraction": 0}})
+    result = api.solve(problem, speed_sweep=False)
+    assert result.best.success and abs(result.best["battery_mass"]) < report.ABSENT_MASS
+    text = report.summary(result, "si")
+    assert any(line.split() == ["battery_mass", "none"] for line in text.splitlines())
+    assert "  battery: none" in text and "battery charge used" not in text
+
+
+def _lost(default, multi) -> str | None:
+    """How a larger multistart lost the default's answer: "infeasible" (the default succeeded, it did not) or
+    "worse" (a worse objective by more than 1e-9, relative); None where it did not."""
+    ok = ("optimal", "acceptable")
+    if default.get("status") not in ok:
+        return None
+    if multi.get("status") not in ok:
+        return "infeasible"
+    a, b = default["objective"], multi["objective"]
+    gain = (b - a) if default["sense"] == "max" else (a - b)
+    return "worse" if gain < -1e-9 * max(abs(a), 1e-12) else None
+
+
+def _monotone(seeds) -> None:
+    """Each campaign problem (:func:`hybridopt.campaign.sample_problem`) solved with its own starts and with
+    a larger multistart (8, or twice its own), each in a fresh cache: the larger never loses the answer."""
+    import numpy as np
+
+    from hybridopt import campaign
+
+    bad = []
+    for seed in seeds:
+        d = campaign.sample_problem(np.random.default_rng([27, seed]))
+        own = (d.get("solver") or {}).get("multistart", 2)
+        default, multi = campaign.evaluate(d), campaign.evaluate(campaign.with_multistart(d, max(8, 2 * own)))
+        kind = _lost(default, multi)
+        if kind or "crash" in (default["class"], multi["class"]):
+            bad.append((seed, default["class"], multi["class"], kind, default.get("objective"), multi.get("objective")))
+    assert not bad, f"a larger multistart lost the default's answer (seed, classes, kind, objectives): {bad}"
+
+
+def test_more_starts_never_lose_on_campaign_problems():
+    _monotone(range(3))
+
+
+@pytest.mark.slow
+def test_more_starts_never_lose_on_300_campaign_problems():
+    """Issue 27's done-when: the monotone-starts test on >= 300 campaign problems."""
+    _monotone(range(3, 303))

@@ -1,0 +1,121 @@
+"""The default strategy of a branch solve: starts, families of local optima, random redraws last; monotone in
+the number of starts.
+
+A branch is solved (:func:`solve_families`) in this order, every step computed from the problem itself (never
+from what the process solved before):
+
+1. the default starts (the problem's own start and the first redrawn one, :func:`hybridopt.api._starts`);
+2. every *family* of the problem (:func:`families`), always: a discrete choice solved as its own NLP by the
+   bounds it fixes, like the report's branches. The series hybrid's battery is one: "no battery"
+   (``battery_power_fraction`` = 0: no battery share, no battery mass) beside "battery assist" (the problem's
+   own bounds, steps 1 and 3); a family's optimum is then re-solved with the problem's bounds from its point
+   (a no-battery optimum from which a small battery share still pays is not the answer);
+3. only where nothing above succeeded: the fallbacks (random redraws, a walk up in payload) until one does;
+4. ``multistart`` above the default: its further redrawn starts. Steps 1-3 are those of the default, so a
+   larger multistart keeps the default's best success and can only improve on it (issue 27).
+
+The best success is returned (the most informative failure where none succeeds) with ``extra``: ``starts``
+(starts and candidates tried), ``solves`` (IPOPT runs, fallbacks included), ``wall_time_s`` (the branch's
+whole wall time) and ``families`` (each family's status and objective: the one reported and the others).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
+
+from hybridopt import solving
+from hybridopt.nlp import Solution, Solver, best_of
+
+#: the starts of the default strategy (problem files' default ``multistart``)
+DEFAULT_STARTS = 2
+
+
+def families(problem: Any, solver: Solver) -> list[tuple[str, dict[str, tuple[float, float]], list[dict[str, float]]]]:
+    """The families a branch of ``problem`` is also solved in: (name, SI bounds it fixes, design values of its
+    starts in order, each over the problem's initial values). The series hybrid with a free battery share that
+    may be 0: "no battery", from the problem's fuel and, where the fuel is free, twice and four times it (the
+    fuel the battery's share carried must come from the tank: from the problem's fuel alone IPOPT can end
+    locally infeasible, the issue's 60 km leg). A family the problem's own bounds already are (a fixed share)
+    is not repeated."""
+    out = []
+    spec = problem.design.get("battery_power_fraction")
+    if (spec is not None and "fixed" not in spec and "battery_power_fraction" in solver.nlp.variables
+            and spec.get("min", 0.0) <= 0.0 < spec.get("max", 1.0)):
+        fuel = problem.design.get("fuel_mass", {})
+        f0 = fuel.get("initial")
+        more = [{"fuel_mass": k * f0} for k in (2.0, 4.0)
+                if "fixed" not in fuel and f0 is not None and k * f0 <= fuel.get("max", float("inf"))]
+        out.append(("no battery", {"battery_power_fraction": (0.0, 0.0)}, [{"battery_power_fraction": 0.0}, *[
+            {"battery_power_fraction": 0.0, **m} for m in more]]))
+    return out
+
+
+def _family(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
+            name: str, fixed: Mapping[str, tuple[float, float]], starts: Sequence[Callable[[], Mapping[str, float]]]
+            ) -> list[Solution]:
+    """A family's optimum (``fixed`` on top of ``bounds``) from its first start that succeeds and, where one
+    does, the problem re-solved from it with the problem's own bounds (primal start)."""
+    out = []
+    for make in starts:
+        sol = solving.attempt(solver, params, {**bounds, **fixed}, make(), diagnose=False)
+        sol.extra["family"] = name
+        out.append(sol)
+        if sol.success:
+            freed = solving.attempt(solver, params, bounds, sol, dual=False, diagnose=False)
+            freed.extra["start"] = f"from the {name} optimum"  # a candidate of the problem's own bounds
+            out.append(freed)
+            break
+    return out
+
+
+def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
+                   starts: Sequence[Mapping[str, float]], extra_starts: Sequence[Mapping[str, float]],
+                   fallbacks: Sequence[solving.Fallback],
+                   fams: Sequence[tuple[str, dict[str, Any], Sequence[Callable[[], Mapping[str, float]]]]]
+                   ) -> Solution:
+    """The branch solve of the module docstring: ``starts`` (the default's), the families ``fams`` (name, the
+    bounds they fix, their starts), ``fallbacks`` only where nothing succeeded, then ``extra_starts`` (a
+    larger multistart)."""
+    t0 = time.perf_counter()
+    main = solving.solve_robust(solver, params, bounds, starts)
+    cands: list[Solution] = [main]
+    for name, fixed, fstarts in fams:
+        cands += _family(solver, params, bounds, name, fixed, fstarts)
+    if best_of(cands) is None and fallbacks:
+        cands.append(solving.solve_robust(solver, params, bounds, [], fallbacks))
+    cands += [solving.attempt(solver, params, bounds, s, diagnose=False) for s in extra_starts]
+    for c in cands:  # every candidate not of a fixed family is one of the problem's own bounds
+        c.extra.setdefault("family", "battery assist" if fams else "")
+    best = best_of(cands)
+    out = best if best is not None else main
+    out.extra["starts"] = len(starts) + sum(c.extra.get("starts", 1) for c in cands[1:])
+    out.extra["solves"] = int(sum(c.extra.get("solves", 1) for c in cands))
+    out.extra["wall_time_s"] = time.perf_counter() - t0
+    if fams:
+        out.extra["families"] = _family_table(cands, best)
+    if not out.success:
+        out.extra["reason"] = solving.reason(out)
+    return out
+
+
+def _family_table(cands: Sequence[Solution], best: Solution | None) -> list[dict[str, Any]]:
+    """Per family: its best candidate's status and objective, and whether it is the answer."""
+    table: dict[str, Solution] = {}
+    for c in cands:
+        name = c.extra["family"]
+        have = table.get(name)
+        if have is None or best_of([have, c]) is c and c.success:
+            table[name] = c
+    return [{"family": n, "status": s.status, "objective": s.objective if s.success else None,
+             "reported": s is best} for n, s in table.items()]
+
+
+def redraws(draw: Callable[[int], list[dict[str, float]]], multistart: int) -> tuple[list, list]:
+    """(default starts beyond the first, extra starts) of a ``multistart``: the first ``multistart - 1`` of one
+    fixed sequence of redrawn starts (``draw(n)``: its first n), split at the default's."""
+    n = max(multistart - 1, 0)
+    drawn = draw(n)
+    k = min(n, DEFAULT_STARTS - 1)
+    return drawn[:k], drawn[k:]
