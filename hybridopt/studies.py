@@ -25,6 +25,7 @@ from hybridopt.conditions import SWEEP_NAMES
 from hybridopt.infeasibility import reasons
 from hybridopt.nlp import Solution
 from hybridopt.problem import Problem
+from hybridopt.study_points import point_problem
 
 #: quantities recorded for every point of a study (those the architecture has)
 OUTPUTS = ("gross_mass", "empty_mass", "battery_mass", "fuel_mass", "gear_ratio", "gear_ratio_I", "gear_ratio_II",
@@ -92,7 +93,9 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
                   options: Any = None, on_point: Callable[[], None] | None = None,
                   record: Sequence[str] = (), out: list[dict[str, Any]] | None = None,
                   stop: Callable[[], bool] | None = None) -> list[dict[str, Any]]:
-    """Solve one branch at each point in order, warm-starting each from the last success (a continuation).
+    """Solve one branch at each point in order: a point that is a problem of its own
+    (:func:`hybridopt.study_points.point_problem`: payload, condition, parameter, design value) as that problem
+    (its single solve, whatever the order or split); any other from the last success (a continuation).
 
     Each row holds the point, status, objective and the values of :data:`OUTPUTS` and ``record``; rows are
     appended to ``out`` as they are solved, so an interruption keeps them. ``stop()`` True before a point ends
@@ -111,26 +114,10 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
     for point in points:
         if stop is not None and stop():
             break
-        params = problem_parameters(problem, point.get("payload", problem.payload))
-        if problem.mission is not None and problem.mission_payload is None and "payload" in point:
-            params["mission.payload"] = point["payload"]  # the design mission carries the design payload
-        bounds = dict(base_bounds)
-        for k, v in point.items():
-            if k == "payload":
-                continue
-            if k in SWEEP_NAMES:  # the design condition, and with it the design mission's flight condition
-                params[SWEEP_NAMES[k]] = v
-                if f"mission.{SWEEP_NAMES[k]}" in solver.nlp.parameters:
-                    params[f"mission.{SWEEP_NAMES[k]}"] = v
-            elif k in solver.nlp.parameters:
-                params[k] = v
-            elif k in solver.nlp.variables:
-                bounds[k] = (v, v)
-        # from the last success (primal-dual, then primal only); a bad warm start must not hide a feasible
-        # point, so the problem's own start follows where the neighbour's fails
-        own = _own_start(problem, branch, solver, point, params, bounds, options)
-        sol = solving.solve_robust(solver, params, bounds, [prev if prev is not None else start],
-                                   [start, own] if prev is not None else [own])
+        # a point that is a problem of its own is solved as that problem (its answer is its single solve)
+        single = point_problem(problem, point) if options is None else None
+        sol = solve_branch(single, branch) if single is not None else \
+            _neighbour_solve(problem, branch, solver, base_bounds, start, prev, point, options)
         if sol.success:
             prev = sol
         row = {**point, "branch": branch.name, "status": sol.status,
@@ -143,6 +130,33 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
         if on_point is not None:
             on_point()
     return rows
+
+
+def _neighbour_solve(problem: Problem, branch: Any, solver: Any, base_bounds: Mapping[str, tuple[float, float]],
+                     start: Mapping[str, float], prev: Solution | None, point: Mapping[str, float], options: Any
+                     ) -> Solution:
+    """A point that is no problem of its own (a segment's distance, an epsilon bound) on the study's solver:
+    from the last success (primal-dual, then primal only), then the study's and the point's own starts."""
+    params = problem_parameters(problem, point.get("payload", problem.payload))
+    if problem.mission is not None and problem.mission_payload is None and "payload" in point:
+        params["mission.payload"] = point["payload"]  # the design mission carries the design payload
+    bounds = dict(base_bounds)
+    for k, v in point.items():
+        if k == "payload":
+            continue
+        if k in SWEEP_NAMES:  # the design condition, and with it the design mission's flight condition
+            params[SWEEP_NAMES[k]] = v
+            if f"mission.{SWEEP_NAMES[k]}" in solver.nlp.parameters:
+                params[f"mission.{SWEEP_NAMES[k]}"] = v
+        elif k in solver.nlp.parameters:
+            params[k] = v
+        elif k in solver.nlp.variables:
+            bounds[k] = (v, v)
+    # from the last success (primal-dual, then primal only); a bad warm start must not hide a feasible
+    # point, so the problem's own start follows where the neighbour's fails
+    own = _own_start(problem, branch, solver, point, params, bounds, options)
+    return solving.solve_robust(solver, params, bounds, [prev if prev is not None else start],
+                                [start, own] if prev is not None else [own])
 
 
 def _own_start(problem: Problem, branch: Any, solver: Any, point: Mapping[str, float], params: Mapping[str, float],
