@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from hybridopt import architectures, grids, solving, strategy, units
+from hybridopt import activity, architectures, grids, solving, strategy, units
 from hybridopt.nlp import Solution, Solver, best_of
 from hybridopt.parameters import DeSmidt2020, Parameters
 from hybridopt.problem import Problem
@@ -228,6 +228,7 @@ def solve_branch(problem: Problem, branch: Any) -> Solution:
     """Solve one branch of a problem by :func:`strategy.solve_families`: the problem's default starts, each
     consistent with the hover sizing, and its families (the series hybrid's "no battery"); where none
     succeeds, redrawn starts and a walk up in payload; then a larger ``multistart``'s further starts."""
+    activity.note(f"{problem.architecture}: solving {branch.name}")
     solver = problem_solver(problem, branch)
     pv = problem_parameters(problem)
     bounds = _bounds(problem, branch, solver)

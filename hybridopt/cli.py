@@ -243,14 +243,16 @@ def _problems(args: argparse.Namespace) -> int:
 
 
 def _solve(args: argparse.Namespace, problem: Any, formats: tuple[str, ...]) -> int:
-    from hybridopt import forked, outputs, provenance, report
+    from hybridopt import activity, forked, outputs, provenance, report
     from hybridopt.api import solve
 
     con, folder = Console(args), folder_for(args, problem, "solve")
     outputs.check_output_folder(folder)
     with forked.started((free := forked.free_cpu()) and not args.no_plots) as plotter:  # free: before any child
         provenance.start_git_commit()  # after the fork: the child holds none of git's pipes
+        activity.start()  # a progress note on a terminal once the solve has run 2 s
         result = solve(problem, processes=2 if free and plotter is None else 1)  # the plot child or a branch one
+        activity.stop()
         con.say(report.summary(result, args.units))
         notice_overwrite(con, folder)
         written = report.write_result(result, folder, plots=not args.no_plots, system=args.units, plotter=plotter)

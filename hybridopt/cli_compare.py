@@ -46,7 +46,11 @@ def comparison(args: argparse.Namespace, cmp: Any) -> int:
     con = Console(args)
     folder = folder_for(args, cmp, "solve")
     outputs.check_output_folder(folder)
+    from hybridopt import activity
+
+    activity.start()  # a progress note on a terminal once the comparison has run 2 s
     res = solve_comparison(cmp)
+    activity.stop()
     con.say(report_compare.comparison_summary(res, args.units))
     notice_overwrite(con, folder)
     written = report_compare.write_comparison(res, folder, plots=not args.no_plots, system=args.units)

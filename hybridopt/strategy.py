@@ -25,7 +25,7 @@ import time
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
-from hybridopt import solving
+from hybridopt import activity, solving
 from hybridopt.nlp import Solution, Solver, best_of
 
 #: the starts of the default strategy (problem files' default ``multistart``)
@@ -82,8 +82,10 @@ def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[
     main = solving.solve_robust(solver, params, bounds, starts)
     cands: list[Solution] = [main]
     for name, fixed, fstarts in fams:
+        activity.note(f"{solver.nlp.name}: family '{name}'")
         cands += _family(solver, params, bounds, name, fixed, fstarts)
     if best_of(cands) is None and fallbacks:
+        activity.note(f"{solver.nlp.name}: no start succeeded, fallback starts")
         cands.append(solving.solve_robust(solver, params, bounds, [], fallbacks))
     cands += [solving.attempt(solver, params, bounds, s, diagnose=False) for s in extra_starts]
     for c in cands:  # every candidate not of a fixed family is one of the problem's own bounds

@@ -201,3 +201,28 @@ def test_every_sweep_point_equals_its_single_solve():
         sol = api.solve_branch(single, single.branches()[0])
         assert r["objective"] == pytest.approx(sol.objective, rel=1e-9)
         assert by_point[(r["payload"], r["cell_capacity"])]["objective"] == pytest.approx(sol.objective, rel=1e-9)
+
+
+def test_a_progress_note_on_a_terminal_only_after_2_s(monkeypatch):
+    """The progress line: nothing on a pipe, nothing before 2 s, a note and a clean line on a terminal."""
+    import io
+
+    from hybridopt import activity
+
+    class Tty(io.StringIO):
+        def isatty(self):
+            return True
+
+    pipe, tty = io.StringIO(), Tty()
+    clock = iter([0.0, 1.0, 2.5])  # a pipe never reads the clock
+    monkeypatch.setattr(activity.time, "perf_counter", lambda: next(clock))
+    activity.start(pipe)
+    activity.note("solving")
+    activity.stop()
+    assert pipe.getvalue() == ""
+    activity.start(tty)  # t = 0
+    activity.note("early")  # t = 1: not shown
+    activity.note("solving N_r=4")  # t = 2.5
+    activity.stop()
+    assert "early" not in tty.getvalue() and "solving N_r=4 (2 s)" in tty.getvalue()
+    assert tty.getvalue().endswith("\r\x1b[K")
