@@ -43,6 +43,7 @@ from hybridopt.problem import load_problem  # noqa: E402
 
 sys.path.insert(0, str(ROOT / "benchmarks"))
 import reference_grid  # noqa: E402
+import trust  # noqa: E402
 
 TARGETS = {"build_s": 0.5, "cold_ms": 50.0, "warm_ms": 10.0, "front_s": 1.0, "speedup": 100.0, "peak_mb": 300.0,
            "refuse_s": 1.0, "cold_ratio": 1.5, "warm_ratio": 1.2, "sweep_ratio": 1.2, "overhead_ms": 0.2,
@@ -577,7 +578,14 @@ def main() -> None:
     ap.add_argument("--reference-grid", action="store_true",
                     help="only run the series hybrid's full-design reference grid (~10-20 min) and record its "
                          "figures in results/reference_grid.json (the next full run reports them)")
+    ap.add_argument("--trust", action="store_true",
+                    help="only issue 29's figures (benchmarks/trust.py: the 3-architecture comparison of a two-leg "
+                         "hot-and-high mission, a series-hybrid mission solve, the default strategy against the "
+                         "hand-written nlpsol) as JSON, with the host's load average")
     args = ap.parse_args()
+    if args.trust:
+        print(json.dumps(trust.run(3 if args.quick else 7), indent=1))
+        return
     if args.reference_grid:
         print(json.dumps(reference_grid.run_hybrid(), indent=1))
         print(f"wrote {reference_grid.RECORD}")
@@ -597,7 +605,8 @@ def main() -> None:
     par = bench_parallel()
     refusal = bench_refusal(repeats)
     amap = bench_map()
-    figures = {"architectures": archs, "versus_hand": hand, "starts": starts, **front, "reference": refb,
+    tr = trust.run(repeats)
+    figures = {**tr, "architectures": archs, "versus_hand": hand, "starts": starts, **front, "reference": refb,
                "hybrid_reference_grid": href, **peer, **cli, **missions, **mem, **par, **refusal, **amap}
     print(json.dumps(figures, indent=2))
     cpu = platform.processor() or platform.machine()
@@ -682,6 +691,8 @@ def main() -> None:
     row(f"{amap['map_cells']}-cell architecture map of 3 architectures on the machine's 2 cores "
         f"({amap['map_points']} solves, {amap['map_parallel_pps']:.1f} points/s)", amap["map_parallel_s"], "s",
         TARGETS["map_s"])
+    for label, value, unit, target in trust.rows(tr):
+        row(label, value, unit, target)
     lines.append("")
     Path(args.output).write_text("\n".join(lines))
     print(f"wrote {args.output}")

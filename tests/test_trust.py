@@ -226,3 +226,25 @@ def test_a_progress_note_on_a_terminal_only_after_2_s(monkeypatch):
     activity.stop()
     assert "early" not in tty.getvalue() and "solving N_r=4 (2 s)" in tty.getvalue()
     assert tty.getvalue().endswith("\r\x1b[K")
+
+
+def test_the_hybrid_mission_campaign_draws_valid_problems_and_judges_them():
+    """The campaign's sampler draws valid series-hybrid missions over the issue's ranges, every alternative
+    is valid too, and the verdict follows the rules (0.1 %, infeasible where an alternative is feasible)."""
+    import numpy as np
+
+    from hybridopt import campaign_hybrid as ch
+
+    for i in range(30):
+        d = ch.sample_hybrid_mission(np.random.default_rng([29, i]))
+        p = problem_from_dict(d)
+        assert 0.0 <= p.params.altitude <= 3000.0 and -30.0 <= p.params.temperature_offset <= 25.0
+        assert p.objective in (*ch.OBJECTIVES, "mission.hover_time")
+        assert 1 <= sum(1 for s in d["mission"] if "cruise" in s) <= 3
+        for _, alt in ch.alternatives(d):
+            problem_from_dict(alt)
+    ok = {"status": "optimal", "objective": 100.0, "sense": "min"}
+    assert ch.verdict(ok, {"a": {**ok, "objective": 99.95}}) == (None, "a")  # within 0.1 %
+    assert ch.verdict(ok, {"a": {**ok, "objective": 99.0}, "b": {**ok, "objective": 99.5}}) == ("worse", "a")
+    assert ch.verdict({"status": "infeasible"}, {"a": ok}) == ("infeasible", "a")
+    assert ch.verdict(ok, {"a": {"status": "infeasible"}}) == (None, "")
