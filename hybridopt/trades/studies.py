@@ -27,7 +27,8 @@ from hybridopt.optimizer.nlp import Solution
 from hybridopt.output.answers import active_words
 from hybridopt.solvers import robust as solving
 from hybridopt.solvers.infeasibility import reasons
-from hybridopt.solvers.orchestrator import _bounds, problem_parameters, problem_solver, solve_branch
+from hybridopt.solvers.orchestrator import _bounds, problem_parameters, problem_solver, problem_start, solve_branch
+from hybridopt.trades.study_points import point_problem
 from hybridopt.util import grids, interrupts, termination
 
 #: quantities recorded for every point of a study (those the architecture has)
@@ -96,7 +97,9 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
                   options: Any = None, on_point: Callable[[], None] | None = None,
                   record: Sequence[str] = (), out: list[dict[str, Any]] | None = None,
                   stop: Callable[[], bool] | None = None) -> list[dict[str, Any]]:
-    """Solve one branch at each point in order, warm-starting each from the last success (a continuation).
+    """Solve one branch at each point in order: a point that is a problem of its own
+    (:func:`hybridopt.trades.study_points.point_problem`: payload, condition, parameter, design value) as that problem
+    (its single solve, whatever the order or split); any other from the last success (a continuation).
 
     Each row holds the point, status, objective and the values of :data:`OUTPUTS` and ``record``; rows are
     appended to ``out`` as they are solved, so an interruption keeps them. ``stop()`` True before a point ends
@@ -106,36 +109,19 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
     branch = problem.branches()[branch_index]
     solver = problem_solver(problem, branch, options)
     base_bounds = _bounds(problem, branch, solver)
-    start = problem.arch.start_point(branch, problem.initial(branch), problem.payload, problem.params,
-                                     options or problem.options())
+    start = {**problem_start(problem, branch, options),
+             **problem.arch.start_point(branch, problem.initial(branch), problem.payload, problem.params,
+                                        options or problem.options())}
     start = {k: v for k, v in start.items() if k in solver.nlp.variables}
     rows = out if out is not None else []
     prev: Solution | None = None
     for point in points:
         if stop is not None and stop():
             break
-        params = problem_parameters(problem, point.get("payload", problem.payload))
-        if problem.mission is not None and problem.mission_payload is None and "payload" in point:
-            params["mission.payload"] = point["payload"]  # the design mission carries the design payload
-        bounds = dict(base_bounds)
-        for k, v in point.items():
-            if k == "payload":
-                continue
-            if k in SWEEP_NAMES:  # the design condition, and with it the design mission's flight condition
-                params[SWEEP_NAMES[k]] = v
-                if f"mission.{SWEEP_NAMES[k]}" in solver.nlp.parameters:
-                    params[f"mission.{SWEEP_NAMES[k]}"] = v
-            elif k == SPECIFIC_ENERGY:  # the equivalent cell's capacity (hybridopt.inputs.axes)
-                apply_specific_energy(params, v, problem.params)
-            elif k in solver.nlp.parameters:
-                params[k] = v
-            elif k in solver.nlp.variables:
-                bounds[k] = (v, v)
-        # from the last success (primal-dual, then primal only); a bad warm start must not hide a feasible
-        # point, so the problem's own start follows where the neighbour's fails
-        own = _own_start(problem, branch, solver, point, params, bounds, options)
-        sol = solving.solve_robust(solver, params, bounds, [prev if prev is not None else start],
-                                   [start, own] if prev is not None else [own])
+        # a point that is a problem of its own is solved as that problem (its answer is its single solve)
+        single = point_problem(problem, point) if options is None else None
+        sol = solve_branch(single, branch) if single is not None else \
+            _neighbour_solve(problem, branch, solver, base_bounds, start, prev, point, options)
         if sol.success:
             prev = sol
         row = {**point, "branch": branch.name, "status": sol.status,
@@ -148,6 +134,35 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
         if on_point is not None:
             on_point()
     return rows
+
+
+def _neighbour_solve(problem: Problem, branch: Any, solver: Any, base_bounds: Mapping[str, tuple[float, float]],
+                     start: Mapping[str, float], prev: Solution | None, point: Mapping[str, float], options: Any
+                     ) -> Solution:
+    """A point that is no problem of its own (a segment's distance, an epsilon bound) on the study's solver:
+    from the last success (primal-dual, then primal only), then the study's and the point's own starts."""
+    params = problem_parameters(problem, point.get("payload", problem.payload))
+    if problem.mission is not None and problem.mission_payload is None and "payload" in point:
+        params["mission.payload"] = point["payload"]  # the design mission carries the design payload
+    bounds = dict(base_bounds)
+    for k, v in point.items():
+        if k == "payload":
+            continue
+        if k in SWEEP_NAMES:  # the design condition, and with it the design mission's flight condition
+            params[SWEEP_NAMES[k]] = v
+            if f"mission.{SWEEP_NAMES[k]}" in solver.nlp.parameters:
+                params[f"mission.{SWEEP_NAMES[k]}"] = v
+        elif k == SPECIFIC_ENERGY:  # the equivalent cell's capacity (hybridopt.inputs.axes)
+            apply_specific_energy(params, v, problem.params)
+        elif k in solver.nlp.parameters:
+            params[k] = v
+        elif k in solver.nlp.variables:
+            bounds[k] = (v, v)
+    # from the last success (primal-dual, then primal only); a bad warm start must not hide a feasible
+    # point, so the problem's own start follows where the neighbour's fails
+    own = _own_start(problem, branch, solver, point, params, bounds, options)
+    return solving.solve_robust(solver, params, bounds, [prev if prev is not None else start],
+                                [start, own] if prev is not None else [own])
 
 
 def _own_start(problem: Problem, branch: Any, solver: Any, point: Mapping[str, float], params: Mapping[str, float],
