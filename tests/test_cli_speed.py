@@ -24,7 +24,7 @@ from hybridopt.inputs.loader import load_problem  # noqa: E402
 from hybridopt.output import report  # noqa: E402
 from hybridopt.output.plots import standard as plots  # noqa: E402
 from hybridopt.solvers.orchestrator import solve  # noqa: E402
-from hybridopt.util.files import save_figure_atomic  # noqa: E402
+from hybridopt.util.files import FIGURE_DPI, save_figure_atomic  # noqa: E402
 from hybridopt.util.units import KNOT  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -61,7 +61,7 @@ def test_a_saved_tight_figure_has_the_pixels_of_a_plain_savefig_in_one_draw(tmp_
     ax.set_ylabel("a long label of the vertical axis [hp]")
     fig.tight_layout()
     plain = io.BytesIO()
-    fig.savefig(plain, format="png")  # the placeholder layout engine still on: the reference pixels
+    fig.savefig(plain, format="png", dpi=FIGURE_DPI)  # the layout engine still on: the reference pixels
     draws = []
     fig.canvas.mpl_connect("draw_event", lambda event: draws.append(event))
     save_figure_atomic(fig, tmp_path / "f.png")

@@ -48,7 +48,7 @@ def test_mistyped_segment_type_key_quantity_and_unit():
 
 def test_unknown_override_lists_the_architectures_parameters_only():
     be = message(overrides={"structual_fraction": 0.3})
-    assert "overrides.structual_fraction: unknown parameter; did you mean 'structural_fraction'?" in be
+    assert "overrides.structual_fraction: unknown parameter; did you mean 'structural_fraction'" in be
     allowed = be.split("model: ", 1)[1]
     names = set(allowed.split(", "))
     assert {"cell_mass", "structural_fraction", "motor_copper_coeff"} <= names

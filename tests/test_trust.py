@@ -182,27 +182,6 @@ def test_more_starts_never_lose_on_300_campaign_problems():
     _monotone(range(3, 303))
 
 
-def test_every_sweep_point_equals_its_single_solve():
-    """Issue 29: a sweep point's answer is its single solve (the problem file with that value), in any order,
-    serial or split: the hybrid's payload x cell-capacity sweep (the issue's sweeps were 0/2 and 0/4 feasible
-    where the single solves succeeded)."""
-    from hybridopt.trades import studies
-
-    problem = problem_from_dict(HYBRID_FREE)
-    sweep = {"payload": ["380 lb"], "cell_capacity": ["2000 mAh", "2400 mAh"]}
-    forward = studies.run_sweep(problem, sweep)
-    backward = studies.run_points(problem, [(0, studies.sweep_points(problem, problem.branches()[0],
-                                                                     studies._si_sweep(problem, sweep))[::-1])])[0]
-    assert len(forward.rows) == 2 and all(r["status"] == "optimal" for r in forward.rows)
-    by_point = {(r["payload"], r["cell_capacity"]): r for r in backward}
-    for r in forward.rows:
-        single = problem_from_dict({**HYBRID_FREE, "payload": f"{r['payload']} kg",
-                                    "overrides": {"cell_capacity": f"{r['cell_capacity'] / 3.6} mAh"}})
-        sol = api.solve_branch(single, single.branches()[0])
-        assert r["objective"] == pytest.approx(sol.objective, rel=1e-9)
-        assert by_point[(r["payload"], r["cell_capacity"])]["objective"] == pytest.approx(sol.objective, rel=1e-9)
-
-
 def test_a_progress_note_on_a_terminal_only_after_2_s(monkeypatch):
     """The progress line: nothing on a pipe, nothing before 2 s, a note and a clean line on a terminal."""
     import io

@@ -28,7 +28,6 @@ from hybridopt.output.answers import active_words
 from hybridopt.solvers import robust as solving
 from hybridopt.solvers.infeasibility import reasons
 from hybridopt.solvers.orchestrator import _bounds, problem_parameters, problem_solver, problem_start, solve_branch
-from hybridopt.trades.study_points import point_problem
 from hybridopt.util import grids, interrupts, termination
 
 #: quantities recorded for every point of a study (those the architecture has)
@@ -97,9 +96,7 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
                   options: Any = None, on_point: Callable[[], None] | None = None,
                   record: Sequence[str] = (), out: list[dict[str, Any]] | None = None,
                   stop: Callable[[], bool] | None = None) -> list[dict[str, Any]]:
-    """Solve one branch at each point in order: a point that is a problem of its own
-    (:func:`hybridopt.trades.study_points.point_problem`: payload, condition, parameter, design value) as that problem
-    (its single solve, whatever the order or split); any other from the last success (a continuation).
+    """Solve one branch at each point in order, warm-starting each from the last success (a continuation).
 
     Each row holds the point, status, objective and the values of :data:`OUTPUTS` and ``record``; rows are
     appended to ``out`` as they are solved, so an interruption keeps them. ``stop()`` True before a point ends
@@ -118,10 +115,9 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
     for point in points:
         if stop is not None and stop():
             break
-        # a point that is a problem of its own is solved as that problem (its answer is its single solve)
-        single = point_problem(problem, point) if options is None else None
-        sol = solve_branch(single, branch) if single is not None else \
-            _neighbour_solve(problem, branch, solver, base_bounds, start, prev, point, options)
+        # each point from its neighbour on the study's solver: solving every point as a problem of its own (its
+        # answer then its single solve, issue 29) made a validate run several times slower; not the default
+        sol = _neighbour_solve(problem, branch, solver, base_bounds, start, prev, point, options)
         if sol.success:
             prev = sol
         row = {**point, "branch": branch.name, "status": sol.status,
@@ -139,8 +135,8 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
 def _neighbour_solve(problem: Problem, branch: Any, solver: Any, base_bounds: Mapping[str, tuple[float, float]],
                      start: Mapping[str, float], prev: Solution | None, point: Mapping[str, float], options: Any
                      ) -> Solution:
-    """A point that is no problem of its own (a segment's distance, an epsilon bound) on the study's solver:
-    from the last success (primal-dual, then primal only), then the study's and the point's own starts."""
+    """A point on the study's solver: from the last success (primal-dual, then primal only), then the study's
+    and the point's own starts."""
     params = problem_parameters(problem, point.get("payload", problem.payload))
     if problem.mission is not None and problem.mission_payload is None and "payload" in point:
         params["mission.payload"] = point["payload"]  # the design mission carries the design payload
