@@ -1,6 +1,6 @@
 hybridopt: 0.1.0
-git_commit: dbba82b63174dcc5b83faae41ff92a1b6917e3f4+dirty
-date_utc: '2026-12-23T19:30:50+00:00'
+git_commit: dc2a705bc56eff42a6ec6ecb875fbde8a5d9e981+dirty
+date_utc: '2026-12-23T20:00:45+00:00'
 python: 3.11.7
 casadi: 3.8.2
 ipopt: 3.14.19
@@ -45,6 +45,7 @@ problem_files:
   map_payload_distance.yaml: 625a5797b7c4339e87a692e8cad0df3abe4df8fb5919b1a65f7e847c1578e5d5
   mission_500lb_10km.yaml: 146ba4554bc9e527ab8fc854c16e680d8c4c9bc0c06c735cb9c935b775c6e4a7
   quickstart.yaml: 84b715e7f1c9683012f5e5d7b171654490e1e5b88b74051554783282e46d08c9
+  safety_hexacopter_rotor_out.yaml: bae3d1eabc750ccbbd231348630cc301d32d0d71793bea9e811bf674101b1958
   section5_battery_electric.yaml: f2373d4ea6ac12ee3810283f8c9469fd7f3377025076aa66c28b6b707df4106a
   section5_battery_electric_free.yaml: 3f2a4fecea879cc1be3229e51ff8a6e679bffbfb347ffe71c5f5a5727ca476cd
   section5_ic_engine.yaml: ca06cf3227e8656f0b55fd6c6b76b89dd781883729a96cf2e09dfa35cafb0b9d

@@ -107,14 +107,14 @@ def test_ctrl_c_keeps_points_already_solved(problem, monkeypatch, tmp_path, caps
 
     def interrupting(self, *a, **k):
         calls["n"] += 1
-        if calls["n"] > 6:  # a point is solved as its own problem: its default starts, so >= 2 solves a point
+        if calls["n"] > 3:
             raise KeyboardInterrupt
         return real(self, *a, **k)
 
     p = replace(problem, sweep={"battery_mass": [300 * units.LB * (1 + i) for i in range(6)]})
     monkeypatch.setattr(Solver, "solve", interrupting)
     res = studies.run_sweep(p, workers=1)
-    assert res.interrupted and 1 <= len(res.rows) < 6 and all(r["status"] == "optimal" for r in res.rows)
+    assert res.interrupted and len(res.rows) == 3 and all(r["status"] == "optimal" for r in res.rows)
     calls["n"] = 0
     code = main(["sweep", str(QUICK), "--set", "battery_mass=300lb,600lb,900lb,1200lb,1500lb",
                  "--output", str(tmp_path), "--no-plots", "--workers", "1"])
