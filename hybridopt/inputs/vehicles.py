@@ -113,9 +113,10 @@ def _sigma(ctx: Ctx, key: str, params: Parameters, name: str, value: Any) -> flo
         from hybridopt.util import units
 
         try:
-            v /= units.parse_unit(params.info(name)["unit"])[0]
-        except units.UnitError:
-            pass
+            factor = units.parse_unit(params.info(name)["unit"])[0]
+        except units.UnitError:  # a unit the parser does not know (a composite): the value is already in it
+            factor = 1.0
+        v /= factor
     if not (v > 0 and math.isfinite(v)):
         raise ctx.err(key, f"a standard deviation must be positive, got {value!r}")
     return v
