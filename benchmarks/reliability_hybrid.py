@@ -2,12 +2,18 @@
 and IC-engine missions, each default answer against the best of its structured alternatives (multistart 8,
 each battery family forced, cruise speeds fixed at 25/35/45 m/s) and against itself solved again after them.
 
-One worker process per problem solves all of them (hybridopt.trades.campaign_hybrid.solve_problem), each solve
-within ``--limit`` seconds (past it, that solve's failure, reported). Every finished problem is appended to
-``--log`` (one JSON line), so a run can be stopped at any time and resumed (``--resume``) or reported
-(``--report-only``); results/reliability_hybrid.md is rewritten from the log after every problem.
+One block of problems in ten is a study of its mission instead (a 3-point sweep or Pareto front, each point
+compared with its single solve: hybridopt.trades.campaign_hybrid.solve_study).
 
-    nice -n 19 python benchmarks/reliability_hybrid.py --problems 2000 --resume
+One worker process per problem solves all of them (hybridopt.trades.campaign_hybrid.solve_task), each solve
+within ``--limit`` seconds (past it, that solve's failure, reported); ``--workers N`` problems at once. Every
+finished problem is appended to ``--log`` (one JSON line with the code it ran on: the git commit, ``+dirty``
+with uncommitted changes outside results/, or the package version outside a clone), so a run can be stopped
+at any time and resumed (``--resume``: refused where the log holds rows of other code, unless
+``--allow-mixed``) or reported (``--report-only``); results/reliability_hybrid.md is rewritten from the log
+after every problem.
+
+    nice -n 19 python benchmarks/reliability_hybrid.py --problems 2000 --workers 2 --resume
 """
 
 from __future__ import annotations
@@ -24,6 +30,8 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from hybridopt import __version__  # noqa: E402
+from hybridopt.output.provenance import git_commit  # noqa: E402
 from hybridopt.trades import campaign, campaign_hybrid  # noqa: E402
 from hybridopt.util.files import write_text_atomic  # noqa: E402
 
@@ -44,6 +52,11 @@ def _miss(r: dict[str, Any]) -> str:
             f"{d.get('status')} {_fmt(d.get('objective'))}, best {best.get('status')} {_fmt(best.get('objective'))}")
 
 
+def _solves(r: dict[str, Any]) -> list[tuple[str, dict[str, Any]]]:
+    """(label, record) of every solve of a problem's row: the default, each alternative and the repeat."""
+    return [("default", r["default"]), *r["alternatives"].items(), ("repeat", r["repeat"])]
+
+
 def _section(rows: list[dict[str, Any]], title: str) -> list[str]:
     kinds = collections.Counter(r["verdict"] for r in rows)
     n = len(rows)
@@ -51,14 +64,16 @@ def _section(rows: list[dict[str, Any]], title: str) -> list[str]:
     lines += [f"| {label} | {kinds.get(k, 0)} | {100 * kinds.get(k, 0) / max(n, 1):.1f} % |" for k, label in _OUTCOMES]
     ok = sum(r["default"].get("status") in campaign_hybrid.OK for r in rows)
     same = sum(r["repeat"]["same"] for r in rows)
-    limited = [(r["index"], label) for r in rows for label, rec in
-               [("default", r["default"]), *r["alternatives"].items()] if rec.get("class") == "time limit"]
+    n_solves = sum(len(_solves(r)) for r in rows)
+    # every solve past its limit, the repeat's too (its record holds the status only)
+    limited = [(r["index"], label) for r in rows for label, rec in _solves(r) if rec.get("status") == "time limit"]
     walls = sorted(r["wall_time"] for r in rows)
     lines += ["", f"Default feasible: {ok} of {n}. The default solved again after the alternatives, in the same "
               f"process: the same answer (status, every value to {campaign_hybrid.REPEAT_TOL:g}) in {same} of {n}.",
               f"Time per problem (default, alternatives and repeat): median {walls[n // 2] if n else 0:.1f} s, "
-              f"max {walls[-1] if n else 0:.1f} s. Solves past the time limit: {len(limited)}"
-              + (f" ({', '.join(f'{i} {label}' for i, label in limited)})." if limited else "."), ""]
+              f"max {walls[-1] if n else 0:.1f} s. Solves past the time limit: {len(limited)} of {n_solves} "
+              f"(in {len({i for i, _ in limited})} problems)"
+              + (f": {', '.join(f'{i} {label}' for i, label in limited)}." if limited else "."), ""]
     crashes = [(r["index"], label, rec.get("error_type")) for r in rows for label, rec in
                [("default", r["default"]), *r["alternatives"].items()] if rec.get("class") == "crash"]
     if crashes:
@@ -72,30 +87,111 @@ def _section(rows: list[dict[str, Any]], title: str) -> list[str]:
     return [*lines, ""]
 
 
+_POINT_OUTCOMES = (("equal", "equal to its single solve (to 1e-09 relative)"),
+                   ("close", "within 0.1 % of its single solve, not to 1e-09"),
+                   ("worse", "worse than its single solve by > 0.1 % (a miss)"),
+                   ("infeasible", "not feasible where its single solve is (a miss)"),
+                   ("better", "better than its single solve by > 0.1 %"),
+                   ("single infeasible", "feasible where its single solve is not"),
+                   ("none feasible", "neither feasible"))
+
+
+def _point_line(r: dict[str, Any], pt: dict[str, Any]) -> str:
+    """One study point that is not equal to its single solve: index, architecture, study, point, both answers."""
+    where = ", ".join(f"{k} {_fmt(v)}" for k, v in pt["point"].items()) or "the problem without its front"
+    gain = f", gain {pt['gain']:+.3g}" if pt.get("gain") is not None else ""
+    return (f"- {r['index']} ({r['architecture']}, {r['kind']}) at {where}: {pt['verdict']}{gain}; study "
+            f"{pt['study']['status']} {_fmt(pt['study']['objective'])}, single {pt['single']['status']} "
+            f"{_fmt(pt['single']['objective'])}")
+
+
+def _studies(rows: list[dict[str, Any]]) -> list[str]:
+    """The section of the study problems (rows of :func:`hybridopt.trades.campaign_hybrid.solve_study`)."""
+    archs = list(dict.fromkeys(campaign_hybrid.ARCHITECTURES))
+    counts = {a: collections.Counter(p["verdict"] for r in rows if r["architecture"] == a for p in r["points"])
+              for a in archs}
+    n_points = sum(len(r["points"]) for r in rows)
+    lines = [f"## Studies: {len(rows)} problems, {n_points} points", "",
+             "Each a study of its problem's mission on one branch (hybridopt.trades.campaign_hybrid.sample_study: "
+             "a 3-point sweep of the payload or the design altitude, or a 3-point Pareto front against the gross "
+             "mass, or the fuel or battery mass where that is the objective) run by the public study API (as "
+             "`hybridopt sweep` / `pareto`), every point compared with the single solve of its own problem "
+             "(hybridopt.trades.campaign_hybrid.point_dict; a front with no point, with its problem's single "
+             "solve).", "", "| study point | " + " | ".join(a.replace("_", " ") for a in archs) + " | all |",
+             "|---|" + "---|" * (len(archs) + 1)]
+    lines += [f"| {label} | " + " | ".join(str(counts[a].get(k, 0)) for a in archs)
+              + f" | {sum(counts[a].get(k, 0) for a in archs)} |" for k, label in _POINT_OUTCOMES]
+    unfinished = [f"{r['index']} {r['study']['status']}" for r in rows if r["study"]["status"] != "done"]
+    walls = sorted(r["wall_time"] for r in rows)
+    n = len(walls)
+    lines += ["", f"Studies per kind: {dict(collections.Counter(r['kind'] for r in rows))}. Studies that did not "
+              f"finish (index, status): {', '.join(unfinished) or 'none'}. Time per study problem (the study "
+              f"and every single solve): median {walls[n // 2] if n else 0:.1f} s, max {walls[-1] if n else 0:.1f} "
+              "s.", "", "Points not equal to their single solve (index, architecture, study, point, verdict, "
+              "gain of the study point, both answers):", ""]
+    lines += [_point_line(r, p) for r in rows for p in r["points"] if p["verdict"] != "equal"] or ["- none"]
+    return [*lines, ""]
+
+
+def _header(rows: list[dict[str, Any]], args: argparse.Namespace) -> list[str]:
+    """The report's opening: what ran, on which code, how."""
+    wall = sum(r.get("wall_time", 0.0) for r in rows)
+    codes = collections.Counter(r.get("code", "not recorded") for r in rows)
+    workers = sorted({r.get("workers", 1) for r in rows})
+    nices = sorted({r["nice"] for r in rows if "nice" in r})
+    return ["# Mission campaign of issue 29: series hybrid, battery-electric, IC engine", "",
+            "Generated by `python benchmarks/reliability_hybrid.py` (do not edit by hand): seed "
+            f"{args.seed}, {len(rows)} problems finished (indices {min((r['index'] for r in rows), default=0)}-"
+            f"{max((r['index'] for r in rows), default=0)}: every second one a series hybrid, the others "
+            f"battery-electric and IC engine in turn), {wall:.0f} s of solving (the problems' times added) in "
+            f"{'/'.join(map(str, workers))} worker(s)"
+            + (f" at nice {'/'.join(map(str, nices))}" if nices else "")
+            + f", {args.limit:g} s limit a solve; load average at the end {os.getloadavg()[0]:.1f}.", "",
+            "Code (git commit, `+dirty` with changes outside results/; the package version outside a clone): "
+            + ", ".join(f"`{c}` ({k} problems)" for c, k in codes.items()) + ".", "",
+            "Each problem: a random mission (hybridopt.trades.campaign_hybrid.sample_mission: 1-3 legs, drops, "
+            "reserves, 0-3000 m, -30..+25 K; objective gross mass, fuel or battery mass, range or hover time) "
+            "solved by default and by each alternative (multistart 8; for the series hybrid no battery and a "
+            "battery share >= 0.05; every cruise speed fixed at 25, 35, 45 m/s), then the default again, all in "
+            "one process per problem (hybridopt.trades.campaign_hybrid.solve_problem); one block of "
+            f"{len(campaign_hybrid.ARCHITECTURES)} problems in {campaign_hybrid.STUDY_EVERY} a study instead "
+            "(below).", ""]
+
+
 def report(rows: list[dict[str, Any]], args: argparse.Namespace) -> str:
     """The Markdown report of the finished problems ``rows`` (log records)."""
     rows = sorted(rows, key=lambda r: r["index"])
-    hangs = [r["index"] for r in rows if "default" not in r]
+    hangs = [r["index"] for r in rows if "default" not in r and "study" not in r]
     done = [r for r in rows if "default" in r]
-    wall = sum(r.get("wall_time", 0.0) for r in rows)
-    lines = ["# Mission campaign of issue 29: series hybrid, battery-electric, IC engine", "",
-             "Generated by `python benchmarks/reliability_hybrid.py` (do not edit by hand): seed "
-             f"{args.seed}, {len(rows)} problems finished (indices {min((r['index'] for r in rows), default=0)}-"
-             f"{max((r['index'] for r in rows), default=0)}: every second one a series hybrid, the others "
-             f"battery-electric and IC engine in turn), {wall:.0f} s of solving in one worker at nice 19, "
-             f"{args.limit:g} s limit a solve; load average at the end {os.getloadavg()[0]:.1f}.", "",
-             "Each problem: a random mission (hybridopt.trades.campaign_hybrid.sample_mission: 1-3 legs, drops, "
-             "reserves, 0-3000 m, -30..+25 K; objective gross mass, fuel or battery mass, range or hover time) "
-             "solved by default and by each alternative (multistart 8; for the series hybrid no battery and a "
-             "battery share >= 0.05; every cruise speed fixed at 25, 35, 45 m/s), then the default again, all in "
-             "one process per problem (hybridopt.trades.campaign_hybrid.solve_problem).", ""]
+    lines = _header(rows, args)
     if hangs:
-        lines += [f"Problems whose worker was killed (past the whole problem's deadline): {hangs}.", ""]
+        lines += [f"Problems whose worker was killed or died (past the whole problem's deadline, or a crash of "
+                  f"the process): {hangs}.", ""]
     for arch in dict.fromkeys(campaign_hybrid.ARCHITECTURES):
         mine = [r for r in done if r["architecture"] == arch]
         if mine:
             lines += _section(mine, arch.replace("_", " "))
+    studies = [r for r in rows if "study" in r]
+    if studies:
+        lines += _studies(studies)
     return "\n".join(lines)
+
+
+def code_version() -> str:
+    """The code a campaign runs on: the git commit (``+dirty`` with uncommitted changes outside ``results/``,
+    where the campaign writes), or ``hybridopt VERSION`` where the package is not in a clone."""
+    return git_commit(exclude=("results",)) or f"hybridopt {__version__}"
+
+
+def check_versions(rows: list[dict[str, Any]], code: str, log: Path, allow_mixed: bool) -> str | None:
+    """The refusal (a message) to resume a log that holds rows of code other than ``code``, unless
+    ``allow_mixed``; None where the rows are all of it."""
+    other = collections.Counter(r.get("code", "not recorded") for r in rows if r.get("code") != code)
+    if not other or allow_mixed:
+        return None
+    return (f"error: {log}: --resume: the log holds rows of other code ("
+            + ", ".join(f"{c}: {k} rows" for c, k in other.items()) + f"); this run is {code}. Give "
+            "--allow-mixed to add to them (the report lists each version), or start afresh without --resume.")
 
 
 def _load(log: Path) -> list[dict[str, Any]]:
@@ -104,44 +200,76 @@ def _load(log: Path) -> list[dict[str, Any]]:
     return [json.loads(line) for line in log.read_text().splitlines() if line.strip()]
 
 
-def main() -> None:
+def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--problems", type=int, default=2000)
     ap.add_argument("--seed", type=int, default=29)
     ap.add_argument("--limit", type=float, default=120.0, help="seconds a solve may take (default 120)")
+    ap.add_argument("--workers", type=int, default=1, help="problems solved at once, each in its own process")
     ap.add_argument("--log", default=str(ROOT / "results" / "reliability_hybrid.jsonl"))
     ap.add_argument("--output", default=str(ROOT / "results" / "reliability_hybrid.md"))
     ap.add_argument("--resume", action="store_true", help="keep the log and solve only the problems not in it")
+    ap.add_argument("--allow-mixed", action="store_true", help="resume a log that holds rows of other code")
     ap.add_argument("--report-only", action="store_true", help="write the report from the log, solve nothing")
     args = ap.parse_args()
+    if args.workers < 1:
+        print(f"error: --workers: {args.workers}; allowed: an integer >= 1", file=sys.stderr)
+        return 2
     log, out = Path(args.log), Path(args.output)
     rows = _load(log) if args.resume or args.report_only else []
-    if not (args.resume or args.report_only):
-        log.write_text("")
+    code = code_version()
+    if args.resume and not args.report_only:
+        refusal = check_versions(rows, code, log, args.allow_mixed)
+        if refusal:
+            print(refusal, file=sys.stderr)
+            return 2
     if not args.report_only:
-        have = {r["index"] for r in rows}
-        todo = [i for i in range(args.problems) if i not in have]
-        tasks = [{"problem": campaign_hybrid.sample(args.seed, i), "limit": args.limit} for i in todo]
-        # the default, every alternative and the repeat, each within the limit, and a margin to start up
-        n_solves = 2 + 7
-
-        def done(k: int, rec: dict[str, Any]) -> None:
-            i = todo[k]
-            row = {"index": i, "architecture": tasks[k]["problem"]["architecture"], **rec}
-            rows.append(row)
-            with log.open("a") as f:
-                f.write(json.dumps(row) + "\n")
-            write_text_atomic(out, report(rows, args))
-            d = rec.get("default", {})
-            print(f"{i} {row['architecture']}: {rec.get('verdict')} {rec.get('best')} {d.get('status')} "
-                  f"{d.get('objective')} ({rec.get('wall_time', 0):.1f} s)", flush=True)
-
-        t0 = time.perf_counter()
-        campaign.run_tasks(tasks, workers=1, timeout=n_solves * args.limit + 60, progress=done,
-                           fn=campaign_hybrid.solve_problem)
-        print(f"{len(todo)} problems in {time.perf_counter() - t0:.0f} s", flush=True)
+        run(rows, args, code, log, out)
     write_text_atomic(out, report(rows, args))
+    return 0
+
+
+def _task(seed: int, index: int, limit: float) -> dict[str, Any]:
+    study = campaign_hybrid.is_study(index)
+    return {"problem": (campaign_hybrid.sample_study if study else campaign_hybrid.sample)(seed, index),
+            "limit": limit}
+
+
+def run(rows: list[dict[str, Any]], args: argparse.Namespace, code: str, log: Path, out: Path) -> None:
+    """Solve the problems not in ``rows`` on ``args.workers`` processes, appending each to ``log`` (and to
+    ``rows``, stamped with ``code``) and rewriting the report ``out`` as each one finishes."""
+    if not args.resume:
+        log.write_text("")
+    have = {r["index"] for r in rows}
+    todo = [i for i in range(args.problems) if i not in have]
+    tasks = [_task(args.seed, i, args.limit) for i in todo]
+    # the default, every alternative and the repeat (a study: its points and their single solves), each within
+    # the limit, and a margin to start up
+    n_solves = 2 + 7
+    nice = os.nice(0)
+
+    def done(k: int, rec: dict[str, Any]) -> None:
+        i = todo[k]
+        row = {"index": i, "architecture": tasks[k]["problem"]["architecture"], "code": code,
+               "workers": args.workers, "nice": nice, **rec}
+        rows.append(row)
+        with log.open("a") as f:
+            f.write(json.dumps(row) + "\n")
+        write_text_atomic(out, report(rows, args))
+        if "study" in rec:
+            verdicts = dict(collections.Counter(p["verdict"] for p in rec["points"]))
+            print(f"{i} {row['architecture']} {rec['kind']}: {rec['study']['status']} {verdicts} "
+                  f"({rec['wall_time']:.1f} s)", flush=True)
+            return
+        d = rec.get("default", {})
+        print(f"{i} {row['architecture']}: {rec.get('verdict')} {rec.get('best')} {d.get('status')} "
+              f"{d.get('objective')} ({rec.get('wall_time', 0):.1f} s)", flush=True)
+
+    t0 = time.perf_counter()
+    campaign.run_tasks(tasks, workers=args.workers, timeout=n_solves * args.limit + 60, progress=done,
+                       fn=campaign_hybrid.solve_task)
+    print(f"{len(todo)} problems in {time.perf_counter() - t0:.0f} s", flush=True)
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -7,6 +7,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import subprocess
 import sys
 from pathlib import Path
 
@@ -47,7 +48,7 @@ def test_a_solve_past_its_time_limit_is_its_failure_reported():
     assert [rec["alternatives"][k]["class"] for k in labels] == ["time limit"] * len(labels)
     text = bench.report([{"index": 0, "architecture": d["architecture"], **rec}],
                         argparse.Namespace(seed=29, limit=1e-3))
-    assert f"Solves past the time limit: {1 + len(labels)}" in text
+    assert f"Solves past the time limit: {2 + len(labels)} of {2 + len(labels)} (in 1 problems)" in text
     # stopped inside IPOPT or a CasADi call (there a SystemError caused by the limit), the process solves on
     be = campaign_hybrid.sample(29, 1)
     first, values = campaign_hybrid._solve_one(be, 120.0, False)
@@ -72,3 +73,76 @@ def test_alternatives_fix_only_the_free_cruise_speeds():
     assert archs.count("series_hybrid") == 4 and {"battery_electric", "ic_engine"} <= set(archs)
     assert campaign_hybrid.repeat_difference({"a": 1.0}, {"a": 1.0 + 1e-12}) <= 1e-11
     assert math.isinf(campaign_hybrid.repeat_difference({"a": 1.0}, {}))
+
+
+def test_a_study_problem_every_point_equals_its_single_solve():
+    """Campaign problem 9 is a study (the third block of four in ten): a 3-point sweep of the design altitude of a
+    battery-electric range mission on one branch, run by the public study API; each point's single solve (its
+    own problem file: the altitude written with every digit) gives the same range to 1e-9 relative, a higher
+    design altitude less range; the report's study section counts the three points equal."""
+    assert [i for i in range(60) if campaign_hybrid.is_study(i)] == [8, 9, 10, 11, 48, 49, 50, 51]
+    d = campaign_hybrid.sample_study(29, 9)
+    assert d["architecture"] == "battery_electric" and d["objective"] == "range" and d["branches"] == {
+        "drive": "geared"} and d["sweep"] == {"conditions.altitude": ["1846 m", "2146 m", "2446 m"]}
+    rec = campaign_hybrid.solve_task({"problem": d, "limit": 120.0})
+    assert rec["kind"] == "sweep" and rec["study"]["status"] == "done"
+    assert [p["point"]["conditions.altitude"] for p in rec["points"]] == [1846.0, 2146.0, 2446.0]
+    assert [p["verdict"] for p in rec["points"]] == ["equal"] * 3
+    for p in rec["points"]:
+        assert p["study"]["status"] == p["single"]["status"] == "optimal"
+        assert math.isclose(p["study"]["objective"], p["single"]["objective"], rel_tol=1e-9)
+    ranges = [p["study"]["objective"] for p in rec["points"]]
+    assert ranges[0] < ranges[1] < ranges[2] or ranges[0] > ranges[1] > ranges[2]  # monotone in altitude
+    row = {"index": 9, "architecture": d["architecture"], **json.loads(json.dumps(rec))}
+    text = bench.report([row], argparse.Namespace(seed=29, limit=120.0))
+    assert "## Studies: 1 problems, 3 points" in text
+    assert "| equal to its single solve (to 1e-09 relative) | 0 | 3 | 0 | 3 |" in text
+    assert "Points not equal to their single solve" in text and text.rstrip().endswith("- none")
+
+
+def test_study_point_problems_and_verdicts():
+    """A front's point is its problem with the epsilon bound a constraint, a sweep's its payload or altitude set,
+    each with every digit; the verdict of a point against its single solve by closed cases (min and max)."""
+    d = campaign_hybrid.sample_study(29, 8)
+    assert d["pareto"] == {"versus": "gross_mass", "points": 3} and d["objective"] == "range"
+    one = campaign_hybrid.point_dict(d, {"epsilon.gross_mass": 812.3456789012345})
+    assert "pareto" not in one and one["constraints"] == ["gross_mass <= 812.3456789012345 kg"]
+    assert problem_from_dict(one).options().constraints == (("gross_mass", "<=", 812.3456789012345),)
+    sw = campaign_hybrid.sample_study(29, 10)
+    p = problem_from_dict(campaign_hybrid.point_dict(sw, {"payload": 71.12345678901234}))
+    assert p.payload == 71.12345678901234 and not p.sweep
+    v = campaign_hybrid.point_verdict
+    ok = {"status": "optimal", "objective": 100.0}
+    assert v(ok, ok, "min") == ("equal", 0.0)
+    assert v({"status": "optimal", "objective": 100.05}, ok, "min")[0] == "close"
+    kind, gain = v({"status": "optimal", "objective": 100.2}, ok, "min")
+    assert kind == "worse" and math.isclose(gain, -0.2 / 100.0, rel_tol=1e-12)
+    assert v({"status": "optimal", "objective": 100.2}, ok, "max")[0] == "better"
+    assert v({"status": "infeasible", "objective": None}, ok, "min") == ("infeasible", None)
+    assert v(ok, {"status": "time limit"}, "min") == ("single infeasible", None)
+
+
+def test_resume_refuses_rows_of_other_code(tmp_path):
+    """Each log row records its code; --resume of a log with rows of other code is refused (exit 2, a message
+    naming the log, the versions and --allow-mixed, nothing written) unless --allow-mixed; the report lists
+    every version."""
+    code = bench.code_version()
+    assert code.startswith("hybridopt ") or len(code.split("+")[0]) == 40
+    rows = [{"index": 0, "code": "0" * 40}, {"index": 1, "code": code}, {"index": 2}]
+    msg = bench.check_versions(rows, code, Path("x.jsonl"), False)
+    assert msg is not None and "x.jsonl" in msg and f"{'0' * 40}: 1 rows" in msg and "not recorded: 1 rows" in msg
+    assert "--allow-mixed" in msg
+    assert bench.check_versions(rows, code, Path("x.jsonl"), True) is None
+    assert bench.check_versions(rows[1:2], code, Path("x.jsonl"), False) is None
+    log, out = tmp_path / "log.jsonl", tmp_path / "report.md"
+    log.write_text(json.dumps({"index": 0, "architecture": "ic_engine", "code": "0" * 40, "workers": 2, "nice": 19,
+                               "class": "hang"}) + "\n")
+    script = str(Path(bench.__file__))
+    run = subprocess.run([sys.executable, script, "--resume", "--problems", "0", "--log", str(log), "--output",
+                          str(out)], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 2 and "--allow-mixed" in run.stderr and "Traceback" not in run.stderr
+    assert not out.exists()
+    run = subprocess.run([sys.executable, script, "--resume", "--allow-mixed", "--problems", "0", "--log", str(log),
+                          "--output", str(out)], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    assert f"`{'0' * 40}` (1 problems)" in out.read_text() and "in 2 worker(s) at nice 19" in out.read_text()

@@ -13,6 +13,7 @@ import datetime
 import hashlib
 import platform
 import subprocess
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -26,13 +27,16 @@ _NOT_STARTED: Any = object()
 _started: Any = _NOT_STARTED
 
 
-def _git_queries() -> tuple[subprocess.Popen[str], ...] | None:
+def _git_queries(exclude: Sequence[str] = ()) -> tuple[subprocess.Popen[str], ...] | None:
+    """``git rev-parse HEAD`` and ``git status`` started (the latter blind to the paths ``exclude``, relative
+    to the clone's root); None outside a clone or without git."""
     root = _PACKAGE.parent
     if not (root / ".git").exists():
         return None
     queries: list[subprocess.Popen[str]] = []
     try:
-        for args in (("rev-parse", "HEAD"), ("status", "--porcelain", "--untracked-files=no")):
+        spec = ["--", ".", *(f":(exclude){e}" for e in exclude)] if exclude else []
+        for args in (("rev-parse", "HEAD"), ("status", "--porcelain", "--untracked-files=no", *spec)):
             # a session of its own: a Ctrl-C of the solve running meanwhile is not git's to handle
             queries.append(subprocess.Popen(["git", "-C", str(root), *args], stdin=subprocess.DEVNULL,
                                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
@@ -53,12 +57,16 @@ def start_git_commit() -> None:
         _started = _git_queries()
 
 
-def git_commit() -> str | None:
-    """The commit of the clone the package runs from (``+dirty`` with uncommitted changes); None when the
-    package is installed from a wheel or git is not available."""
+def git_commit(exclude: Sequence[str] = ()) -> str | None:
+    """The commit of the clone the package runs from (``+dirty`` with uncommitted changes outside the paths
+    ``exclude``, e.g. the generated ``results``); None when the package is installed from a wheel or git is not
+    available."""
     global _started
-    queries = _started if _started is not _NOT_STARTED else _git_queries()
-    _started = _NOT_STARTED  # a later record asks git afresh
+    if exclude:  # not the queries started ahead (they see every path)
+        queries = _git_queries(exclude)
+    else:
+        queries = _started if _started is not _NOT_STARTED else _git_queries()
+        _started = _NOT_STARTED  # a later record asks git afresh
     if queries is None:
         return None
     try:

@@ -14,6 +14,14 @@ relative), ``"infeasible"`` (the default is not feasible where an alternative is
 default again (the determinism check: the same answer after the others, in the same process), each within a
 time limit that counts as that solve's failure. ``benchmarks/reliability_hybrid.py`` runs it and writes
 ``results/reliability_hybrid.md``.
+
+One block of :data:`ARCHITECTURES` in every :data:`STUDY_EVERY` (:func:`is_study`: problems 8-11, 48-51, ...)
+is a study of its sampled mission instead (:func:`sample_study`): a 3-point sweep of the payload or the design
+altitude, or a 3-point Pareto front against the gross mass (or, minimising it, the fuel or battery mass), on
+one branch, run by the public study API (:func:`hybridopt.trades.studies.run_sweep`,
+:func:`~hybridopt.trades.studies.pareto`, as ``hybridopt solve`` of a file with that ``sweep`` or ``pareto``).
+:func:`solve_study` compares every point with the single solve of that point's problem (:func:`point_dict`;
+:func:`point_verdict`).
 """
 
 from __future__ import annotations
@@ -72,6 +80,75 @@ def sample_hybrid_mission(rng: np.random.Generator) -> dict[str, Any]:
 def sample(seed: int, index: int) -> dict[str, Any]:
     """Problem ``index`` of the campaign of ``seed``: its architecture from :data:`ARCHITECTURES`."""
     return sample_mission(np.random.default_rng([seed, index]), ARCHITECTURES[index % len(ARCHITECTURES)])
+
+
+#: one block of len(ARCHITECTURES) problems in this many is a study (:func:`is_study`)
+STUDY_EVERY = 10
+#: the branch a study is posed on (one: each point is one NLP, and the front's epsilon grid one for all)
+STUDY_BRANCHES = {"series_hybrid": {"stage_I": "geared", "stage_II": "geared"},
+                  "battery_electric": {"drive": "geared"}, "ic_engine": {"layout": "X"}}
+#: the points of a study: payload factors, design altitudes added [m], Pareto points
+STUDY_PAYLOADS, STUDY_ALTITUDES, STUDY_POINTS = (1.0, 1.05, 1.1), (0.0, 300.0, 600.0), 3
+
+
+def is_study(index: int) -> bool:
+    """Whether problem ``index`` is a study (:func:`sample_study`): the third block of
+    ``len(ARCHITECTURES)`` problems in every :data:`STUDY_EVERY` (each architecture in its share)."""
+    return (index // len(ARCHITECTURES)) % STUDY_EVERY == 2
+
+
+def sample_study(seed: int, index: int) -> dict[str, Any]:
+    """Problem ``index``'s mission (:func:`sample`) as a study on the branch :data:`STUDY_BRANCHES`: a sweep of
+    the payload (:data:`STUDY_PAYLOADS` times it) or of the design altitude (:data:`STUDY_ALTITUDES` above it),
+    or a Pareto front of :data:`STUDY_POINTS` points against the gross mass (or, where that is the objective,
+    the fuel or battery mass), drawn from the random stream ``[seed, index, 1]``."""
+    d = sample(seed, index)
+    rng = np.random.default_rng([seed, index, 1])
+    d["branches"] = dict(STUDY_BRANCHES[d["architecture"]])
+    kind = int(rng.integers(3))
+    if kind == 0:
+        lb = float(d["payload"].split()[0])
+        d["sweep"] = {"payload": [f"{lb * f:.4g} lb" for f in STUDY_PAYLOADS]}
+    elif kind == 1:
+        alt = float(d["conditions"]["altitude"].split()[0])
+        d["sweep"] = {"conditions.altitude": [f"{alt + h:.0f} m" for h in STUDY_ALTITUDES]}
+    else:
+        store = "battery_mass" if d["architecture"] == "battery_electric" else "fuel_mass"
+        d["pareto"] = {"versus": store if d["objective"] == "gross_mass" else "gross_mass", "points": STUDY_POINTS}
+    return d
+
+
+def point_dict(d: Mapping[str, Any], row: Mapping[str, Any]) -> dict[str, Any]:
+    """The problem dict of one study row of ``d`` (:func:`sample_study`) solved alone: its payload or design
+    altitude set (SI, every digit), or its epsilon bound a constraint (``versus <= bound kg``: the versus
+    quantities are masses, minimised)."""
+    out = {k: copy.deepcopy(v) for k, v in d.items() if k not in ("sweep", "pareto")}
+    if "pareto" in d:
+        name = d["pareto"]["versus"]
+        out["constraints"] = [*out.get("constraints", []), f"{name} <= {row[f'epsilon.{name}']!r} kg"]
+    elif "payload" in d["sweep"]:
+        out["payload"] = f"{row['payload']!r} kg"
+    else:
+        out["conditions"]["altitude"] = f"{row['conditions.altitude']!r} m"
+    return out
+
+
+def point_verdict(study: Mapping[str, Any], single: Mapping[str, Any], sense: str) -> tuple[str, float | None]:
+    """(verdict, relative gain of the study point over its single solve, positive where the study is better)
+    of a study point's record against its single solve's: ``"equal"`` (within :data:`REPEAT_TOL`), ``"close"``
+    (within :data:`WORSE_TOL`), ``"worse"`` / ``"better"`` (by more), ``"infeasible"`` (the point fails where
+    its single solve does not), ``"single infeasible"`` (the other way round), ``"none feasible"``; the gain
+    None where one is not feasible)."""
+    ok_s, ok_1 = study.get("status") in OK, single.get("status") in OK
+    if not (ok_s and ok_1):
+        return ("none feasible" if not (ok_s or ok_1) else "infeasible" if ok_1 else "single infeasible"), None
+    a, b = study["objective"], single["objective"]
+    gain = ((a - b) if sense == "max" else (b - a)) / max(abs(b), 1e-12)
+    if abs(gain) <= REPEAT_TOL:
+        return "equal", gain
+    if abs(gain) <= WORSE_TOL:
+        return "close", gain
+    return ("better" if gain > 0 else "worse"), gain
 
 
 def _with_speed(d: Mapping[str, Any], speed: float) -> dict[str, Any] | None:
@@ -144,10 +221,11 @@ def time_limit(seconds: float) -> Iterator[None]:
         signal.signal(signal.SIGALRM, old)
 
 
-def _solve_one(problem_dict: Mapping[str, Any], limit: float, explain: bool
-               ) -> tuple[dict[str, Any], dict[str, float]]:
+def _solve_one(problem_dict: Mapping[str, Any], limit: float, explain: bool = False
+                ) -> tuple[dict[str, Any], dict[str, float]]:
     """One solve of a problem dict in this process (its record, the best answer's values): its optimum (no
-    hover ceiling: it does not move the optimum) and, with ``explain``, why it is infeasible where it is."""
+    hover ceiling: it does not move the optimum) and, with ``explain``, why it is infeasible where it is (no
+    verdict needs it: the record names the violated constraints either way)."""
     from hybridopt.inputs.problem import ProblemError, problem_from_dict
     from hybridopt.solvers import orchestrator as api
 
@@ -201,12 +279,73 @@ def solve_problem(task: Mapping[str, Any]) -> dict[str, Any]:
     d, limit = task["problem"], float(task["limit"])
     t0 = time.perf_counter()
     api.clear_cache()
-    default, first = _solve_one(d, limit, True)
-    alts = {label: _solve_one(alt, limit, False)[0] for label, alt in alternatives(d)}
-    again, second = _solve_one(d, limit, False)
+    default, first = _solve_one(d, limit)
+    alts = {label: _solve_one(alt, limit)[0] for label, alt in alternatives(d)}
+    again, second = _solve_one(d, limit)
     diff = repeat_difference(first, second)
     kind, best = verdict(default, alts)
     same = again.get("status") == default.get("status") and diff <= REPEAT_TOL
     return {"default": default, "alternatives": alts, "verdict": kind, "best": best,
             "repeat": {"status": again.get("status"), "difference": diff, "same": same},
             "wall_time": time.perf_counter() - t0}
+
+
+def _run_study(d: Mapping[str, Any], limit: float) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+    """A study problem dict run by the public study API within ``limit`` [s]: (its record: ``status``
+    ``"done"``, ``"time limit"``, ``"rejected"`` or ``"crash"``, ``wall_time``; its rows)."""
+    from hybridopt.inputs.problem import ProblemError, problem_from_dict
+    from hybridopt.trades import studies
+
+    t0 = time.perf_counter()
+    rows: list[dict[str, Any]] = []
+    try:
+        problem = problem_from_dict(d)
+        with time_limit(limit):
+            result = studies.run_sweep(problem) if problem.sweep else studies.pareto(
+                problem, problem.pareto["versus"], sense=problem.pareto["sense"], points=problem.pareto["points"])
+        rec, rows = {"status": "done"}, result.rows
+    except ProblemError as e:
+        rec = {"status": "rejected", "error": str(e)}
+    except TimeLimit:
+        rec = {"status": "time limit"}
+    except Exception as e:  # noqa: BLE001 - a campaign records every escaping exception as a crash
+        rec = {"status": "time limit"} if _caused_by_limit(e) else {
+            "status": "crash", "error_type": type(e).__name__, "error": str(e)[:300]}
+    rec["wall_time"] = time.perf_counter() - t0
+    return rec, rows
+
+
+def solve_study(task: Mapping[str, Any]) -> dict[str, Any]:
+    """A campaign worker's task ``{"problem": study dict, "limit": s}`` (:func:`sample_study`): the study
+    from an empty solver cache within ``STUDY_POINTS * limit``, then each row's single solve (:func:`point_dict`)
+    within ``limit`` [s], compared (:func:`point_verdict`). A front with no rows (an anchor not feasible) is
+    compared with the single solve of its problem without the front. Returns ``study`` (its record), ``points``
+    (per row: the point, ``study`` and ``single`` status and objective, ``verdict``, ``gain``), ``sense`` and
+    ``wall_time`` [s]."""
+    from hybridopt.solvers import orchestrator as api
+
+    d, limit = task["problem"], float(task["limit"])
+    t0 = time.perf_counter()
+    api.clear_cache()
+    study, rows = _run_study(d, STUDY_POINTS * limit)
+    sense = "max" if d["objective"] in ("range", "hover_time") else "min"  # the single solve's, where it has one
+    keys = ["epsilon." + d["pareto"]["versus"]] if "pareto" in d else list(d["sweep"])
+    points = []
+    for row in rows or ([{}] if study["status"] == "done" else []):
+        single, _ = _solve_one(point_dict(d, row) if row else {k: v for k, v in d.items() if k != "pareto"}, limit)
+        mine = {"status": row.get("status", "no front"),
+                "objective": row["objective"] if row.get("status") in OK else None}
+        sense = single.get("sense", sense)
+        kind, gain = point_verdict(mine, single, sense)
+        points.append({"point": {k: row[k] for k in keys if k in row}, "study": mine,
+                       "single": {"status": single["status"], "objective": single.get("objective"),
+                                  "wall_time": single["wall_time"]}, "verdict": kind, "gain": gain})
+    return {"kind": "pareto" if "pareto" in d else "sweep", "study": study, "points": points, "sense": sense,
+            "wall_time": time.perf_counter() - t0}
+
+
+def solve_task(task: Mapping[str, Any]) -> dict[str, Any]:
+    """A campaign worker's task: :func:`solve_study` where the problem dict is a study (it has a ``sweep`` or
+    ``pareto``), else :func:`solve_problem`."""
+    d = task["problem"]
+    return solve_study(task) if "sweep" in d or "pareto" in d else solve_problem(task)
