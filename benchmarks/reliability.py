@@ -2,6 +2,7 @@
 
     python benchmarks/reliability.py                         # 2000 problems, seed 0, 2 workers
     python benchmarks/reliability.py --problems 200 --seed 3 --output out/rel.md --json out/rel.json
+    python benchmarks/reliability.py --pointer-only     # only the paragraph on the mission campaign, no solve
 
 Problem ``i`` of seed ``S`` is ``hybridopt.trades.campaign.sample_problem(np.random.default_rng([S, i]))``: valid
 problems over the documented ranges for the three architectures. Each is solved in a worker process with a
@@ -39,6 +40,15 @@ DONE_WHEN = {"crash": 0, "hang": 0, "unnamed failure": 0}
 DISAGREEMENT_TARGET = 0.005
 MIN_PROBLEMS = 2000  # the issue's campaign size
 EXAMPLES = 3
+#: the report's paragraph on the mission campaign of issue 29 (its report beside this one); it opens with
+#: :data:`POINTER_MARK`, by which ``--pointer-only`` finds it
+POINTER_MARK = "**Mission campaign (issue 29).**"
+MISSION_POINTER = (
+    f"{POINTER_MARK} This campaign samples whole problems; the series-hybrid, battery-electric and IC-engine "
+    "missions (1-3 legs, drops, reserves, 0-3000 m, -30..+25 K), each default answer against the best of its "
+    "structured alternatives (multistart 8, each battery family forced, cruise speeds fixed at 25/35/45 m/s) and "
+    "against itself solved again, and sweeps and Pareto fronts of them against their points' single solves, are "
+    "in [reliability_hybrid.md](reliability_hybrid.md) (`python benchmarks/reliability_hybrid.py`).")
 
 
 def multistart_sample(records: Sequence[Mapping[str, Any]], every: int = 10) -> list[int]:
@@ -186,6 +196,7 @@ def report(out: Mapping[str, Any], minimal: Mapping[str, Mapping[str, Any]] | No
              f"Seed {out['seed']}; hybridopt {__version__}; Python {platform.python_version()}; wall time "
              f"{out['wall_time']:.0f} s. Regenerate: `python benchmarks/reliability.py --problems {out['n']} "
              f"--seed {out['seed']}`. Problem i is `sample_problem(np.random.default_rng([seed, i]))`.", "",
+             MISSION_POINTER, "",
              f"**Done when** (>= {MIN_PROBLEMS} problems, 0 crashes, 0 hangs, 0 unnamed failures, multi-start 8 "
              "disagreeing in under 0.5 %, its re-solves never crashing): "
              f"**{'met' if s['done'] else 'not met'}**.", "",
@@ -215,6 +226,22 @@ def report(out: Mapping[str, Any], minimal: Mapping[str, Mapping[str, Any]] | No
         lines += ["## Minimal reproductions", ""]
         lines += [f"- **{c}**: `{compact(p)}`" for c, p in minimal.items()]
     return "\n".join(lines) + "\n"
+
+
+def with_pointer(text: str) -> str:
+    """A report's text with :data:`MISSION_POINTER` as it is now: its paragraph (the line opening with
+    :data:`POINTER_MARK`) replaced, or, in a report written before it had one, inserted before the Done-when
+    paragraph; every other line as it was."""
+    lines = text.split("\n")
+    at = next((i for i, line in enumerate(lines) if line.startswith(POINTER_MARK)), None)
+    if at is not None:
+        lines[at] = MISSION_POINTER
+    else:
+        done = next((i for i, line in enumerate(lines) if line.startswith("**Done when**")), None)
+        if done is None:
+            raise ValueError("not a report of this campaign: no '**Done when**' paragraph")
+        lines[done:done] = [MISSION_POINTER, ""]
+    return "\n".join(lines)
 
 
 def _examples(out: Mapping[str, Any]) -> list[str]:
@@ -247,7 +274,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--output", default=str(ROOT / "results" / "reliability.md"))
     ap.add_argument("--json", help="also write every problem and record to this JSON file")
     ap.add_argument("--minimise", action="store_true", help="shrink one example per failure class")
+    ap.add_argument("--pointer-only", action="store_true", help="rewrite only the paragraph on the mission "
+                    "campaign in the existing --output report, solving nothing")
     a = ap.parse_args(argv)
+    if a.pointer_only:
+        return _pointer_only(Path(a.output))
     if a.problems < 1 or a.workers < 1 or a.timeout <= 0:
         ap.error("--problems and --workers must be >= 1, --timeout > 0")
 
@@ -262,6 +293,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         write(a.output, a.json, out, minimal_examples(out))
     print(Path(a.output).read_text())
     return 0 if summary(out)["done"] else 1
+
+
+def _pointer_only(path: Path) -> int:
+    """``--pointer-only``: the report at ``path`` with its mission-campaign paragraph as it is now."""
+    try:
+        path.write_text(with_pointer(path.read_text()))
+    except (OSError, ValueError) as e:
+        print(f"error: {path}: --pointer-only: {e}", file=sys.stderr)
+        return 2
+    print(f"wrote {path}")
+    return 0
 
 
 def write(output: str, json_path: str | None, out: Mapping[str, Any], minimal: Mapping[str, Any] | None) -> None:

@@ -146,3 +146,23 @@ def test_resume_refuses_rows_of_other_code(tmp_path):
                           "--output", str(out)], capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
     assert f"`{'0' * 40}` (1 problems)" in out.read_text() and "in 2 worker(s) at nice 19" in out.read_text()
+
+
+def test_the_uniform_campaign_report_points_to_the_mission_campaign():
+    """results/reliability.md (benchmarks/reliability.py) carries the paragraph on the mission campaign as its
+    generator writes it, linking a report that exists; --pointer-only's splice inserts it before the Done-when
+    paragraph of a report without one, replaces an old one and leaves every other line as it was."""
+    import reliability as uniform
+
+    root = Path(__file__).resolve().parents[1]
+    text = (root / "results" / "reliability.md").read_text()
+    assert text.count(uniform.POINTER_MARK) == 1 and uniform.MISSION_POINTER in text
+    assert "(reliability_hybrid.md)" in uniform.MISSION_POINTER
+    assert (root / "results" / "reliability_hybrid.md").exists()
+    assert uniform.with_pointer(text) == text
+    without = text.replace(uniform.MISSION_POINTER + "\n\n", "")
+    assert uniform.POINTER_MARK not in without and uniform.with_pointer(without) == text
+    old = text.replace(uniform.MISSION_POINTER, uniform.POINTER_MARK + " an older wording.")
+    assert uniform.with_pointer(old) == text
+    fresh = uniform.report({"n": 0, "seed": 0, "wall_time": 0.0, "records": [], "sampled": [], "problems": []})
+    assert fresh.index(uniform.MISSION_POINTER) < fresh.index("**Done when**")
