@@ -206,6 +206,8 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=29)
     ap.add_argument("--limit", type=float, default=120.0, help="seconds a solve may take (default 120)")
     ap.add_argument("--workers", type=int, default=1, help="problems solved at once, each in its own process")
+    ap.add_argument("--only", type=_indices, help="solve only these problem indices (comma-separated, e.g. "
+                    "to solve a report's misses again), not 0 to --problems")
     ap.add_argument("--log", default=str(ROOT / "results" / "reliability_hybrid.jsonl"))
     ap.add_argument("--output", default=str(ROOT / "results" / "reliability_hybrid.md"))
     ap.add_argument("--resume", action="store_true", help="keep the log and solve only the problems not in it")
@@ -229,6 +231,16 @@ def main() -> int:
     return 0
 
 
+def _indices(text: str) -> list[int]:
+    try:
+        out = [int(v) for v in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: allowed: indices >= 0, comma-separated") from None
+    if any(i < 0 for i in out):
+        raise argparse.ArgumentTypeError(f"{text!r}: allowed: indices >= 0, comma-separated")
+    return out
+
+
 def _task(seed: int, index: int, limit: float) -> dict[str, Any]:
     study = campaign_hybrid.is_study(index)
     return {"problem": (campaign_hybrid.sample_study if study else campaign_hybrid.sample)(seed, index),
@@ -241,7 +253,7 @@ def run(rows: list[dict[str, Any]], args: argparse.Namespace, code: str, log: Pa
     if not args.resume:
         log.write_text("")
     have = {r["index"] for r in rows}
-    todo = [i for i in range(args.problems) if i not in have]
+    todo = [i for i in dict.fromkeys(args.only if args.only is not None else range(args.problems)) if i not in have]
     tasks = [_task(args.seed, i, args.limit) for i in todo]
     # the default, every alternative and the repeat (a study: its points and their single solves), each within
     # the limit, and a margin to start up

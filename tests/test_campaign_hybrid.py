@@ -122,10 +122,11 @@ def test_study_point_problems_and_verdicts():
     assert v(ok, {"status": "time limit"}, "min") == ("single infeasible", None)
 
 
-def test_resume_refuses_rows_of_other_code(tmp_path):
+def test_resume_refuses_rows_of_other_code_unless_allowed(tmp_path):
     """Each log row records its code; --resume of a log with rows of other code is refused (exit 2, a message
-    naming the log, the versions and --allow-mixed, nothing written) unless --allow-mixed; the report lists
-    every version."""
+    naming the log, the versions and --allow-mixed, nothing written) unless --allow-mixed: then the problems
+    not in the log (on two workers: a battery-electric one and a study) are appended with their code and the
+    report lists every version."""
     code = bench.code_version()
     assert code.startswith("hybridopt ") or len(code.split("+")[0]) == 40
     rows = [{"index": 0, "code": "0" * 40}, {"index": 1, "code": code}, {"index": 2}]
@@ -142,10 +143,18 @@ def test_resume_refuses_rows_of_other_code(tmp_path):
                           str(out)], capture_output=True, text=True, timeout=120)
     assert run.returncode == 2 and "--allow-mixed" in run.stderr and "Traceback" not in run.stderr
     assert not out.exists()
-    run = subprocess.run([sys.executable, script, "--resume", "--allow-mixed", "--problems", "0", "--log", str(log),
-                          "--output", str(out)], capture_output=True, text=True, timeout=120)
+    # allowed: two workers solve a battery-electric problem and a study beside the other code's row
+    run = subprocess.run([sys.executable, script, "--resume", "--allow-mixed", "--only", "0,1,9", "--workers", "2",
+                          "--log", str(log), "--output", str(out)], capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stderr
-    assert f"`{'0' * 40}` (1 problems)" in out.read_text() and "in 2 worker(s) at nice 19" in out.read_text()
+    rows = [json.loads(line) for line in log.read_text().splitlines()]
+    assert [r["index"] for r in rows[:1]] == [0] and sorted(r["index"] for r in rows[1:]) == [1, 9]
+    assert all(r["code"] == code and r["workers"] == 2 for r in rows[1:])
+    assert [p["verdict"] for p in next(r for r in rows if r["index"] == 9)["points"]] == ["equal"] * 3
+    text = out.read_text()
+    assert f"`{'0' * 40}` (1 problems)" in text and f"`{code}` (2 problems)" in text
+    assert "in 2 worker(s) at nice" in text and "Problems whose worker was killed or died" in text
+    assert "## battery electric: 1 problems" in text and "## Studies: 1 problems, 3 points" in text
 
 
 def test_the_uniform_campaign_report_points_to_the_mission_campaign():
@@ -166,3 +175,4 @@ def test_the_uniform_campaign_report_points_to_the_mission_campaign():
     assert uniform.with_pointer(old) == text
     fresh = uniform.report({"n": 0, "seed": 0, "wall_time": 0.0, "records": [], "sampled": [], "problems": []})
     assert fresh.index(uniform.MISSION_POINTER) < fresh.index("**Done when**")
+
