@@ -122,7 +122,7 @@ def test_study_point_problems_and_verdicts():
     assert v(ok, {"status": "time limit"}, "min") == ("single infeasible", None)
 
 
-def test_resume_refuses_rows_of_other_code_unless_allowed(tmp_path):
+def test_resume_refuses_rows_of_other_code_unless_allowed(tmp_path, capsys):
     """Each log row records its code; --resume of a log with rows of other code is refused (exit 2, a message
     naming the log, the versions and --allow-mixed, nothing written) unless --allow-mixed: then the problems
     not in the log (on two workers: a battery-electric one and a study) are appended with their code and the
@@ -138,11 +138,14 @@ def test_resume_refuses_rows_of_other_code_unless_allowed(tmp_path):
     log, out = tmp_path / "log.jsonl", tmp_path / "report.md"
     log.write_text(json.dumps({"index": 0, "architecture": "ic_engine", "code": "0" * 40, "workers": 2, "nice": 19,
                                "class": "hang"}) + "\n")
+    assert bench.main(["--resume", "--problems", "0", "--log", str(log), "--output", str(out)]) == 2
+    assert "--allow-mixed" in capsys.readouterr().err and not out.exists()
+    other_seed = tmp_path / "seed.jsonl"  # another seed's problems are other problems: refused, allowed or not
+    other_seed.write_text(json.dumps({"index": 0, "architecture": "series_hybrid", "code": code, "seed": 3}) + "\n")
+    assert bench.main(["--resume", "--allow-mixed", "--problems", "0", "--log", str(other_seed), "--output",
+                       str(out)]) == 2
+    assert "seed [3]; this run is seed 29" in capsys.readouterr().err and not out.exists()
     script = str(Path(bench.__file__))
-    run = subprocess.run([sys.executable, script, "--resume", "--problems", "0", "--log", str(log), "--output",
-                          str(out)], capture_output=True, text=True, timeout=120)
-    assert run.returncode == 2 and "--allow-mixed" in run.stderr and "Traceback" not in run.stderr
-    assert not out.exists()
     # allowed: two workers solve a battery-electric problem and a study beside the other code's row
     run = subprocess.run([sys.executable, script, "--resume", "--allow-mixed", "--only", "0,1,9", "--workers", "2",
                           "--log", str(log), "--output", str(out)], capture_output=True, text=True, timeout=300)
@@ -154,6 +157,7 @@ def test_resume_refuses_rows_of_other_code_unless_allowed(tmp_path):
     text = out.read_text()
     assert f"`{'0' * 40}` (1 problems)" in text and f"`{code}` (2 problems)" in text
     assert "in 2 worker(s) at nice" in text and "Problems whose worker was killed or died" in text
+    assert "120 s limit a solve" in text and "seed 29, 3 problems finished" in text
     assert "## battery electric: 1 problems" in text and "## Studies: 1 problems, 3 points" in text
 
 
