@@ -11,6 +11,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from hybridopt.inputs.problem import problem_from_dict
 from hybridopt.trades import campaign, campaign_hybrid
 
@@ -99,6 +101,19 @@ def test_a_study_problem_every_point_equals_its_single_solve():
     assert "| equal to its single solve (to 1e-09 relative) | 0 | 3 | 0 | 3 |" in text
     assert "Points not equal to their single solve" in text and text.rstrip().endswith("- none")
 
+
+
+@pytest.mark.slow
+def test_a_series_hybrid_study_every_point_equals_its_single_solve():
+    """Campaign problem 10 (slow: ~5 s quiet, 12 s loaded; the battery-electric study above is its fast
+    sibling): a 3-point payload sweep of a series-hybrid fuel-mass mission with the battery share free, each
+    point equal to its single solve to 1e-9 relative, the fuel growing with the payload."""
+    d = campaign_hybrid.sample_study(29, 10)
+    assert d["architecture"] == "series_hybrid" and d["objective"] == "fuel_mass" and "payload" in d["sweep"]
+    rec = campaign_hybrid.solve_task({"problem": d, "limit": 180.0})
+    assert [p["verdict"] for p in rec["points"]] == ["equal"] * 3
+    fuel = [p["study"]["objective"] for p in rec["points"]]
+    assert fuel[0] < fuel[1] < fuel[2]
 
 def test_study_point_problems_and_verdicts():
     """A front's point is its problem with the epsilon bound a constraint, a sweep's its payload or altitude set,
