@@ -137,6 +137,29 @@ def test_study_point_problems_and_verdicts():
     assert v(ok, {"status": "time limit"}, "min") == ("single infeasible", None)
 
 
+def test_done_when_counts_the_issues_criterion():
+    """The report's Done-when line: met with 1000 series-hybrid and 1000 other problems, 4 of 1000 defaults worse
+    (under 0.5 %), all on one committed code; not met with 5 worse, a study point worse than its single solve,
+    a repeat that differs, rows of two codes or of uncommitted code."""
+    def rows(arch, n, worse=0, code="a" * 40):
+        return [{"architecture": arch, "default": {}, "verdict": "worse" if i < worse else None,
+                 "repeat": {"same": True}, "code": code} for i in range(n)]
+
+    ok = rows("series_hybrid", 1000, worse=4) + rows("battery_electric", 500) + rows("ic_engine", 500)
+    assert bench.done_when(ok) == []
+    assert bench.done_when(ok[1:]) == ["999 series-hybrid problems (< 1000)"]
+    five = rows("series_hybrid", 1000, worse=5) + ok[1000:]
+    assert bench.done_when(five) == ["series-hybrid defaults worse by > 0.1 % in 5 of 1000 (not under 0.5 %)"]
+    study = {"architecture": "ic_engine", "code": "a" * 40, "study": {"status": "done"},
+             "points": [{"verdict": "equal"}, {"verdict": "close"}, {"verdict": "worse"}]}
+    assert bench.done_when([*ok, study]) == [
+        "1 study points worse than their single solve by > 0.1 % or not feasible where it is"]
+    differ = [{**ok[0], "repeat": {"same": False}}, *ok[1:]]
+    assert bench.done_when(differ) == ["1 repeats that differ"]
+    assert bench.done_when([*ok[:-1], {**ok[-1], "code": "b" * 40}])[0].startswith("not all on one committed code")
+    assert bench.done_when([{**r, "code": "a" * 40 + "+dirty"} for r in ok])[0].startswith("not all on one")
+
+
 def test_resume_refuses_rows_of_other_code_unless_allowed(tmp_path, capsys):
     """Each log row records its code; --resume of a log with rows of other code is refused (exit 2, a message
     naming the log, the versions and --allow-mixed, nothing written) unless --allow-mixed: then the problems
