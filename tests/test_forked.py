@@ -171,3 +171,48 @@ def test_a_ctrl_c_at_the_fork_never_runs_the_parents_code_in_the_child(tmp_path)
         assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 1  # the child's own exit, not the caller's
     assert not escaped.exists()
     assert not forked._PARENT_FDS
+
+
+def _pid_and_square(scale: int, x: int) -> tuple[int, int]:
+    time.sleep(0.05)  # long enough that the child, once forked, takes items too
+    return os.getpid(), scale * x * x
+
+
+def test_map_shared_gives_each_item_once_in_order_from_both_processes():
+    """:func:`forked.map_shared` (the branches of ``processes=2``): every item's result exactly once, in the
+    items' order, the items taken by the parent and the child alike; serial with one process or one item."""
+    items = list(range(12))
+    out = forked.map_shared(_pid_and_square, items, 3, processes=2)
+    assert [v for _, v in out] == [3 * x * x for x in items]
+    pids = {p for p, _ in out}
+    assert os.getpid() in pids and len(pids) == 2
+    assert not forked._TURNS and not forked._PARENT_FDS
+    assert {p for p, _ in forked.map_shared(_pid_and_square, items, 1)} == {os.getpid()}
+    assert forked.map_shared(_pid_and_square, [5], 2, processes=2) == [(os.getpid(), 50)]
+
+
+def test_failed_branches_retried_by_a_child_are_the_serial_retries(monkeypatch):
+    """``processes=2`` with failed branches: their retries from the solved branches' values
+    (``orchestrator._retry_from``) shared with a forked child, each the serial retry bit for bit, in branch
+    order. The failures are made here (the second and fourth branch of the Section 5 hybrid said infeasible
+    without a solve); the retries are real solves."""
+    from hybridopt.inputs.safety import infeasible_solution
+
+    solve_branch = api.solve_branch
+
+    def failing(problem, branch, **kw):
+        if problem.branches().index(branch) % 2:
+            return infeasible_solution(problem, branch, "made to fail by the test")
+        return solve_branch(problem, branch, **kw)
+
+    monkeypatch.setattr(api, "solve_branch", failing)
+    problem = load_problem(ROOT / "problems" / "hybrid_400lb.yaml")
+    api.clear_cache()
+    parallel = api.solve(problem, processes=2, speed_sweep=False)
+    api.clear_cache()
+    serial = api.solve(problem, speed_sweep=False)
+    retried = [s for s in serial.solutions if s.extra.get("start") == "from another branch's solution"]
+    assert len(retried) == 2 and all(s.success for s in retried)
+    for a, b in zip(parallel.solutions, serial.solutions, strict=True):
+        assert (a.branch, a.status, a.iterations, a.objective) == (b.branch, b.status, b.iterations, b.objective)
+        assert dict(a.values) == dict(b.values) and a.extra.get("start") == b.extra.get("start")

@@ -7,9 +7,10 @@ Two jobs are cut out of the command's critical path this way:
   imports the plotting modules while the parent builds and solves, then receives one job (the pickled result,
   a few kB), draws the figures and returns the paths written (or the exception raised, re-raised in the
   parent). The same functions on the same values: the same files, each written atomically by the child;
-- **half the branches** (:func:`hybridopt.solvers.orchestrator.solve` with ``processes=2``): a child forked at the start
-  solves the second half of the branches while the parent solves the first, and returns their solutions
-  (pickled as plain values): the same builds from the same starts, so the same solutions.
+- **the branches** (:func:`hybridopt.solvers.orchestrator.solve` with ``processes=2``): a child forked at the start
+  and the parent take the branches one at a time from a shared counter (:func:`map_shared`: whichever is free
+  takes the next), the child returns its solutions (pickled as plain values): the same builds from the same
+  starts, so the same solutions.
 
 Where a child cannot help, the parent does the work itself, exactly as before: off Linux, no free CPU (one
 CPU, or other processes' tasks runnable on every other CPU: :func:`free_cpu`), a job that does not pickle, a
@@ -21,6 +22,8 @@ from __future__ import annotations
 
 import contextlib
 import importlib
+import itertools
+import multiprocessing
 import os
 import pickle
 import signal
@@ -33,6 +36,10 @@ from hybridopt.util import termination
 
 #: this process's ends of its live children's pipes (a later child closes its copies)
 _PARENT_FDS: set[int] = set()
+#: the shared counters of the running :func:`map_shared` calls, by key: created before the fork, so that the
+#: child inherits the same shared memory (a counter cannot be pickled into the child's job)
+_TURNS: dict[int, Any] = {}
+_KEYS = itertools.count()
 
 
 def _cpus() -> int:
@@ -243,3 +250,51 @@ def _child(jobs: int, replies: int, imports: tuple[str, ...]) -> None:  # pragma
         code = 1
     finally:
         os._exit(code)
+
+
+def _take(key: int, n: int) -> int | None:
+    """The next index below ``n`` of the shared counter ``key`` (None when all are taken)."""
+    turn = _TURNS[key]
+    with turn.get_lock():
+        i = turn.value
+        if i >= n:
+            return None
+        turn.value = i + 1
+    return i
+
+
+def _take_all(fn: Callable[..., Any], items: list[Any], args: tuple[Any, ...], key: int) -> dict[int, Any]:
+    """``fn(*args, item)`` of every item this process takes from the shared counter, by index."""
+    out = {}
+    while (i := _take(key, len(items))) is not None:
+        out[i] = fn(*args, items[i])
+    return out
+
+
+def _nothing(*_: Any) -> dict[int, Any]:
+    return {}
+
+
+def map_shared(fn: Callable[..., Any], items: list[Any], *args: Any, processes: int = 1) -> list[Any]:
+    """``[fn(*args, item) for item in items]``, with ``processes`` 2 shared with a forked child: both take the
+    next item from a shared counter as they finish one (the faster takes more: a static half each left the
+    child with the issue-29 mission's two slowest branches, 1.7 s against the parent's 1.2 s). ``fn`` a
+    module-level function, ``args`` and the results picklable; each result is ``fn``'s own whichever process
+    ran it. Serial for fewer than two items, one process or where no child can be forked; an item the child
+    took but never answered (it died) is done here."""
+    if processes < 2 or len(items) < 2:
+        return [fn(*args, item) for item in items]
+    key = next(_KEYS)
+    _TURNS[key] = multiprocessing.get_context("fork").Value("i", 0) if hasattr(os, "fork") else None
+    try:
+        child = Forked.start(imports=(), check=False) if _TURNS[key] is not None else None
+        if child is None or not child.send(_take_all, fn, items, args, key):
+            return [fn(*args, item) for item in items]
+        try:
+            done = _take_all(fn, items, args, key)
+            done.update(child.receive(_nothing))
+        finally:
+            child.close()
+    finally:
+        del _TURNS[key]
+    return [done[i] if i in done else fn(*args, item) for i, item in enumerate(items)]

@@ -246,23 +246,21 @@ def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:
 
 
 def _solve_branches(problem: Problem, branches: Sequence[Any], processes: int) -> list[Solution]:
-    """The branches' solutions; with ``processes`` 2, the second half solved by a forked child meanwhile
-    (:class:`hybridopt.solvers.forked.Forked`): the same builds from the same starts, so the same solutions, the
-    branches' wall time about halved on two free CPUs (the caller decides whether one is: ``hybridopt solve`` by
-    :func:`hybridopt.solvers.forked.free_cpu`). Serial where a child cannot help (one branch, IPOPT output asked for,
-    off Linux) or cannot answer."""
+    """The branches' solutions; with ``processes`` 2, shared with a forked child meanwhile, each taking the next
+    branch as it finishes one (:func:`hybridopt.solvers.forked.map_shared`): the same builds from the same
+    starts, so the same solutions, the branches' wall time about halved on two free CPUs (the caller decides
+    whether one is: ``hybridopt solve`` by :func:`hybridopt.solvers.forked.free_cpu`). Serial where a child
+    cannot help (one branch, IPOPT output asked for, off Linux) or cannot answer."""
     if processes < 2 or len(branches) < 2 or problem.verbose:
         return solve_branches(problem, branches)
-    from hybridopt.solvers.forked import Forked
+    from hybridopt.solvers.forked import map_shared
 
-    mine, theirs = branches[:(len(branches) + 1) // 2], branches[(len(branches) + 1) // 2:]
-    child = Forked.start(imports=(), check=False)  # the caller asked for it (hybridopt solve: on a free CPU)
-    if child is None or not child.send(solve_branches, problem, theirs):
-        return solve_branches(problem, branches)
-    try:
-        return [*solve_branches(problem, mine), *child.receive(solve_branches, problem, theirs)]
-    finally:
-        child.close()
+    return map_shared(_solve_one, list(branches), problem, processes=processes)
+
+
+def _solve_one(problem: Problem, branch: Any) -> Solution:
+    """:func:`solve_branch` with the arguments in :func:`hybridopt.solvers.forked.map_shared`'s order."""
+    return solve_branch(problem, branch)
 
 
 def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, processes: int = 1,
@@ -273,13 +271,20 @@ def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, p
     reported infeasible or failed (a feasible problem must not be called infeasible for a poor start). Where
     no branch is feasible and ``explain``, ``infeasibility`` says why in words: each user constraint with the
     best value the others allow (one more solve per constraint), else the physical limits met. ``processes``
-    2: half the branches solved by a forked child (the same solutions; ``hybridopt solve`` does).
+    2: the branches, then the retries of the failed ones, shared with a forked child (the same solutions;
+    ``hybridopt solve`` does).
     ``ceiling`` False: no hover ceiling (a campaign's alternatives need only the optimum)."""
     branches = problem.branches()
     sols = _solve_branches(problem, branches, processes)
     solved = [s for s in sols if s.success]
-    if solved:
-        sols = [s if s.success else _retry_from(problem, br, s, solved) for br, s in zip(branches, sols, strict=True)]
+    failed = [i for i, s in enumerate(sols) if not s.success]
+    if solved and failed:  # each failed branch retried from the solved ones: shared with a child as the branches
+        from hybridopt.solvers.forked import map_shared
+
+        again = map_shared(_retry_item, [(branches[i], sols[i]) for i in failed], problem, solved,
+                           processes=1 if problem.verbose else processes)
+        for i, s in zip(failed, again, strict=True):
+            sols[i] = s
     best = best_of(sols)
     res = ProblemResult(problem, sols, best)
     if best is None and explain:
@@ -298,6 +303,12 @@ def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, p
         if problem.rotor_limits and ceiling:  # a problem about conditions: where the design can still hover
             res.hover_ceiling = hover_ceiling(problem, best)
     return res
+
+
+def _retry_item(problem: Problem, solved: Sequence[Solution], item: tuple[Any, Solution]) -> Solution:
+    """:func:`_retry_from` of ``item`` (branch, its failed solution) in :func:`hybridopt.solvers.forked.map_shared`'s
+    argument order."""
+    return _retry_from(problem, item[0], item[1], solved)
 
 
 def _retry_from(problem: Problem, branch: Any, failed: Solution, solved: Sequence[Solution]) -> Solution:
