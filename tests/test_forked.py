@@ -180,12 +180,14 @@ def _pid_and_square(scale: int, x: int) -> tuple[int, int]:
 
 def test_map_shared_gives_each_item_once_in_order_from_both_processes():
     """:func:`forked.map_shared` (the branches of ``processes=2``): every item's result exactly once, in the
-    items' order, the items taken by the parent and the child alike; serial with one process or one item."""
+    items' order, the parent taking them from the front and the child from the back; serial with one process
+    or one item."""
     items = list(range(12))
     out = forked.map_shared(_pid_and_square, items, 3, processes=2)
     assert [v for _, v in out] == [3 * x * x for x in items]
-    pids = {p for p, _ in out}
-    assert os.getpid() in pids and len(pids) == 2
+    pids = [p for p, _ in out]
+    assert pids[0] == os.getpid() and pids[-1] != os.getpid()  # each end taken by its own process
+    assert len(set(pids)) == 2 and pids == sorted(pids, key=lambda p: p != os.getpid())
     assert not forked._TURNS and not forked._PARENT_FDS
     assert {p for p, _ in forked.map_shared(_pid_and_square, items, 1)} == {os.getpid()}
     assert forked.map_shared(_pid_and_square, [5], 2, processes=2) == [(os.getpid(), 50)]

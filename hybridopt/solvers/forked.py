@@ -8,9 +8,9 @@ Two jobs are cut out of the command's critical path this way:
   a few kB), draws the figures and returns the paths written (or the exception raised, re-raised in the
   parent). The same functions on the same values: the same files, each written atomically by the child;
 - **the branches** (:func:`hybridopt.solvers.orchestrator.solve` with ``processes=2``): a child forked at the start
-  and the parent take the branches one at a time from a shared counter (:func:`map_shared`: whichever is free
-  takes the next), the child returns its solutions (pickled as plain values): the same builds from the same
-  starts, so the same solutions.
+  and the parent take the branches one at a time (:func:`map_shared`: the parent from the front, the child from
+  the back), the child returns its solutions (pickled as plain values): the same builds from the same starts,
+  so the same solutions. The retries of failed branches are shared the same way.
 
 Where a child cannot help, the parent does the work itself, exactly as before: off Linux, no free CPU (one
 CPU, or other processes' tasks runnable on every other CPU: :func:`free_cpu`), a job that does not pickle, a
@@ -36,8 +36,8 @@ from hybridopt.util import termination
 
 #: this process's ends of its live children's pipes (a later child closes its copies)
 _PARENT_FDS: set[int] = set()
-#: the shared counters of the running :func:`map_shared` calls, by key: created before the fork, so that the
-#: child inherits the same shared memory (a counter cannot be pickled into the child's job)
+#: the shared (front, back) counters of the running :func:`map_shared` calls, by key: created before the fork, so
+#: that the child inherits the same shared memory (a counter cannot be pickled into the child's job)
 _TURNS: dict[int, Any] = {}
 _KEYS = itertools.count()
 
@@ -252,21 +252,26 @@ def _child(jobs: int, replies: int, imports: tuple[str, ...]) -> None:  # pragma
         os._exit(code)
 
 
-def _take(key: int, n: int) -> int | None:
-    """The next index below ``n`` of the shared counter ``key`` (None when all are taken)."""
-    turn = _TURNS[key]
-    with turn.get_lock():
-        i = turn.value
-        if i >= n:
+def _take(key: int, front: bool) -> int | None:
+    """The next index of the shared counters ``key`` from the front (the parent's) or the back (the child's);
+    None when all are taken."""
+    ends = _TURNS[key]
+    with ends.get_lock():
+        lo, hi = ends[0], ends[1]
+        if lo >= hi:
             return None
-        turn.value = i + 1
-    return i
+        if front:
+            ends[0] = lo + 1
+            return lo
+        ends[1] = hi - 1
+        return hi - 1
 
 
-def _take_all(fn: Callable[..., Any], items: list[Any], args: tuple[Any, ...], key: int) -> dict[int, Any]:
-    """``fn(*args, item)`` of every item this process takes from the shared counter, by index."""
+def _take_all(fn: Callable[..., Any], items: list[Any], args: tuple[Any, ...], key: int, front: bool = False
+              ) -> dict[int, Any]:
+    """``fn(*args, item)`` of every item this process takes from the shared counters, by index."""
     out = {}
-    while (i := _take(key, len(items))) is not None:
+    while (i := _take(key, front)) is not None:
         out[i] = fn(*args, items[i])
     return out
 
@@ -276,22 +281,23 @@ def _nothing(*_: Any) -> dict[int, Any]:
 
 
 def map_shared(fn: Callable[..., Any], items: list[Any], *args: Any, processes: int = 1) -> list[Any]:
-    """``[fn(*args, item) for item in items]``, with ``processes`` 2 shared with a forked child: both take the
-    next item from a shared counter as they finish one (the faster takes more: a static half each left the
-    child with the issue-29 mission's two slowest branches, 1.7 s against the parent's 1.2 s). ``fn`` a
-    module-level function, ``args`` and the results picklable; each result is ``fn``'s own whichever process
-    ran it. Serial for fewer than two items, one process or where no child can be forked; an item the child
-    took but never answered (it died) is done here."""
-    if processes < 2 or len(items) < 2:
+    """``[fn(*args, item) for item in items]``, with ``processes`` 2 shared with a forked child: the parent takes
+    the items from the front, the child from the back, each the next as it finishes one, so that one slow item
+    leaves the other process the rest (a fixed half each waits for the half holding it; taking from one end,
+    the parent, which has the hover ceiling still to do, took the issue-29 mission's slowest branch last).
+    ``fn`` a module-level function, ``args`` and the results picklable; each result is ``fn``'s own whichever
+    process ran it. Serial for fewer than two items, one process or where no child can be forked; an item the
+    child took but never answered (it died) is done here."""
+    if processes < 2 or len(items) < 2 or not hasattr(os, "fork"):
         return [fn(*args, item) for item in items]
     key = next(_KEYS)
-    _TURNS[key] = multiprocessing.get_context("fork").Value("i", 0) if hasattr(os, "fork") else None
+    _TURNS[key] = multiprocessing.get_context("fork").Array("i", [0, len(items)])
     try:
-        child = Forked.start(imports=(), check=False) if _TURNS[key] is not None else None
+        child = Forked.start(imports=(), check=False)
         if child is None or not child.send(_take_all, fn, items, args, key):
             return [fn(*args, item) for item in items]
         try:
-            done = _take_all(fn, items, args, key)
+            done = _take_all(fn, items, args, key, front=True)
             done.update(child.receive(_nothing))
         finally:
             child.close()

@@ -247,7 +247,8 @@ def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:
 
 def _solve_branches(problem: Problem, branches: Sequence[Any], processes: int) -> list[Solution]:
     """The branches' solutions; with ``processes`` 2, shared with a forked child meanwhile, each taking the next
-    branch as it finishes one (:func:`hybridopt.solvers.forked.map_shared`): the same builds from the same
+    branch as it finishes one, the parent from the front, the child from the back
+    (:func:`hybridopt.solvers.forked.map_shared`): the same builds from the same
     starts, so the same solutions, the branches' wall time about halved on two free CPUs (the caller decides
     whether one is: ``hybridopt solve`` by :func:`hybridopt.solvers.forked.free_cpu`). Serial where a child
     cannot help (one branch, IPOPT output asked for, off Linux) or cannot answer."""
