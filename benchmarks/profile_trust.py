@@ -5,7 +5,9 @@ Roles (:mod:`hybridopt.solvers.strategy`, :mod:`hybridopt.solvers.orchestrator`)
 the deferred one, the restart from an iteration limit), ``family`` (a family's fixed bounds, e.g. the series
 hybrid's "no battery"), ``freed`` (the problem re-solved from a family's optimum), ``fallback`` (redrawn starts,
 the walk up in payload), ``retry`` (a failed branch from the solved branches' values), ``ceiling`` (the hover
-ceiling's bisection), ``neighbour`` (a study point's second candidate, its neighbour's warm start). Serial,
+ceiling's bisection), ``neighbour`` (a study point from its neighbour's solution: the second candidate of a
+point that is a problem of its own, every solve of any other point: the map's IC-engine and battery-electric
+cells). Serial,
 one process, an empty solver cache: the figures are work, not the wall time of ``processes=2``.
 
     python benchmarks/profile_trust.py mission      # one 60 km leg (benchmarks/trust.py ONE_LEG)
@@ -89,7 +91,9 @@ def install() -> None:
     strategy.solve_families = solve_families
     mission.build = _timed("mission builds", mission.build)
     ipopt.Instance.__init__ = _timed("IPOPT instance compiles", ipopt.Instance.__init__)
-    ipopt.Instance.warm_instance = _timed("IPOPT warm instance compiles", ipopt.Instance.warm_instance)
+    warm = ipopt.Instance.warm_instance
+    compile_warm = _timed("IPOPT warm instance compiles", warm)
+    ipopt.Instance.warm_instance = lambda self: (compile_warm if self._warm is None else warm)(self)
 
 
 class _Proxy:
