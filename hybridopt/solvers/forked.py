@@ -23,7 +23,6 @@ from __future__ import annotations
 import contextlib
 import importlib
 import itertools
-import multiprocessing
 import os
 import pickle
 import signal
@@ -290,6 +289,8 @@ def map_shared(fn: Callable[..., Any], items: list[Any], *args: Any, processes: 
     child took but never answered (it died) is done here."""
     if processes < 2 or len(items) < 2 or not hasattr(os, "fork"):
         return [fn(*args, item) for item in items]
+    import multiprocessing  # here: 20 ms of imports a command that forks nothing never pays
+
     key = next(_KEYS)
     _TURNS[key] = multiprocessing.get_context("fork").Array("i", [0, len(items)])
     try:
