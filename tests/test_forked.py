@@ -218,3 +218,20 @@ def test_failed_branches_retried_by_a_child_are_the_serial_retries(monkeypatch):
     for a, b in zip(parallel.solutions, serial.solutions, strict=True):
         assert (a.branch, a.status, a.iterations, a.objective) == (b.branch, b.status, b.iterations, b.objective)
         assert dict(a.values) == dict(b.values) and a.extra.get("start") == b.extra.get("start")
+
+
+def _dies_in_the_child(parent: int, marker: str, x: int) -> tuple[int, int]:
+    if os.getpid() != parent:
+        Path(marker).write_text(str(x))  # the item it took
+        os._exit(3)  # the child dies on its first item: no answer for it
+    time.sleep(0.2)  # the parent is slow: the child takes an item
+    return os.getpid(), x + 1
+
+
+def test_map_shared_does_here_what_a_dead_child_took(tmp_path):
+    """An item the child took and never answered (it died) is done by the parent: every result there, in order."""
+    marker = tmp_path / "taken"
+    out = forked.map_shared(_dies_in_the_child, list(range(4)), os.getpid(), str(marker), processes=2)
+    assert marker.read_text() == "3"  # the child took the last item, then died
+    assert out == [(os.getpid(), x + 1) for x in range(4)]
+    assert not forked._TURNS and not forked._PARENT_FDS
