@@ -102,6 +102,21 @@ def test_unflyable_mission_names_its_leg(unflyable):
     assert _flies(unflyable[0], 0.98 * _reach(unflyable))
 
 
+def test_unflyable_explanation_with_a_branch_child_is_the_serial_one(monkeypatch):
+    """``processes=2`` (``hybridopt solve`` on a free CPU): the explanation's re-solves (the leg's distance left
+    free) share their branches with a child; they solve no hover ceiling (none of theirs is reported; 0 calls
+    serially, where the re-solves of a problem with conditions each solved one before). Its words and numbers
+    are the serial explanation's."""
+    problem = problem_from_dict({**MISSION, "branches": {"n_rotors": 4, "drive": ["geared", "direct"]},
+                                 "conditions": {"altitude": "500 m"}})
+    ceilings = []
+    hover_ceiling = api.hover_ceiling
+    monkeypatch.setattr(api, "hover_ceiling", lambda *a, **k: ceilings.append(1) or hover_ceiling(*a, **k))
+    serial = solve(problem, speed_sweep=False)
+    assert serial.best is None and serial.infeasibility["legs"] and not ceilings
+    assert solve(problem, speed_sweep=False, processes=2).infeasibility == serial.infeasibility
+
+
 @pytest.mark.slow
 def test_unflyable_mission_reach_is_the_farthest(unflyable):
     """... and 2 % past X it is not (the same model, the same design freedom)."""

@@ -291,8 +291,10 @@ def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, p
     if best is None and explain:
         from hybridopt.solvers.infeasibility import explain as why
 
-        res.infeasibility = why(problem, res, lambda p: solve(p, speed_sweep=False, explain=False),
-                                getattr(problem, "units", "us"))
+        # its re-solves (a relaxed constraint, a leg's distance left free) are read for their optimum only: no
+        # hover ceiling of theirs is reported; their branches shared with a child as this problem's
+        res.infeasibility = why(problem, res, lambda p: solve(p, speed_sweep=False, explain=False, ceiling=False,
+                                                              processes=processes), getattr(problem, "units", "us"))
     if best is not None and speed_sweep and problem.mission is None:
         res.speed_sweep = performance_vs_speed(problem, best)
     if best is not None:
