@@ -7,9 +7,10 @@ Two jobs are cut out of the command's critical path this way:
   imports the plotting modules while the parent builds and solves, then receives one job (the pickled result,
   a few kB), draws the figures and returns the paths written (or the exception raised, re-raised in the
   parent). The same functions on the same values: the same files, each written atomically by the child;
-- **half the branches** (:func:`hybridopt.solvers.orchestrator.solve` with ``processes=2``): a child forked at the start
-  solves the second half of the branches while the parent solves the first, and returns their solutions
-  (pickled as plain values): the same builds from the same starts, so the same solutions.
+- **the branches** (:func:`hybridopt.solvers.orchestrator.solve` with ``processes=2``): a child forked at the start
+  and the parent take the branches one at a time (:func:`map_shared`: the parent from the front, the child from
+  the back), the child returns its solutions (pickled as plain values): the same builds from the same starts,
+  so the same solutions. The retries of failed branches are shared the same way.
 
 Where a child cannot help, the parent does the work itself, exactly as before: off Linux, no free CPU (one
 CPU, or other processes' tasks runnable on every other CPU: :func:`free_cpu`), a job that does not pickle, a
@@ -21,6 +22,7 @@ from __future__ import annotations
 
 import contextlib
 import importlib
+import itertools
 import os
 import pickle
 import signal
@@ -33,6 +35,10 @@ from hybridopt.util import termination
 
 #: this process's ends of its live children's pipes (a later child closes its copies)
 _PARENT_FDS: set[int] = set()
+#: the shared (front, back) counters of the running :func:`map_shared` calls, by key: created before the fork, so
+#: that the child inherits the same shared memory (a counter cannot be pickled into the child's job)
+_TURNS: dict[int, Any] = {}
+_KEYS = itertools.count()
 
 
 def _cpus() -> int:
@@ -243,3 +249,59 @@ def _child(jobs: int, replies: int, imports: tuple[str, ...]) -> None:  # pragma
         code = 1
     finally:
         os._exit(code)
+
+
+def _take(key: int, front: bool) -> int | None:
+    """The next index of the shared counters ``key`` from the front (the parent's) or the back (the child's);
+    None when all are taken."""
+    ends = _TURNS[key]
+    with ends.get_lock():
+        lo, hi = ends[0], ends[1]
+        if lo >= hi:
+            return None
+        if front:
+            ends[0] = lo + 1
+            return lo
+        ends[1] = hi - 1
+        return hi - 1
+
+
+def _take_all(fn: Callable[..., Any], items: list[Any], args: tuple[Any, ...], key: int, front: bool = False
+              ) -> dict[int, Any]:
+    """``fn(*args, item)`` of every item this process takes from the shared counters, by index."""
+    out = {}
+    while (i := _take(key, front)) is not None:
+        out[i] = fn(*args, items[i])
+    return out
+
+
+def _nothing(*_: Any) -> dict[int, Any]:
+    return {}
+
+
+def map_shared(fn: Callable[..., Any], items: list[Any], *args: Any, processes: int = 1) -> list[Any]:
+    """``[fn(*args, item) for item in items]``, with ``processes`` 2 shared with a forked child: the parent takes
+    the items from the front, the child from the back, each the next as it finishes one, so that one slow item
+    leaves the other process the rest (a fixed half each waits for the half holding it; taking from one end,
+    the parent, which has the hover ceiling still to do, took the issue-29 mission's slowest branch last).
+    ``fn`` a module-level function, ``args`` and the results picklable; each result is ``fn``'s own whichever
+    process ran it. Serial for fewer than two items, one process or where no child can be forked; an item the
+    child took but never answered (it died) is done here."""
+    if processes < 2 or len(items) < 2 or not hasattr(os, "fork"):
+        return [fn(*args, item) for item in items]
+    import multiprocessing  # here: 20 ms of imports a command that forks nothing never pays
+
+    key = next(_KEYS)
+    _TURNS[key] = multiprocessing.get_context("fork").Array("i", [0, len(items)])
+    try:
+        child = Forked.start(imports=(), check=False)
+        if child is None or not child.send(_take_all, fn, items, args, key):
+            return [fn(*args, item) for item in items]
+        try:
+            done = _take_all(fn, items, args, key, front=True)
+            done.update(child.receive(_nothing))
+        finally:
+            child.close()
+    finally:
+        del _TURNS[key]
+    return [done[i] if i in done else fn(*args, item) for i, item in enumerate(items)]
