@@ -237,7 +237,7 @@ def _families(problem: Problem, branch: Any, solver: Solver) -> list[tuple[str, 
     """:func:`strategy.families` of a branch with their starts (computed when tried)."""
     g = problem.initial(branch)
     return [(name, fixed, [lambda d=d: _start(problem, branch, {**g, **d}) for d in designs])
-            for name, fixed, designs in strategy.families(problem, solver)]
+            for name, fixed, designs in strategy.families(problem, solver, branch)]
 
 
 def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:

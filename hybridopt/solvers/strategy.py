@@ -35,13 +35,18 @@ from hybridopt.util import activity
 DEFAULT_STARTS = 2
 
 
-def families(problem: Any, solver: Solver) -> list[tuple[str, dict[str, tuple[float, float]], list[dict[str, float]]]]:
+def families(problem: Any, solver: Solver, branch: Any = None
+             ) -> list[tuple[str, dict[str, tuple[float, float]], list[dict[str, float]]]]:
     """The families a branch of ``problem`` is also solved in: (name, SI bounds it fixes, design values of its
     starts in order, each over the problem's initial values). The series hybrid with a free battery share that
     may be 0: "no battery", from the problem's fuel and, where the fuel is free, twice and four times it (the
     fuel the battery's share carried must come from the tank: from the problem's fuel alone IPOPT can end
     locally infeasible, the issue's 60 km leg). A family the problem's own bounds already are (a fixed share)
-    is not repeated."""
+    is not repeated. With ``branch``: also the deterministic family starts of
+    :func:`hybridopt.solvers.family_starts.family_starts` (the series hybrid's generator speed from below and
+    from above), each a family of one start that fixes no bounds."""
+    from hybridopt.solvers.family_starts import family_starts
+
     out = []
     spec = problem.design.get("battery_power_fraction")
     if (spec is not None and "fixed" not in spec and "battery_power_fraction" in solver.nlp.variables
@@ -52,6 +57,8 @@ def families(problem: Any, solver: Solver) -> list[tuple[str, dict[str, tuple[fl
                 if "fixed" not in fuel and f0 is not None and k * f0 <= fuel.get("max", float("inf"))]
         out.append(("no battery", {"battery_power_fraction": (0.0, 0.0)}, [{"battery_power_fraction": 0.0}, *[
             {"battery_power_fraction": 0.0, **m} for m in more]]))
+    if branch is not None:
+        out += [(name, {}, [design]) for name, design in family_starts(problem, branch, solver.nlp.variables)]
     return out
 
 
@@ -66,9 +73,10 @@ def _family(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tu
     out = []
     for make in starts:
         sol = solving.attempt(solver, params, {**bounds, **fixed}, make(), diagnose=False)
-        sol.extra["family"] = name
+        # a family of starts only (no bounds of its own) is a start of the problem's own bounds: named as one
+        sol.extra["family" if fixed else "start"] = name
         out.append(sol)
-        if sol.success:
+        if sol.success and fixed:
             freed = solving.attempt(solver, params, bounds, sol, dual=False, diagnose=False)
             freed.extra["start"] = f"from the {name} optimum"  # a candidate of the problem's own bounds
             out.append(freed)
@@ -103,13 +111,13 @@ def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[
     rest = [f() for f in deferred if f not in made] if more else []
     cands += [solving.attempt(solver, params, bounds, s, diagnose=False) for s in [*rest, *extra_starts]]
     for c in cands:  # every candidate not of a fixed family is one of the problem's own bounds
-        c.extra.setdefault("family", "battery assist" if fams else "")
+        c.extra.setdefault("family", "battery assist" if any(f[1] for f in fams) else "")
     best = best_of(cands)
     out = best if best is not None else main
     out.extra["starts"] = sum(c.extra.get("starts", 1) for c in cands)
     out.extra["solves"] = int(sum(c.extra.get("solves", 1) for c in cands))
     out.extra["wall_time_s"] = time.perf_counter() - t0
-    if fams:
+    if any(f[1] for f in fams):  # discrete choices (bounds of their own), not starts
         out.extra["families"] = _family_table(cands, best)
     if not out.success:
         out.extra["reason"] = solving.reason(out)

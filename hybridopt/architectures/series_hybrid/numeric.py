@@ -28,6 +28,8 @@ from hybridopt.components.parameters import DeSmidt2020, Parameters
 from hybridopt.util import units
 from hybridopt.util.numerics import fixed_point
 
+#: a start's design key (not a design variable): the first gross mass [kg] of its closure (:func:`close_design`)
+FIRST_MASS = "start.first_mass"
 _BRANCH = Branch()  # the signatures' default, named once: ruff's B008 cannot see that an imported Branch is frozen
 
 
@@ -69,16 +71,19 @@ def _sized(gross_mass: float, fuel_mass: float, payload: float, n1: float, n2: f
 def close_design(fuel_mass: float, payload_mass: float, ratio_I: float, ratio_II: float, gamma: float = 0.0,
                  hover_time: float = 0.0, branch: Branch = _BRANCH, P: Parameters = DeSmidt2020, *,
                  generator_speed: float | None = None, search: str = "start", tol: float = 1e-12,
-                 max_iter: int = 500) -> dict[str, Any]:
+                 max_iter: int = 500, first_mass: float | None = None) -> dict[str, Any]:
     """Fixed-point iteration of Fig 43 on the gross mass; ``converged`` False if it diverges or cannot size.
 
     Each pass sizes the hover chain at the current mass and the engine/gearbox/generator subsystem for its
     generator power: at ``generator_speed`` [rad/s] if given, else at the minimum-m_egg speed of the Fig 47
     search (``search="min_egg"``, the report's procedure) or at the cheap :func:`matching.start_generator_speed`
-    (``"start"``, for starting guesses). Ratios of direct stages should be passed as 1.
+    (``"start"``, for starting guesses). Ratios of direct stages should be passed as 1. ``first_mass`` [kg]:
+    the iteration's first gross mass (default a rough closure mass, 2.5 (payload + fuel) + 40 kg): where the
+    closure has two fixed points, the one approached from a lighter first mass may differ (a smaller engine
+    at a higher generator speed, :mod:`hybridopt.solvers.family_starts`).
     """
-    m = 2.5 * (payload_mass + fuel_mass) + 40.0
-    if generator_speed is not None and math.isfinite(generator_speed):
+    m = 2.5 * (payload_mass + fuel_mass) + 40.0 if first_mass is None else float(first_mass)
+    if generator_speed is not None and math.isfinite(generator_speed) and first_mass is None:
         # a fixed generator speed may have no engine at a far-off first mass: start from the closed design
         # with the cheap speed rule, then iterate at the given speed
         first = close_design(fuel_mass, payload_mass, ratio_I, ratio_II, gamma, hover_time, branch, P,
@@ -240,7 +245,8 @@ def _design_values(design: Mapping[str, Any], payload: float, branch: Branch) ->
             "gear_ratio_I": get("gear_ratio_I", 2.0) if branch.geared_I else 1.0,
             "gear_ratio_II": get("gear_ratio_II", 0.3) if branch.geared_II else 1.0,
             "battery_power_fraction": get("battery_power_fraction", 0.0), "hover_time": get("hover_time", 0.0),
-            "generator_speed": get("generator_speed", None), "cruise_speed": get("cruise_speed", 30.0)}
+            "generator_speed": get("generator_speed", None), "cruise_speed": get("cruise_speed", 30.0),
+            "first_mass": get(FIRST_MASS, None)}
 
 
 def _closed_numeric(dv: Mapping[str, Any], payload: float, branch: Branch, P: Parameters) -> dict[str, Any]:
@@ -258,7 +264,7 @@ def _closed_of(dv_items: tuple[tuple[str, Any], ...], payload: float, branch: Br
     dv = dict(dv_items)
     args = (dv["fuel_mass"], payload, dv["gear_ratio_I"], dv["gear_ratio_II"], dv["battery_power_fraction"],
             dv["hover_time"], branch, P)
-    d = close_design(*args, generator_speed=dv["generator_speed"])
+    d = close_design(*args, generator_speed=dv["generator_speed"], first_mass=dv.get("first_mass"))
     if not d["converged"]:
         d = _fallback_numeric(dv, payload, branch, P)
         carried = payload + dv["fuel_mass"]

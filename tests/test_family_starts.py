@@ -1,0 +1,74 @@
+"""Issue 29: deterministic family starts (hybridopt.solvers.family_starts). The series hybrid's sizing closure
+has two fixed points on Figs 66-69 under the closest reading (V1+V5+V6+V7, gamma_bpf = 0): the default start
+(a rough sizing pass: the numeric twin does not close from its heavy first mass) led IPOPT to the heavier one
+(387.6 kg, 502.8 rad/s: 9.17 mi at t_h = 6 min, 3.65 mi at 12 min); the closure from below reaches the lighter
+one (357.5 kg, 522.8 rad/s), which the report's own sequential procedure (Fig 43 with the Fig 47 search)
+finds too."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hybridopt.architectures.series_hybrid import numeric
+from hybridopt.inputs.loader import load_problem
+from hybridopt.solvers import orchestrator as api
+from hybridopt.solvers.family_starts import family_starts
+from hybridopt.trades.study_points import point_problem
+from hybridopt.util import units
+from hybridopt.validation.common import closest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _point(hover_time: float) -> tuple:
+    """The Figs 66-69 study's point (t_h, gamma_bpf = 0) under the closest reading as its own problem."""
+    p = closest(load_problem(ROOT / "problems" / "fig66_69_hybrid_gamma.yaml"))
+    single, held = point_problem(p, {"hover_time": hover_time, "battery_power_fraction": 0.0})
+    return single, held, p.branches()[0]
+
+
+@pytest.mark.parametrize(("hover_time", "miles"), [(360.0, 13.1595009), (720.0, 7.7664285)], ids=["6min", "12min"])
+def test_fig66_points_reach_the_lighter_closure_as_single_solves(hover_time, miles):
+    """The single solve (the default strategy) now reaches the lighter closure: 13.16 / 7.77 mi at 522.83 rad/s
+    (measured, 1e-6), the optimum a start from the t_h = 9 min design reached before, instead of 9.17 / 3.65 mi
+    at 502.79 rad/s; by the family start "generator speed from below", in two IPOPT solves."""
+    single, held, branch = _point(hover_time)
+    sol = api.solve_branch(single, branch, parameters=held)
+    assert sol.success
+    assert sol.values["range"] / units.MILE == pytest.approx(miles, rel=1e-6)
+    assert sol.values["generator_speed"] == pytest.approx(522.83328, rel=1e-6)
+    assert sol.values["gross_mass"] == pytest.approx(357.47390, rel=1e-6)
+    assert sol.extra["start"] == "generator speed from below" and sol.extra["solves"] == 2
+
+
+def test_the_lighter_closure_is_the_sequential_designs_and_a_speed_grid_confirms_its_range():
+    """Brute force of the same model at t_h = 6 min: the report's sequential procedure (Fig 43 fixed point with
+    the Fig 47 search at every pass, from a light first mass) closes at the NLP's gross mass and generator
+    speed (1e-6), and the numeric range of that design over a grid of single cruise speeds (0.25 m/s) is no
+    better than the NLP's optimum and within 0.5 % of it (0.2 % measured: the grid and the numeric running-line
+    scan), far above the heavier closure's 9.17 mi."""
+    single, held, branch = _point(360.0)
+    sol = api.solve_branch(single, branch, parameters=held)
+    g = single.initial(branch)
+    d = numeric.close_design(g["fuel_mass"], single.payload, 1.0, 1.0, 0.0, 360.0, branch, single.params,
+                             search="min_egg", first_mass=300.0)
+    assert d["converged"]
+    assert d["gross_mass"] == pytest.approx(sol.values["gross_mass"], rel=1e-6)
+    assert d["generator_speed"] == pytest.approx(sol.values["generator_speed"], rel=1e-6)
+    variants = {"induced_equation": "as_printed", "drag_in_lb": True, "cap_torque": False}  # the closest reading
+    ranges = [numeric.mission_numeric(d, v, branch, single.params, **variants)["range"]
+              for v in np.arange(24.0, 29.0, 0.25)]  # the optimum: 26.37 m/s
+    best = np.nanmax(ranges)
+    assert best <= sol.values["range"] * (1 + 1e-6)
+    assert best >= sol.values["range"] * (1 - 5e-3)  # the scans' resolution: 0.2 % measured
+
+
+def test_a_closed_default_start_adds_no_family_start():
+    """Where the default start's closure converges (the Section 5 hybrid, every branch), the closures from below
+    and from above are its fixed point: no family start, no added IPOPT solve."""
+    p = load_problem(ROOT / "problems" / "hybrid_400lb.yaml")
+    for branch in p.branches():
+        assert family_starts(p, branch, {"generator_speed"}) == []
