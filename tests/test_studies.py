@@ -105,9 +105,9 @@ def test_ctrl_c_keeps_points_already_solved(problem, monkeypatch, tmp_path, caps
     real = Solver.solve
     calls = {"n": 0}
 
-    def interrupting(self, *a, **k):
-        calls["n"] += 1
-        if calls["n"] > 3:
+    def interrupting(self, *a, **k):  # three points: the first one solve, each later one two (its single
+        calls["n"] += 1  # solve's first start and the neighbour's warm start, trades/studies.py)
+        if calls["n"] > 5:
             raise KeyboardInterrupt
         return real(self, *a, **k)
 

@@ -88,3 +88,41 @@ def test_every_pareto_point_equals_its_single_solve(spec):
     middle = rows[1]
     as_file = _single(spec, constraints=[f"fuel_mass <= {middle[eps]!r} kg"])
     assert middle["objective"] == pytest.approx(as_file, rel=1e-6)
+
+
+def test_a_sweep_point_outside_families_is_its_single_solve():
+    """Fig 54 under the closest reading (battery share 0: no family, every point of a validate study): each
+    point starts from its single solve's first start, the neighbour's warm start a second candidate, so
+    each row is its single solve (1e-9). From the neighbour alone, 97 of its 160 points were 1.3-2.8 %
+    short (measured): at 100 lb and 10 lb of fuel, stage I and II geared, 128.10 km against 129.87 km."""
+    from pathlib import Path
+
+    from hybridopt.inputs.loader import load_problem
+    from hybridopt.trades.study_points import point_problem
+    from hybridopt.validation.common import closest
+
+    p = closest(load_problem(Path(__file__).resolve().parents[1] / "problems" / "fig54_hybrid_range_vs_fuel.yaml"))
+    res = studies.run_sweep(p, {"payload": ["100 lb"], "fuel_mass": ["5 lb", "10 lb"]})
+    branches = {b.name: b for b in p.branches()}
+    assert len(res.rows) == 8 and all(r["status"] == "optimal" for r in res.rows)
+    for r in res.rows:
+        single, held = point_problem(p, {"payload": r["payload"], "fuel_mass": r["fuel_mass"]})
+        sol = api.solve_branch(single, branches[r["branch"]], parameters=held)
+        assert r["objective"] == pytest.approx(sol.objective, rel=1e-9), r["branch"]
+    geared = res.column("range", "N_r=4, I geared, II geared", fuel_mass=10 * 0.45359237)
+    assert geared[0] == pytest.approx(129872.79, rel=1e-6)
+
+
+@pytest.mark.parametrize("name", ["hybrid_400lb", "fig17_18_ratio_range", "fig39_ic_range_vs_fuel"])
+def test_a_problems_start_is_its_builds_declared_start(name):
+    """Without a mission, :func:`hybridopt.solvers.orchestrator.problem_start` is the architecture's
+    ``start_point`` at the problem's initial values (no build): exactly what a build with them declares."""
+    from pathlib import Path
+
+    from hybridopt.inputs.loader import load_problem
+
+    p = load_problem(Path(__file__).resolve().parents[1] / "problems" / f"{name}.yaml")
+    branch = p.branches()[0]
+    built = p.arch.build(branch, p.options(), p.params, guess=p.initial(branch))
+    declared = {n: float(v.init) for n, v in built.nlp.variables.items()}
+    assert api.problem_start(p, branch) == declared

@@ -26,6 +26,7 @@ is the generator-speed family's.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Collection
 from typing import Any
@@ -57,10 +58,6 @@ def generator_speed_starts(problem: Any, branch: Any) -> list[tuple[str, dict[st
     generator speed, or where a closure fails (that family has no start)."""
     if problem.architecture != "series_hybrid" or not _free(problem, "generator_speed"):
         return []
-    from hybridopt.architectures import matching
-    from hybridopt.architectures.series_hybrid import numeric
-    from hybridopt.architectures.series_hybrid.model import hover_point, stage_efficiencies
-
     g, P = problem.initial(branch), problem.params
     payload = problem.payload
     dv = {"fuel_mass": g.get("fuel_mass"), "gear_ratio_I": g.get("gear_ratio_I", 2.0) if branch.geared_I else 1.0,
@@ -68,6 +65,21 @@ def generator_speed_starts(problem: Any, branch: Any) -> list[tuple[str, dict[st
           "battery_power_fraction": g.get("battery_power_fraction", 0.0), "hover_time": g.get("hover_time", 0.0)}
     if any(v is None or not math.isfinite(v) for v in dv.values()):
         return []
+    return list(_closures(problem.arch, branch, payload, P, problem.options(), tuple(dv.items()),
+                          tuple(sorted((k, float(v)) for k, v in g.items()
+                                       if isinstance(v, float | int) and math.isfinite(v)))))  # NaN: unset
+
+
+@functools.lru_cache(maxsize=256)
+def _closures(arch: Any, branch: Any, payload: float, P: Any, options: Any, dv_items: tuple[tuple[str, float], ...],
+              g_items: tuple[tuple[str, float], ...]) -> tuple[tuple[str, dict[str, float]], ...]:
+    """:func:`generator_speed_starts` of its inputs, computed once (a study's points and their single solves
+    ask for the same ones)."""
+    from hybridopt.architectures import matching
+    from hybridopt.architectures.series_hybrid import numeric
+    from hybridopt.architectures.series_hybrid.model import hover_point, stage_efficiencies
+
+    dv, g = dict(dv_items), dict(g_items)
     eta1, _ = stage_efficiencies(branch, P)
 
     def scan_speed(mass: float) -> float:  # the speed of least m_egg at the hover power of ``mass``
@@ -77,16 +89,16 @@ def generator_speed_starts(problem: Any, branch: Any) -> list[tuple[str, dict[st
         return m.generator_speed if m.feasible else math.nan
 
     out: list[tuple[str, dict[str, float]]] = []
-    own = problem.arch.design_guess(branch, {**g, "payload_mass": payload}, P, problem.options())
+    own = arch.design_guess(branch, {**g, "payload_mass": payload}, P, options)
     if own.get("converged"):  # the default start is a closed design: its fixed point (module docstring)
-        return []
+        return ()
     seen = [float(own["gross_mass"])] if math.isfinite(own.get("gross_mass", math.nan)) else []
     carried = payload + dv["fuel_mass"]
     args = (dv["fuel_mass"], payload, dv["gear_ratio_I"], dv["gear_ratio_II"], dv["battery_power_fraction"],
             dv["hover_time"], branch, P)
     for name, mass in (("from below", LIGHT * carried), ("from above", HEAVY[0] * carried + HEAVY[1])):
         # Fig 43's fixed point with the speed re-scanned at every pass (a fixed speed has no engine at a
-        # mass far from its own), to CLOSE_TOL; then closed exactly at the last speed
+        # mass far from its own), to CLOSE_TOL (a start: the NLP closes it exactly)
         om = math.nan
         for _ in range(CLOSE_PASSES):
             om = scan_speed(mass)
@@ -101,7 +113,7 @@ def generator_speed_starts(problem: Any, branch: Any) -> list[tuple[str, dict[st
         if math.isfinite(om) and all(abs(mass - m) > SAME_CLOSURE * m for m in seen):
             out.append((f"generator speed {name}", {"generator_speed": om, numeric.FIRST_MASS: mass}))
             seen.append(mass)
-    return out
+    return tuple(out)
 
 
 def family_starts(problem: Any, branch: Any, unknowns: Collection[str]) -> list[tuple[str, dict[str, float]]]:

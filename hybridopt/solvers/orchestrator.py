@@ -117,6 +117,13 @@ def problem_start(problem: Problem, branch: Any, options: Any = None, mission: A
     objective, sense = objective or problem.objective, sense or problem.sense
     key = (problem.architecture, branch, options, options.custom_objective,
            tuple(c[1] for c in options.custom_constraints), mission, objective, sense, _frozen(guess), problem.params)
+    if key not in _DECLARED and mission is None and not problem.verbose:
+        # an architecture's build declares its start_point at the guess (tests/test_study_points.py): where that
+        # covers every unknown, it is the declared start without a build (~40 ms of the hybrid's, per point)
+        numeric = problem.arch.start_point(branch, guess, problem.payload, problem.params, options)
+        names = get_solver(branch, options, architecture=problem.architecture).nlp.variables
+        if all(k in numeric and math.isfinite(numeric[k]) for k in names):
+            return {k: float(numeric[k]) for k in names}
     if key not in _DECLARED:
         if mission is None:
             built = problem.arch.build(branch, options, problem.params, guess=guess)

@@ -5,13 +5,17 @@ Every study is a list of *points* (parameter values, fixed design values, epsilo
 order on solvers built once per process. A point whose own problem has families (the series hybrid's free
 battery share) is that problem (:func:`hybridopt.trades.study_points.point_problem`) solved by the default
 strategy, so its answer is its single solve whatever the order, the serial/parallel split or the neighbours;
-its neighbour's warm start is a second candidate, reported only where it is better. Any other point, and
-Monte Carlo samples (``single=False``), from their neighbour's warm start.
+its neighbour's warm start is a second candidate, reported only where it is better. A point whose own problem
+has no families starts from its single solve's first start (the same solve, so the same answer where it
+succeeds), its neighbour's warm start again a second candidate; where that start fails, from the neighbour
+and the study's starts. Points no problem states, and Monte Carlo samples (``single=False``), from their
+neighbour's warm start.
 """
 
 from __future__ import annotations
 
 import contextlib
+import functools
 import math
 import os
 import sys
@@ -33,7 +37,14 @@ from hybridopt.output.answers import active_words
 from hybridopt.solvers import robust as solving
 from hybridopt.solvers import strategy
 from hybridopt.solvers.infeasibility import reasons
-from hybridopt.solvers.orchestrator import _bounds, problem_parameters, problem_solver, problem_start, solve_branch
+from hybridopt.solvers.orchestrator import (
+    _bounds,
+    _start,
+    problem_parameters,
+    problem_solver,
+    problem_start,
+    solve_branch,
+)
 from hybridopt.trades.study_points import point_problem
 from hybridopt.util import grids, interrupts, termination
 
@@ -103,9 +114,10 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
                   options: Any = None, on_point: Callable[[], None] | None = None,
                   record: Sequence[str] = (), out: list[dict[str, Any]] | None = None,
                   stop: Callable[[], bool] | None = None, single: bool = True) -> list[dict[str, Any]]:
-    """Solve one branch at each point in order: a point that is a problem of its own as that problem (its
-    single solve) with the last success's warm start a second candidate (:func:`_point_solve`); with
-    ``single`` False or a point no problem states, from the last success (a continuation).
+    """Solve one branch at each point in order: a point that is a problem of its own with families (or a
+    larger multistart) as that problem (its single solve, :func:`_point_solve`), one without from its single
+    solve's first start (:func:`_first_start_solve`), each with the last success's warm start a second
+    candidate; with ``single`` False or a point no problem states, from the last success (a continuation).
 
     Each row holds the point, status, objective and the values of :data:`OUTPUTS` and ``record``; rows are
     appended to ``out`` as they are solved, so an interruption keeps them. ``stop()`` True before a point ends
@@ -125,9 +137,14 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
         if stop is not None and stop():
             break
         params, bounds = _point_inputs(problem, solver, base_bounds, point)
-        own = _own_problem(problem, point, solver) if single else None
-        sol = _point_solve(own, branch, solver, prev, options) if own is not None else \
-            _neighbour_solve(problem, branch, solver, params, bounds, start, prev, point, options)
+        own = point_problem(problem, point, solver.nlp.parameters) if single else None
+        near = functools.partial(_neighbour_solve, problem, branch, solver, params, bounds, start, prev, point, options)
+        if own is None:
+            sol = near()
+        elif strategy.families(own[0], solver, branch) or own[0].multistart > strategy.DEFAULT_STARTS:
+            sol = _point_solve(own, branch, solver, prev, options)
+        else:
+            sol = _first_start_solve(own, branch, solver, prev, options, near)
         if sol.success:
             prev = sol
         row = {**point, "branch": branch.name, "status": sol.status,
@@ -169,15 +186,6 @@ def _point_inputs(problem: Problem, solver: Any, base_bounds: Mapping[str, tuple
     return params, bounds
 
 
-def _own_problem(problem: Problem, point: Mapping[str, float], solver: Any) -> tuple[Problem, dict[str, float]] | None:
-    """The point as a problem of its own (:func:`point_problem`) where that problem has families (the hybrid's free
-    battery share): it has distinct local optima a neighbour's warm start alone can miss, so the point is its
-    single solve. None otherwise: there the neighbour's optimum is the single solve's (validate's default-reading
-    studies: within 7e-12) at a sixth of its cost (one warm solve against two cold ones and a start's build)."""
-    own = point_problem(problem, point, solver.nlp.parameters)
-    return own if own is not None and strategy.families(own[0], solver) else None
-
-
 #: a neighbour's warm start replaces the point's single solve only where it is better by more than this
 #: (relative): at the same optimum the row is the single solve itself, whatever the order
 NEIGHBOUR_GAIN = 1e-9
@@ -201,6 +209,34 @@ def _point_solve(own: tuple[Problem, dict[str, float]], branch: Any, solver: Any
     near.extra["start"] = "from the neighbouring study point (better than the single solve)"
     near.branch, near.branch_value = branch.name, branch
     return with_controllability(single, branch, near)
+
+
+def _first_start_solve(own: tuple[Problem, dict[str, float]], branch: Any, solver: Any, prev: Solution | None,
+                       options: Any, near: Callable[[], Solution]) -> Solution:
+    """A point that is a problem of its own without families: the first step of its single solve (the default
+    strategy's first start, computed from the point's problem: the same solve as
+    :func:`hybridopt.solvers.orchestrator.solve_branch`'s, bit for bit) and, where the last success is a
+    different start, one warm solve from it, reported only where better by more than :data:`NEIGHBOUR_GAIN`.
+    Where the first start fails, the neighbour's path ``near()`` (the last success, then the study's and the
+    point's own starts), as before: the single solve's further redrawn starts and payload walk are not solved
+    (at an infeasible point they cost about four times the neighbour's path: Figs 66-69)."""
+    single, held = own
+    if problem_solver(single, branch, options) is not solver:  # a point with its own solver: its single solve
+        return solve_branch(single, branch, options=options, parameters=held)
+    params, bounds = {**problem_parameters(single), **held}, _bounds(single, branch, solver)
+    first = solving.attempt(solver, params, bounds, _start(single, branch, single.initial(branch)), diagnose=False)
+    if not first.success:
+        return near()
+    first.branch, first.branch_value = branch.name, branch
+    first = with_controllability(single, branch, first)
+    if prev is None:
+        return first
+    warm = solving.attempt(solver, params, bounds, prev, diagnose=False)
+    if not better(warm, first, NEIGHBOUR_GAIN):
+        return first
+    warm.extra["start"] = "from the neighbouring study point (better than the single solve's first start)"
+    warm.branch, warm.branch_value = branch.name, branch
+    return with_controllability(single, branch, warm)
 
 
 def _neighbour_solve(problem: Problem, branch: Any, solver: Any, params: Mapping[str, float],
