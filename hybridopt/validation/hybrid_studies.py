@@ -209,8 +209,8 @@ def gamma_row(problems: Path, figdir: Path) -> Row:
                f"(largest cruise throttle at gamma_bpf = 0, t_h = 6 min: {_thr0(problems, 'derived'):.2f} default, "
                f"{_thr0(problems, 'closest'):.2f} under {CLOSEST_LABEL}). With the default model's low cruise "
                "power (E1 fixed, a = 0.25) the hover-sized engine idles in cruise and shrinking it pays (+18-20 %); "
-               "under the closest reading cruise already needs the whole engine (R8), a smaller one cannot cruise "
-               "and the assist gains nothing, i.e. the report's 'minor' gains go with its higher cruise power.")
+               "under the closest reading cruise already needs the whole engine (R8) and the assist gains about "
+               "half as much (the variant column), i.e. the report's 'minor' gains go with its higher cruise power.")
 
 
 def fuel_row(problems: Path, figdir: Path) -> Row:
