@@ -31,7 +31,7 @@ from hybridopt.inputs.conditions import SWEEP_NAMES
 from hybridopt.inputs.problem import Problem
 from hybridopt.inputs.safety import with_controllability
 from hybridopt.optimizer import parametric
-from hybridopt.optimizer.nlp import Solution
+from hybridopt.optimizer.nlp import Solution, best_of
 from hybridopt.optimizer.solution import better
 from hybridopt.output.answers import active_words
 from hybridopt.solvers import robust as solving
@@ -114,10 +114,11 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
                   options: Any = None, on_point: Callable[[], None] | None = None,
                   record: Sequence[str] = (), out: list[dict[str, Any]] | None = None,
                   stop: Callable[[], bool] | None = None, single: bool = True) -> list[dict[str, Any]]:
-    """Solve one branch at each point in order: a point that is a problem of its own with families (or a
-    larger multistart) as that problem (its single solve, :func:`_point_solve`), one without from its single
-    solve's first start (:func:`_first_start_solve`), each with the last success's warm start a second
-    candidate; with ``single`` False or a point no problem states, from the last success (a continuation).
+    """Solve one branch at each point in order: a point that is a problem of its own with families of fixed
+    bounds (or a larger multistart) as that problem (its single solve, :func:`_point_solve`), one without from
+    its single solve's first start and family starts (:func:`_first_start_solve`), each with the last
+    success's warm start a second candidate; with ``single`` False or a point no problem states, from the last
+    success (a continuation).
 
     Each row holds the point, status, objective and the values of :data:`OUTPUTS` and ``record``; rows are
     appended to ``out`` as they are solved, so an interruption keeps them. ``stop()`` True before a point ends
@@ -141,7 +142,8 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
         near = functools.partial(_neighbour_solve, problem, branch, solver, params, bounds, start, prev, point, options)
         if own is None:
             sol = near()
-        elif strategy.families(own[0], solver, branch) or own[0].multistart > strategy.DEFAULT_STARTS:
+        elif (any(fixed for _, fixed, _ in strategy.families(own[0], solver, branch))
+              or own[0].multistart > strategy.DEFAULT_STARTS):
             sol = _point_solve(own, branch, solver, prev, options)
         else:
             sol = _first_start_solve(own, branch, solver, prev, options, near)
@@ -213,19 +215,26 @@ def _point_solve(own: tuple[Problem, dict[str, float]], branch: Any, solver: Any
 
 def _first_start_solve(own: tuple[Problem, dict[str, float]], branch: Any, solver: Any, prev: Solution | None,
                        options: Any, near: Callable[[], Solution]) -> Solution:
-    """A point that is a problem of its own without families: the first step of its single solve (the default
-    strategy's first start, computed from the point's problem: the same solve as
-    :func:`hybridopt.solvers.orchestrator.solve_branch`'s, bit for bit) and, where the last success is a
-    different start, one warm solve from it, reported only where better by more than :data:`NEIGHBOUR_GAIN`.
-    Where the first start fails, the neighbour's path ``near()`` (the last success, then the study's and the
-    point's own starts), as before: the single solve's further redrawn starts and payload walk are not solved
-    (at an infeasible point they cost about four times the neighbour's path: Figs 66-69)."""
+    """A point that is a problem of its own without families of fixed bounds: the first steps of its single
+    solve (the default strategy's first start and its family starts, each computed from the point's problem:
+    the same solves as :func:`hybridopt.solvers.orchestrator.solve_branch`'s, bit for bit, their best the
+    same) and, where the last success is a different start, one warm solve from it, reported only where
+    better by more than :data:`NEIGHBOUR_GAIN`. Where none of them succeeds, the neighbour's path ``near()``
+    (the last success, then the study's and the point's own starts), as before: the single solve's deferred
+    redrawn start, fallback redraws and payload walk are not solved (at the 30 infeasible points of Figs 66-69
+    under the closest reading they made that study 1.8x slower)."""
     single, held = own
     if problem_solver(single, branch, options) is not solver:  # a point with its own solver: its single solve
         return solve_branch(single, branch, options=options, parameters=held)
     params, bounds = {**problem_parameters(single), **held}, _bounds(single, branch, solver)
-    first = solving.attempt(solver, params, bounds, _start(single, branch, single.initial(branch)), diagnose=False)
-    if not first.success:
+    g = single.initial(branch)
+    cands = [solving.attempt(solver, params, bounds, _start(single, branch, g), diagnose=False)]
+    for name, _, designs in strategy.families(single, solver, branch):  # starts only (no bounds of their own)
+        cands.append(solving.attempt(solver, params, bounds, _start(single, branch, {**g, **designs[0]}),
+                                     diagnose=False))
+        cands[-1].extra["start"] = name
+    first = best_of(cands)
+    if first is None:
         return near()
     first.branch, first.branch_value = branch.name, branch
     first = with_controllability(single, branch, first)
