@@ -5,18 +5,19 @@ itself (the numeric twin at the problem's values, never what the process solved 
 :func:`hybridopt.solvers.strategy.families` turns into a family of the default strategy (no bounds of its
 own: the problem's bounds, one more start).
 
-The series hybrid's generator speed: the sizing closure (Fig 43: gross mass, the hover generator
-  speed and the engine sized for it, Eqs 109-118) can have two solutions, a heavier vehicle with a larger
-  engine at a lower generator speed and a lighter one at a higher speed. The default start closes from a
-  rough heavy mass (2.5 (payload + fuel) + 40 kg) and IPOPT follows the heavier one: Figs 66-69 under the
-  closest reading (V1+V5+V6+V7, t_h = 6 and 12 min, gamma_bpf = 0) stop at 502.8 rad/s and 9.17 / 3.65 mi
-  where the lighter design at 522.8 rad/s flies 13.16 / 7.77 mi. :func:`generator_speed_starts` closes the
-  design both ways: from a light first mass (:data:`LIGHT`) and from a heavy one (:data:`HEAVY`), each at
-  the speed of least m_egg of the Fig 47 scan at that mass (coarse, :data:`SCAN_POINTS`), re-scanned at the
-  mass it closes to. Only where the default start's closure fails (its start is then a rough sizing pass, as
-  on Figs 66-69 under the closest reading) and for a closure other than the default start's (1 % in gross
-  mass): where the default start closes, both ways closed to its fixed point on the Section 5 hybrid's four
-  branches and the issue's one-leg mission, so they would be three more solves of one optimum.
+The series hybrid's generator speed: the sizing closure (Fig 43: gross mass, the hover generator speed and the
+engine sized for it, Eqs 109-118) can have two solutions, a heavier vehicle with a larger engine at a lower
+generator speed and a lighter one at a higher speed. The default start's closure begins at a rough heavy mass
+(2.5 (payload + fuel) + 40 kg); where it finds no fixed point from there, its start is one rough sizing pass and
+IPOPT can follow the heavier one: Figs 66-69 under the closest reading (V1+V5+V6+V7, t_h = 6 and 12 min,
+gamma_bpf = 0) stopped at 502.8 rad/s and 9.17 / 3.65 mi where the lighter design at 522.8 rad/s flies 13.16 /
+7.77 mi. :func:`generator_speed_starts` closes the design both ways: from a light first mass (:data:`LIGHT`) and
+from a heavy one (:data:`HEAVY`), each at the speed of least m_egg of the Fig 47 scan at that mass (coarse,
+:data:`SCAN_POINTS`), re-scanned at the mass it closes to. Only where the default start's closure fails (its
+start is then a rough sizing pass, as on Figs 66-69 under the closest reading) and for a closure other than the
+default start's (1 % in gross mass): where the default start closes, both ways closed to its fixed point on the
+Section 5 hybrid's four branches and the issue's one-leg mission's three other branches, so they would be up to
+two more solves of one optimum.
 
 Not here (measured, issue 29): starts at the numeric twin's cruise speeds of best range and best endurance.
 On the Section 5 hybrid they cost two IPOPT solves and ~55 ms of running-line scans per branch (the default
@@ -118,7 +119,7 @@ def _closures(arch: Any, branch: Any, payload: float, P: Any, options: Any, dv_i
 
 def family_starts(problem: Any, branch: Any, unknowns: Collection[str]) -> list[tuple[str, dict[str, float]]]:
     """Every deterministic family start of a branch of ``problem`` whose solver has the NLP unknowns
-    ``unknowns``: (family name, design values over the problem's initial ones), generator speed first (a
-    variable the NLP does not have has no family)."""
+    ``unknowns``: (family name, design values over the problem's initial ones); the series hybrid's generator
+    speed only (:func:`generator_speed_starts`), where the NLP has that unknown."""
     return generator_speed_starts(problem, branch) if "generator_speed" in unknowns else []
 
