@@ -23,10 +23,10 @@ from hybridopt.validation.common import closest
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _point(hover_time: float) -> tuple:
-    """The Figs 66-69 study's point (t_h, gamma_bpf = 0) under the closest reading as its own problem."""
+def _point(hover_time: float, share: float = 0.0) -> tuple:
+    """The Figs 66-69 study's point (t_h, gamma_bpf) under the closest reading as its own problem."""
     p = closest(load_problem(ROOT / "problems" / "fig66_69_hybrid_gamma.yaml"))
-    single, held = point_problem(p, {"hover_time": hover_time, "battery_power_fraction": 0.0})
+    single, held = point_problem(p, {"hover_time": hover_time, "battery_power_fraction": share})
     return single, held, p.branches()[0]
 
 
@@ -42,6 +42,20 @@ def test_fig66_points_reach_the_lighter_closure_as_single_solves(hover_time, mil
     assert sol.values["generator_speed"] == pytest.approx(522.83328, rel=1e-6)
     assert sol.values["gross_mass"] == pytest.approx(357.47390, rel=1e-6)
     assert sol.extra["start"] == "generator speed from below" and sol.extra["solves"] == 2
+
+
+def test_the_family_start_takes_the_refined_fig47_speed():
+    """t_h = 9 min, gamma_bpf = 0.05 (closest reading): the closure from below closes at 359 kg, where the coarse
+    24-point Fig 47 scan's best speed (489.9 rad/s) led IPOPT back to the heavier optimum the default start
+    reaches (409.83 kg, 496.03 rad/s, 7.16 km); at the refined scan's speed (golden section) the family start
+    reaches the lighter one (350.35 kg, 535.92 rad/s, 18.42 km: the study's neighbours' family, measured 1e-6)."""
+    single, held, branch = _point(540.0, 0.05)
+    sol = api.solve_branch(single, branch, parameters=held)
+    assert sol.success
+    assert sol.values["range"] == pytest.approx(18416.6133, rel=1e-6)
+    assert sol.values["generator_speed"] == pytest.approx(535.92178, rel=1e-6)
+    assert sol.values["gross_mass"] == pytest.approx(350.34904, rel=1e-6)
+    assert sol.extra["start"] == "generator speed from below"
 
 
 def test_the_lighter_closure_is_the_sequential_designs_and_a_speed_grid_confirms_its_range():

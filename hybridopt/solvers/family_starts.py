@@ -13,7 +13,9 @@ IPOPT can follow the heavier one: Figs 66-69 under the closest reading (V1+V5+V6
 gamma_bpf = 0) stopped at 502.8 rad/s and 9.17 / 3.65 mi where the lighter design at 522.8 rad/s flies 13.16 /
 7.77 mi. :func:`generator_speed_starts` closes the design both ways: from a light first mass (:data:`LIGHT`) and
 from a heavy one (:data:`HEAVY`), each at the speed of least m_egg of the Fig 47 scan at that mass (coarse,
-:data:`SCAN_POINTS`), re-scanned at the mass it closes to. Only where the default start's closure fails (its
+:data:`SCAN_POINTS`, then refined by golden section: at t_h = 9 min, gamma_bpf = 0.05 the coarse grid's 489.9
+rad/s led IPOPT back to the heavier optimum, 7.16 km, where the refined speed reaches 18.42 km), re-scanned at
+the mass it closes to. Only where the default start's closure fails (its
 start is then a rough sizing pass, as on Figs 66-69 under the closest reading) and for a closure other than the
 default start's (1 % in gross mass): where the default start closes, both ways closed to its fixed point on the
 Section 5 hybrid's four branches and the issue's one-leg mission's three other branches, so they would be up to
@@ -38,7 +40,8 @@ LIGHT = 1.25
 #: the first gross mass of the closure "from above": the default start's rough closure mass, 2.5 (payload +
 #: fuel) + 40 kg, as (factor, kg)
 HEAVY = (2.5, 40.0)
-#: generator speeds of the coarse Fig 47 scan of a family start (the start only: the NLP poses the speed)
+#: generator speeds of the coarse Fig 47 scan of a family start, refined by golden section (the start only: the NLP
+#: poses the speed)
 SCAN_POINTS = 24
 #: passes and relative tolerance of a family start's closure (a start: the NLP closes it exactly)
 CLOSE_PASSES, CLOSE_TOL = 40, 1e-4
@@ -86,7 +89,7 @@ def _closures(arch: Any, branch: Any, payload: float, P: Any, options: Any, dv_i
     def scan_speed(mass: float) -> float:  # the speed of least m_egg at the hover power of ``mass``
         p_g = float(hover_point(mass, dv["gear_ratio_II"], dv["battery_power_fraction"], branch, P)["generator_power"])
         m = matching.match_scan(p_g, dv["gear_ratio_I"], P.throttle_hover, eta1, P, points=SCAN_POINTS,
-                                refine=False, geared=branch.geared_I)
+                                refine=True, geared=branch.geared_I)
         return m.generator_speed if m.feasible else math.nan
 
     out: list[tuple[str, dict[str, float]]] = []
