@@ -61,15 +61,15 @@ def _walk(points: list[dict[str, float]], axes: dict[str, list[float]]) -> list[
 
 @pytest.fixture
 def seen(monkeypatch) -> list[dict[str, float]]:
-    """The points a study solves, in the order it solves them (each point's last-resort start is built per point,
-    on demand: ``studies._own_start`` is called once per point, before its solve)."""
+    """The points a study solves, in the order it solves them (each point's NLP inputs are computed once per
+    point, before its solve: ``studies._point_inputs``, whichever start the point is then solved from)."""
     out: list[dict[str, float]] = []
-    own = studies._own_start
+    inputs = studies._point_inputs
 
-    def spy(problem, branch, solver, point, *a):
+    def spy(problem, solver, base_bounds, point):
         out.append(dict(point))
-        return own(problem, branch, solver, point, *a)
-    monkeypatch.setattr(studies, "_own_start", spy)
+        return inputs(problem, solver, base_bounds, point)
+    monkeypatch.setattr(studies, "_point_inputs", spy)
     return out
 
 
