@@ -8,10 +8,12 @@ compared with its single solve: hybridopt.trades.campaign_hybrid.solve_study).
 One worker process per problem solves all of them (hybridopt.trades.campaign_hybrid.solve_task), each solve
 within ``--limit`` seconds (past it, that solve's failure, reported); ``--workers N`` problems at once. Every
 finished problem is appended to ``--log`` (one JSON line with the code it ran on: the git commit, ``+dirty``
-with uncommitted changes outside results/, or the package version outside a clone), so a run can be stopped
-at any time and resumed (``--resume``: refused where the log holds rows of other code, unless
+with uncommitted changes to the package or this harness, or the package version outside a clone), so a run can
+be stopped at any time and resumed (``--resume``: refused where the log holds rows of other code, unless
 ``--allow-mixed``) or reported (``--report-only``); results/reliability_hybrid.md is rewritten from the log
-after every problem.
+after every problem. Rows are of one code where the files their answers depend on are the same
+(:data:`ANSWER_PATHS`: the package and this harness, by git's object ids): a log can be resumed on a later
+commit that changed only results, docs or tests, so a campaign longer than a session is one campaign.
 
     nice -n 19 python benchmarks/reliability_hybrid.py --problems 2000 --workers 2 --resume
 """
@@ -20,8 +22,10 @@ from __future__ import annotations
 
 import argparse
 import collections
+import functools
 import json
 import os
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -116,9 +120,10 @@ def done_when(rows: list[dict[str, Any]]) -> list[str]:
               "studies not finished": sum(r["study"]["status"] != "done" for r in rows if "study" in r),
               "study points worse than their single solve by > 0.1 % or not feasible where it is": sum(
                   p["verdict"] in STUDY_MISSES for r in rows if "study" in r for p in r["points"])}
-    codes = {r.get("code", "not recorded") for r in rows}
+    codes = {answers_of(r) for r in rows}
     if len(codes) > 1 or any(c == "not recorded" or c.endswith("+dirty") for c in codes):
-        out.append(f"not all on one committed code ({', '.join(sorted(codes))})")
+        commits = {r.get("code", "not recorded") for r in rows}
+        out.append(f"not all on one committed code ({', '.join(sorted(commits))})")
     return out + [f"{k} {name}" for name, k in counts.items() if k]
 
 
@@ -188,7 +193,8 @@ def _header(rows: list[dict[str, Any]], args: argparse.Namespace) -> list[str]:
             + (f" at nice {'/'.join(map(str, nices))}" if nices else "")
             + f", {'/'.join(f'{v:g}' for v in limits)} s limit a solve; load average at the end "
             f"{os.getloadavg()[0]:.1f}.", "",
-            "Code (git commit, `+dirty` with changes outside results/; the package version outside a clone): "
+            "Code (git commit, `+dirty` with uncommitted changes to the package or this harness; the package version "
+            "outside a clone; commits whose package and harness are the same files are one code): "
             + ", ".join(f"`{c}` ({k} problems)" for c, k in codes.items()) + ".", "",
             f"**Done when** (issue 29: >= {MIN_PROBLEMS} series-hybrid problems and >= {MIN_PROBLEMS} of the other "
             "two; in each, the default worse than the best alternative by > 0.1 % in under 0.5 %; never "
@@ -223,16 +229,42 @@ def report(rows: list[dict[str, Any]], args: argparse.Namespace) -> str:
     return "\n".join(lines)
 
 
+#: the files a campaign row's answers depend on (problems, alternatives and verdicts are the package's)
+ANSWER_PATHS = ("hybridopt", "benchmarks/reliability_hybrid.py")
+
+
+@functools.cache
+def _answer_ids(commit: str) -> str | None:
+    """git's object ids of :data:`ANSWER_PATHS` at ``commit`` (a tree and a blob), None where git cannot say."""
+    try:
+        run = subprocess.run(["git", "-C", str(ROOT), "rev-parse", *(f"{commit}:{p}" for p in ANSWER_PATHS)],
+                             capture_output=True, text=True, timeout=10, stdin=subprocess.DEVNULL)
+    except (OSError, subprocess.TimeoutExpired):
+        return None
+    ids = run.stdout.split()
+    return "answers " + "/".join(i[:12] for i in ids) if run.returncode == 0 and len(ids) == 2 else None
+
+
+def answers_of(row: dict[str, Any]) -> str:
+    """The code a row's answers are of: its commit's :func:`_answer_ids` (a commit with uncommitted changes, or
+    one git does not know: the recorded code itself, one of its own)."""
+    code = row.get("code", "not recorded")
+    return (_answer_ids(code) if len(code) == 40 else None) or code
+
+
 def code_version() -> str:
-    """The code a campaign runs on: the git commit (``+dirty`` with uncommitted changes outside ``results/``,
-    where the campaign writes), or ``hybridopt VERSION`` where the package is not in a clone."""
-    return git_commit(exclude=("results",)) or f"hybridopt {__version__}"
+    """The code a campaign runs on: the git commit (``+dirty`` with uncommitted changes to
+    :data:`ANSWER_PATHS`: a change to the docs meanwhile is not one of the answers'), or ``hybridopt VERSION``
+    where the package is not in a clone."""
+    return git_commit(only=ANSWER_PATHS) or f"hybridopt {__version__}"
 
 
 def check_versions(rows: list[dict[str, Any]], code: str, log: Path, allow_mixed: bool) -> str | None:
-    """The refusal (a message) to resume a log that holds rows of code other than ``code``, unless
-    ``allow_mixed``; None where the rows are all of it."""
-    other = collections.Counter(r.get("code", "not recorded") for r in rows if r.get("code") != code)
+    """The refusal (a message) to resume a log that holds rows of code other than ``code`` (by
+    :func:`answers_of`: a commit that changed only other files is the same code), unless ``allow_mixed``; None
+    where the rows are all of it."""
+    mine = answers_of({"code": code})
+    other = collections.Counter(r.get("code", "not recorded") for r in rows if answers_of(r) != mine)
     if not other or allow_mixed:
         return None
     return (f"error: {log}: --resume: the log holds rows of other code ("

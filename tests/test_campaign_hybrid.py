@@ -160,6 +160,23 @@ def test_done_when_counts_the_issues_criterion():
     assert bench.done_when([{**r, "code": "a" * 40 + "+dirty"} for r in ok])[0].startswith("not all on one")
 
 
+def test_commits_that_change_no_answer_file_are_one_code():
+    """Rows of two commits whose package and harness are the same files (7bafa3d changed only results/ and
+    d1a405c only tests/ of this repository's history, both after 470048e) are one code for the Done-when line and
+    --resume; a commit with uncommitted changes is a code of its own."""
+    a, b = "7bafa3db3bf3dd9f011ce37cd742a791a47663f4", "d1a405caf39becae6c9e08ead47ec9a31cb1460a"
+    if bench._answer_ids(a) is None or bench._answer_ids(b) is None:
+        pytest.skip("this clone holds no history back to 7bafa3d")
+    assert bench.answers_of({"code": a}) == bench.answers_of({"code": b}) != a
+    rows = [{"architecture": "series_hybrid", "default": {}, "verdict": None, "repeat": {"same": True},
+             "code": c} for c in (a, b)]
+    assert not any(m.startswith("not all on one") for m in bench.done_when(rows))
+    assert bench.check_versions(rows[:1], b, Path("x.jsonl"), False) is None
+    assert bench.answers_of({"code": a + "+dirty"}) == a + "+dirty"  # uncommitted: a code of its own
+    ids = bench._answer_ids(a).split()[1].split("/")
+    assert len(ids) == 2 and all(len(i) == 12 for i in ids)
+
+
 def test_resume_refuses_rows_of_other_code_unless_allowed(tmp_path, capsys):
     """Each log row records its code; --resume of a log with rows of other code is refused (exit 2, a message
     naming the log, the versions and --allow-mixed, nothing written) unless --allow-mixed: then the problems

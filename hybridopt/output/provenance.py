@@ -27,15 +27,15 @@ _NOT_STARTED: Any = object()
 _started: Any = _NOT_STARTED
 
 
-def _git_queries(exclude: Sequence[str] = ()) -> tuple[subprocess.Popen[str], ...] | None:
-    """``git rev-parse HEAD`` and ``git status`` started (the latter blind to the paths ``exclude``, relative
-    to the clone's root); None outside a clone or without git."""
+def _git_queries(exclude: Sequence[str] = (), only: Sequence[str] = ()) -> tuple[subprocess.Popen[str], ...] | None:
+    """``git rev-parse HEAD`` and ``git status`` started (the latter blind to the paths ``exclude`` and, where
+    given, to all but the paths ``only``, relative to the clone's root); None outside a clone or without git."""
     root = _PACKAGE.parent
     if not (root / ".git").exists():
         return None
     queries: list[subprocess.Popen[str]] = []
     try:
-        spec = ["--", ".", *(f":(exclude){e}" for e in exclude)] if exclude else []
+        spec = ["--", *(only or ["."]), *(f":(exclude){e}" for e in exclude)] if exclude or only else []
         for args in (("rev-parse", "HEAD"), ("status", "--porcelain", "--untracked-files=no", *spec)):
             # a session of its own: a Ctrl-C of the solve running meanwhile is not git's to handle
             queries.append(subprocess.Popen(["git", "-C", str(root), *args], stdin=subprocess.DEVNULL,
@@ -57,13 +57,13 @@ def start_git_commit() -> None:
         _started = _git_queries()
 
 
-def git_commit(exclude: Sequence[str] = ()) -> str | None:
+def git_commit(exclude: Sequence[str] = (), only: Sequence[str] = ()) -> str | None:
     """The commit of the clone the package runs from (``+dirty`` with uncommitted changes outside the paths
-    ``exclude``, e.g. the generated ``results``); None when the package is installed from a wheel or git is not
-    available."""
+    ``exclude``, e.g. the generated ``results``, and, where given, inside the paths ``only``); None when the
+    package is installed from a wheel or git is not available."""
     global _started
-    if exclude:  # not the queries started ahead (they see every path)
-        queries = _git_queries(exclude)
+    if exclude or only:  # not the queries started ahead (they see every path)
+        queries = _git_queries(exclude, only)
     else:
         queries = _started if _started is not _NOT_STARTED else _git_queries()
         _started = _NOT_STARTED  # a later record asks git afresh
