@@ -110,10 +110,11 @@ def _least_bad(sols: Sequence[Solution]) -> Solution:
 
 def solve_robust(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
                  starts: Sequence[Start], fallbacks: Iterable[Fallback] = (),
-                 deferred: Sequence[Start | Callable[[], Start]] = ()) -> Solution:
+                 deferred: Sequence[Start | Callable[[], Start]] = (), *, diagnose: bool = True) -> Solution:
     """Solve from every start, then (only if none succeeded) from the ``deferred`` starts in order until one
     succeeds (a callable: the start it returns, computed only then), then (only if none succeeded still) from
-    the fallbacks until one succeeds.
+    the fallbacks until one succeeds. ``diagnose`` False: failures as IPOPT left them, neither explained nor
+    resumed from an iteration limit (a caller with a path of its own after them, a study point).
 
     Returns the best success (by its objective and sense) or the most informative failure, with
     ``extra["starts"]`` (starts tried), ``extra["solves"]`` (IPOPT runs) and ``extra["reason"]`` (non-success).
@@ -128,8 +129,8 @@ def solve_robust(solver: Solver, params: Mapping[str, float], bounds: Mapping[st
     best = best_of(sols)
     tried = len(sols)
     if best is None:
-        sols = [solver.explain(s, bounds) for s in sols]
-        last = sols[-1] if sols else None
+        sols = [solver.explain(s, bounds) for s in sols] if diagnose else sols
+        last = sols[-1] if sols and diagnose else None
         if last is not None and last.extra.get("ipopt_status") == "Maximum_Iterations_Exceeded":
             fallbacks = [last, *fallbacks]  # an iteration limit is often a slow, not a failed, solve: go on
         for fb in fallbacks:

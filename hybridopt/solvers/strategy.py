@@ -84,6 +84,23 @@ def _family(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tu
     return out
 
 
+def first_steps(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
+                starts: Sequence[Mapping[str, float]],
+                fams: Sequence[tuple[str, dict[str, Any], Sequence[Callable[[], Mapping[str, float]]]]],
+                deferred: Sequence[Callable[[], Mapping[str, float]]] = (), *, diagnose: bool = True
+                ) -> list[Solution]:
+    """Steps 1 and 2 of the module docstring, the candidates every solve of a branch has (a single solve's,
+    :func:`solve_families`, and a study point's, :func:`hybridopt.trades.studies._first_start_solve`): the
+    default ``starts`` (``deferred`` ones only where they fail) as one candidate, first, then each family of
+    ``fams``' (:func:`_family`). ``diagnose`` False: the starts' failures as IPOPT left them
+    (:func:`hybridopt.solvers.robust.solve_robust`), for a caller with a path of its own after them."""
+    cands = [solving.solve_robust(solver, params, bounds, starts, deferred=deferred, diagnose=diagnose)]
+    for name, fixed, fstarts in fams:
+        activity.note(f"{solver.nlp.name}: family '{name}'")
+        cands += _family(solver, params, bounds, name, fixed, fstarts)
+    return cands
+
+
 def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
                    starts: Sequence[Mapping[str, float]], extra_starts: Sequence[Mapping[str, float]],
                    fallbacks: Sequence[solving.Fallback],
@@ -100,11 +117,8 @@ def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[
     def tracked(f: Callable[[], Mapping[str, float]]) -> Callable[[], Mapping[str, float]]:
         return lambda: made.append(f) or f()
 
-    main = solving.solve_robust(solver, params, bounds, starts, deferred=[tracked(f) for f in deferred])
-    cands: list[Solution] = [main]
-    for name, fixed, fstarts in fams:
-        activity.note(f"{solver.nlp.name}: family '{name}'")
-        cands += _family(solver, params, bounds, name, fixed, fstarts)
+    cands = first_steps(solver, params, bounds, starts, fams, [tracked(f) for f in deferred])
+    main = cands[0]
     if best_of(cands) is None and fallbacks:
         activity.note(f"{solver.nlp.name}: no start succeeded, fallback starts")
         cands.append(solving.solve_robust(solver, params, bounds, [], fallbacks))

@@ -39,6 +39,7 @@ from hybridopt.solvers import strategy
 from hybridopt.solvers.infeasibility import reasons
 from hybridopt.solvers.orchestrator import (
     _bounds,
+    _families,
     _start,
     problem_parameters,
     problem_solver,
@@ -216,9 +217,9 @@ def _point_solve(own: tuple[Problem, dict[str, float]], branch: Any, solver: Any
 def _first_start_solve(own: tuple[Problem, dict[str, float]], branch: Any, solver: Any, prev: Solution | None,
                        options: Any, near: Callable[[], Solution]) -> Solution:
     """A point that is a problem of its own without families of fixed bounds: the first steps of its single
-    solve (the default strategy's first start and its family starts, each computed from the point's problem:
-    the same solves as :func:`hybridopt.solvers.orchestrator.solve_branch`'s, bit for bit, their best the
-    same) and, where the last success is a different start, one warm solve from it, reported only where
+    solve (:func:`hybridopt.solvers.strategy.first_steps` of the point's problem, the function
+    :func:`hybridopt.solvers.orchestrator.solve_branch` calls: its first start and its family starts, their
+    best the same) and, where the last success is a different start, one warm solve from it, reported only where
     better by more than :data:`NEIGHBOUR_GAIN`. Where none of them succeeds, the neighbour's path ``near()``
     (the last success, then the study's and the point's own starts), as before: the single solve's deferred
     redrawn start, fallback redraws and payload walk are not solved (at the 30 infeasible points of Figs 66-69
@@ -227,13 +228,8 @@ def _first_start_solve(own: tuple[Problem, dict[str, float]], branch: Any, solve
     if problem_solver(single, branch, options) is not solver:  # a point with its own solver: its single solve
         return solve_branch(single, branch, options=options, parameters=held)
     params, bounds = {**problem_parameters(single), **held}, _bounds(single, branch, solver)
-    g = single.initial(branch)
-    cands = [solving.attempt(solver, params, bounds, _start(single, branch, g), diagnose=False)]
-    for name, _, designs in strategy.families(single, solver, branch):  # starts only (no bounds of their own)
-        cands.append(solving.attempt(solver, params, bounds, _start(single, branch, {**g, **designs[0]}),
-                                     diagnose=False))
-        cands[-1].extra["start"] = name
-    first = best_of(cands)
+    first = best_of(strategy.first_steps(solver, params, bounds, [_start(single, branch, single.initial(branch))],
+                                         _families(single, branch, solver), diagnose=False))
     if first is None:
         return near()
     first.branch, first.branch_value = branch.name, branch
