@@ -15,6 +15,7 @@ import pytest
 from hybridopt.architectures.series_hybrid import numeric
 from hybridopt.inputs.loader import load_problem
 from hybridopt.solvers import orchestrator as api
+from hybridopt.solvers import robust as solving
 from hybridopt.solvers.family_starts import family_starts
 from hybridopt.trades.study_points import point_problem
 from hybridopt.util import units
@@ -86,3 +87,30 @@ def test_a_closed_default_start_adds_no_family_start():
     p = load_problem(ROOT / "problems" / "hybrid_400lb.yaml")
     for branch in p.branches():
         assert family_starts(p, branch, {"generator_speed"}) == []
+
+
+def test_fig54_point_reaches_the_fast_engine_family_as_a_single_solve():
+    """Fig 54 under the closest reading, 200 lb payload, 20 lb fuel, stage I direct, II geared: the default
+    start (12.8 m/s WOT-equivalent piston speed, in the dip between the engine's two speed families) led IPOPT
+    to the slow family's optimum (534.6 rad/s, hover v_pst 9.35 m/s: 132066.8 m, the single solve before), the
+    study's neighbour to the fast one (794.8 rad/s: 133995.2 m, 1.46 % further). The fast-engine start
+    (:func:`hybridopt.solvers.family_starts.fast_engine_start`, tried because that optimum hovers slow) gives the
+    single solve the fast family's optimum. Brute force of the same NLP: the generator speed fixed over a grid
+    (20 rad/s) is nowhere better, and the best grid point freed climbs to the single solve (1e-6)."""
+    p = closest(load_problem(ROOT / "problems" / "fig54_hybrid_range_vs_fuel.yaml"))
+    single, held = point_problem(p, {"payload": 200 * units.LB, "fuel_mass": 20 * units.LB})
+    branch = {b.name: b for b in p.branches()}["N_r=4, I direct, II geared"]
+    sol = api.solve_branch(single, branch, parameters=held)
+    assert sol.success and sol.extra["start"] == "generator speed, engine above its max-power speed"
+    assert sol.objective == pytest.approx(133995.189, rel=1e-6)
+    assert sol.values["generator_speed"] == pytest.approx(794.7553, rel=1e-6)
+    solver = api.problem_solver(single, branch)
+    pv, bounds = {**api.problem_parameters(single), **held}, api._bounds(single, branch, solver)
+    slow = solving.attempt(solver, pv, bounds, api._start(single, branch, single.initial(branch)), diagnose=False)
+    assert slow.objective == pytest.approx(132066.844, rel=1e-6)  # the default start alone: the slow family
+    grid = [solving.attempt(solver, pv, {**bounds, "generator_speed": (om, om)}, sol, diagnose=False)
+            for om in np.arange(400.0, 821.0, 20.0)]
+    best = max((s for s in grid if s.success), key=lambda s: s.objective)
+    assert best.objective <= sol.objective * (1 + 1e-9)
+    freed = solving.attempt(solver, pv, bounds, best, dual=False, diagnose=False)
+    assert freed.objective == pytest.approx(sol.objective, rel=1e-6)

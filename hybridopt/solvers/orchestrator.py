@@ -235,7 +235,8 @@ def solve_branch(problem: Problem, branch: Any, *, options: Any = None,
     best = strategy.solve_families(solver, pv, bounds, starts, [_start(problem, branch, s) for s in extra],
                                    fallbacks, _families(problem, branch, solver),
                                    [lambda s=s: _start(problem, branch, s) for s in deferred],
-                                   more=problem.multistart > strategy.DEFAULT_STARTS)
+                                   more=problem.multistart > strategy.DEFAULT_STARTS,
+                                   followups=_followups(problem, branch, solver))
     best.branch, best.branch_value = branch.name, branch
     return with_controllability(problem, branch, best)
 
@@ -245,6 +246,25 @@ def _families(problem: Problem, branch: Any, solver: Solver) -> list[tuple[str, 
     g = problem.initial(branch)
     return [(name, fixed, [lambda d=d: _start(problem, branch, {**g, **d}) for d in designs])
             for name, fixed, designs in strategy.families(problem, solver, branch)]
+
+
+def _followups(problem: Problem, branch: Any, solver: Solver) -> list[strategy.Followup]:
+    """:func:`strategy.first_steps`' starts that depend on the best optimum so far: the series hybrid's
+    fast-engine start (:func:`hybridopt.solvers.family_starts.fast_engine_start`, computed from the problem
+    alone) where that optimum hovers in the slow-engine family."""
+    from hybridopt.solvers import family_starts
+
+    if "generator_speed" not in solver.nlp.variables:
+        return []
+    g = problem.initial(branch)
+
+    def fast(best: Solution) -> list[tuple[str, dict[str, float]]]:
+        if not family_starts.hovers_slow(problem, best.values):
+            return []
+        return [(name, _start(problem, branch, {**g, **d}))
+                for name, d in family_starts.fast_engine_start(problem, branch)]
+
+    return [fast]
 
 
 def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:

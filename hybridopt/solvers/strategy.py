@@ -10,7 +10,9 @@ from what the process solved before):
    bounds it fixes, like the report's branches. The series hybrid's battery is one: "no battery"
    (``battery_power_fraction`` = 0: no battery share, no battery mass) beside "battery assist" (the problem's
    own bounds, steps 1 and 3); a family's optimum is then re-solved with the problem's bounds from its point
-   (a no-battery optimum from which a small battery share still pays is not the answer);
+   (a no-battery optimum from which a small battery share still pays is not the answer); then the starts
+   that depend on the best optimum so far (the series hybrid's fast-engine start where it hovers in the slow
+   family, :func:`hybridopt.solvers.family_starts.hovers_slow`);
 3. only where nothing above succeeded: the fallbacks (random redraws, a walk up in payload) until one does;
 4. ``multistart`` above the default: its redrawn starts (the default's one, where step 1 did not solve it,
    and the further ones). Steps 1-3 are those of the default, so a larger multistart keeps the default's best
@@ -33,6 +35,8 @@ from hybridopt.util import activity
 
 #: the starts of the default strategy (problem files' default ``multistart``)
 DEFAULT_STARTS = 2
+#: a start that depends on the best optimum so far (:func:`first_steps`): its named starts, none where it adds none
+Followup = Callable[[Solution], Sequence[tuple[str, Mapping[str, float]]]]
 
 
 def families(problem: Any, solver: Solver, branch: Any = None
@@ -87,17 +91,26 @@ def _family(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tu
 def first_steps(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
                 starts: Sequence[Mapping[str, float]],
                 fams: Sequence[tuple[str, dict[str, Any], Sequence[Callable[[], Mapping[str, float]]]]],
-                deferred: Sequence[Callable[[], Mapping[str, float]]] = (), *, diagnose: bool = True
-                ) -> list[Solution]:
+                deferred: Sequence[Callable[[], Mapping[str, float]]] = (), *, diagnose: bool = True,
+                followups: Sequence[Followup] = ()) -> list[Solution]:
     """Steps 1 and 2 of the module docstring, the candidates every solve of a branch has (a single solve's,
     :func:`solve_families`, and a study point's, :func:`hybridopt.trades.studies._first_start_solve`): the
     default ``starts`` (``deferred`` ones only where they fail) as one candidate, first, then each family of
-    ``fams``' (:func:`_family`). ``diagnose`` False: the starts' failures as IPOPT left them
-    (:func:`hybridopt.solvers.robust.solve_robust`), for a caller with a path of its own after them."""
+    ``fams``' (:func:`_family`), then the named starts each of ``followups`` gives for the best success so
+    far (none where nothing succeeded: the series hybrid's fast-engine start where that optimum hovers in
+    the slow family, :func:`hybridopt.solvers.family_starts.hovers_slow`). ``diagnose`` False: the starts'
+    failures as IPOPT left them (:func:`hybridopt.solvers.robust.solve_robust`), for a caller with a path of
+    its own after them."""
     cands = [solving.solve_robust(solver, params, bounds, starts, deferred=deferred, diagnose=diagnose)]
     for name, fixed, fstarts in fams:
         activity.note(f"{solver.nlp.name}: family '{name}'")
         cands += _family(solver, params, bounds, name, fixed, fstarts)
+    best = best_of(cands)
+    for follow in followups if best is not None else ():
+        for name, start in follow(best):
+            activity.note(f"{solver.nlp.name}: start '{name}'")
+            cands.append(solving.attempt(solver, params, bounds, start, diagnose=False))
+            cands[-1].extra["start"] = name
     return cands
 
 
@@ -105,7 +118,8 @@ def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[
                    starts: Sequence[Mapping[str, float]], extra_starts: Sequence[Mapping[str, float]],
                    fallbacks: Sequence[solving.Fallback],
                    fams: Sequence[tuple[str, dict[str, Any], Sequence[Callable[[], Mapping[str, float]]]]],
-                   deferred: Sequence[Callable[[], Mapping[str, float]]] = (), more: bool = False) -> Solution:
+                   deferred: Sequence[Callable[[], Mapping[str, float]]] = (), more: bool = False,
+                   followups: Sequence[Followup] = ()) -> Solution:
     """The branch solve of the module docstring: ``starts`` (the default's), ``deferred`` (the default's further
     starts, each solved only where those before it failed), the families ``fams`` (name, the bounds they fix,
     their starts), ``fallbacks`` only where nothing succeeded, then (``more``: a larger multistart, whose
@@ -117,7 +131,7 @@ def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[
     def tracked(f: Callable[[], Mapping[str, float]]) -> Callable[[], Mapping[str, float]]:
         return lambda: made.append(f) or f()
 
-    cands = first_steps(solver, params, bounds, starts, fams, [tracked(f) for f in deferred])
+    cands = first_steps(solver, params, bounds, starts, fams, [tracked(f) for f in deferred], followups=followups)
     main = cands[0]
     if best_of(cands) is None and fallbacks:
         activity.note(f"{solver.nlp.name}: no start succeeded, fallback starts")

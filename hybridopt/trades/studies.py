@@ -40,6 +40,7 @@ from hybridopt.solvers.infeasibility import reasons
 from hybridopt.solvers.orchestrator import (
     _bounds,
     _families,
+    _followups,
     _start,
     problem_parameters,
     problem_solver,
@@ -229,7 +230,8 @@ def _first_start_solve(own: tuple[Problem, dict[str, float]], branch: Any, solve
         return solve_branch(single, branch, options=options, parameters=held)
     params, bounds = {**problem_parameters(single), **held}, _bounds(single, branch, solver)
     first = best_of(strategy.first_steps(solver, params, bounds, [_start(single, branch, single.initial(branch))],
-                                         _families(single, branch, solver), diagnose=False))
+                                         _families(single, branch, solver), diagnose=False,
+                                         followups=_followups(single, branch, solver)))
     if first is None:
         return near()
     first.branch, first.branch_value = branch.name, branch
