@@ -85,8 +85,10 @@ def test_the_hybrids_battery_is_a_family_both_solved_the_best_reported():
     assert sol.objective >= max(f["objective"] for f in fams.values()) * (1 - 1e-12)  # range: max
     assert sol.extra["wall_time_s"] > 0
     # the problem's own start succeeds (its deferred redrawn start is not solved), then the no-battery optimum
-    # and the re-solve from it with the share freed: three IPOPT solves
-    assert fams["battery assist"]["reported"] and sol.extra["solves"] == 3
+    # and the re-solve from it with the share freed, then the fast-engine start (the battery-assist optimum
+    # hovers at a mean piston speed of 10.50 m/s, below family_starts.SLOW_HOVER; it re-solves the same
+    # optimum): four IPOPT solves
+    assert fams["battery assist"]["reported"] and sol.extra["solves"] == 4
 
 
 def test_the_re_solve_from_the_no_battery_optimum_finds_what_the_default_start_missed():

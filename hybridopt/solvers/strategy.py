@@ -30,11 +30,15 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 from hybridopt.optimizer.nlp import Solution, Solver, best_of
+from hybridopt.optimizer.solution import better
 from hybridopt.solvers import robust as solving
 from hybridopt.util import activity
 
 #: the starts of the default strategy (problem files' default ``multistart``)
 DEFAULT_STARTS = 2
+#: a follow-up start's optimum replaces the best so far only where better by more than this (relative): one
+#: that re-solves the same optimum (campaign problem 15: 2e-16 better) leaves the answer as it was
+FOLLOWUP_GAIN = 1e-9
 #: a start that depends on the best optimum so far (:func:`first_steps`): its named starts, none where it adds none
 Followup = Callable[[Solution], Sequence[tuple[str, Mapping[str, float]]]]
 
@@ -109,8 +113,14 @@ def first_steps(solver: Solver, params: Mapping[str, float], bounds: Mapping[str
     for follow in followups if best is not None else ():
         for name, start in follow(best):
             activity.note(f"{solver.nlp.name}: start '{name}'")
-            cands.append(solving.attempt(solver, params, bounds, start, diagnose=False))
-            cands[-1].extra["start"] = name
+            sol = solving.attempt(solver, params, bounds, start, diagnose=False)
+            if better(sol, best, FOLLOWUP_GAIN):
+                sol.extra["start"] = name
+                cands.append(sol)
+                best = sol
+            else:  # the same optimum or a poorer one: the answer stays bit for bit, its solves counted in it
+                for k in ("starts", "solves"):
+                    best.extra[k] = best.extra.get(k, 1) + sol.extra.get(k, 1)
     return cands
 
 
