@@ -86,7 +86,7 @@ def test_the_hybrids_battery_is_a_family_both_solved_the_best_reported():
     assert sol.extra["wall_time_s"] > 0
     # the problem's own start succeeds (its deferred redrawn start is not solved), then the no-battery optimum
     # and the re-solve from it with the share freed, then the fast-engine start (the battery-assist optimum
-    # hovers at a mean piston speed of 10.50 m/s, below family_starts.SLOW_HOVER; it re-solves the same
+    # hovers at a mean piston speed of 10.50 m/s, within family_starts.SLOW_HOVER; it re-solves the same
     # optimum): four IPOPT solves
     assert fams["battery assist"]["reported"] and sol.extra["solves"] == 4
 

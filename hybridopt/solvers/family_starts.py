@@ -63,11 +63,13 @@ CLOSE_PASSES, CLOSE_TOL = 40, 1e-4
 #: where the default start's 12.8 (:data:`hybridopt.architectures.matching.START_PISTON_SPEED`) led IPOPT to
 #: the slow one; 13.0-14.5 found it at all 5 (measured)
 FAST_PISTON_SPEED = 14.0
-#: hover mean piston speed [m/s] below which an optimum is in the slow-engine family (:func:`hovers_slow`):
-#: Fig 54's slow optima hover at 9.0-10.5 m/s (closest reading), the single-family optima of the Section 5
-#: hybrid and of the issue's one-leg mission at 11.0-11.8 m/s, where the fast-engine start re-solves the same
-#: optimum (up to 78 IPOPT iterations beside the default's 8)
-SLOW_HOVER = 10.8
+#: hover mean piston speeds [m/s] of an optimum in the slow-engine family (:func:`hovers_slow`), from the
+#: engine's maximum-torque speed v_TQ to 0.9 v_P: Fig 54's slow optima hover at 9.0-10.5 m/s (closest reading),
+#: the single-family optima of the Section 5 hybrid and of the issue's one-leg mission at 11.0-11.8 m/s, where
+#: the fast-engine start re-solves the same optimum (up to 78 IPOPT iterations beside the default's 8); a
+#: battery carrying 90 % of the hover leaves the engine hovering at ~2 m/s (campaign missions of minimum fuel,
+#: rng [29, i]: the fast-engine start cost them 15-43 % and gained nothing)
+SLOW_HOVER = (6.0, 10.8)
 #: a family start whose closed gross mass is within this (relative) of the default start's or of a family
 #: start before it is the same fixed point: not solved again
 SAME_CLOSURE = 0.01
@@ -197,7 +199,7 @@ def family_starts(problem: Any, branch: Any, unknowns: Collection[str]) -> list[
 
 def hovers_slow(problem: Any, values: Mapping[str, float]) -> bool:
     """Whether a series-hybrid design ``values`` (SI, by NLP name) hovers with its engine in the slow family:
-    its hover mean piston speed v_pst = Omega_e S_e / pi (Eq 62, S_e by Eq 61) below :data:`SLOW_HOVER`.
+    its hover mean piston speed v_pst = Omega_e S_e / pi (Eq 62, S_e by Eq 61) within :data:`SLOW_HOVER`.
     False for a design without a hover engine point."""
     from hybridopt.components import engine
 
@@ -206,5 +208,5 @@ def hovers_slow(problem: Any, values: Mapping[str, float]) -> bool:
         return False
     P = problem.params
     stroke = engine.stroke(disp, stroke_bore=P.stroke_bore, n_cylinders=P.n_cylinders)
-    return float(engine.piston_speed(om, stroke)) < SLOW_HOVER
+    return SLOW_HOVER[0] <= float(engine.piston_speed(om, stroke)) < SLOW_HOVER[1]
 
