@@ -84,11 +84,17 @@ def install() -> None:
     studies.solving = _Proxy(robust, "neighbour")
     families = strategy.solve_families
 
-    def solve_families(solver, params, bounds, starts, extra, fallbacks, fams, deferred=(), more=False):
+    def solve_families(solver, params, bounds, starts, extra, fallbacks, fams, deferred=(), more=False, **kw):
         return families(solver, params, bounds, starts, extra, [_as("fallback", f) if callable(f) else f
-                                                                for f in fallbacks], fams, deferred, more)
+                                                                for f in fallbacks], fams, deferred, more, **kw)
 
     strategy.solve_families = solve_families
+    pending = strategy.with_fallbacks  # the fallbacks the orchestrator runs after every branch's first pass
+
+    def with_fallbacks(failed, fallbacks, *a):
+        return pending(failed, [_as("fallback", f) if callable(f) else f for f in fallbacks], *a)
+
+    strategy.with_fallbacks = with_fallbacks
     mission.build = _timed("mission builds", mission.build)
     ipopt.Instance.__init__ = _timed("IPOPT instance compiles", ipopt.Instance.__init__)
     warm = ipopt.Instance.warm_instance

@@ -188,32 +188,51 @@ class Instance:
                 None if self.rows.size == self.n_g else self.rows.tolist(), self._problem["g"]))
         self._cold = Buffered(ca.nlpsol(name, "ipopt", self._problem, self._options))
         self._warm: Buffered | None = None  # built on the first warm start
+        # (warm, max_iter) -> an instance whose IPOPT stops at another iteration limit (a role of the strategy
+        # whose solves usually fail, :mod:`hybridopt.solvers.robust`), compiled on first use
+        self._capped: dict[tuple[bool, int], Buffered] = {}
         self.last: Buffered = self._cold
         self.call_s = 0.0
+
+    def _variant(self, suffix: str, options: Mapping[str, Any]) -> Buffered:
+        """An instance of the same problem with other IPOPT ``options``: the cold instance's derivatives (their
+        symbolic generation is most of an nlpsol's build), only IPOPT's options differ."""
+        cold = self._cold.fn
+        shared = {"grad_f": cold.get_function("nlp_grad_f"), "jac_g": cold.get_function("nlp_jac_g"),
+                  "hess_lag": cold.get_function("nlp_hess_l")}
+        return Buffered(ca.nlpsol(self._name + suffix, "ipopt", self._problem, {**self._options, **options, **shared}))
 
     def warm_instance(self) -> Buffered:
         """The instance with IPOPT's warm-start options, compiled on first use."""
         if self._warm is None:
-            # the same derivatives as the cold instance's (their symbolic generation is most of an nlpsol's
-            # build): only IPOPT's options differ
-            cold = self._cold.fn
-            shared = {"grad_f": cold.get_function("nlp_grad_f"), "jac_g": cold.get_function("nlp_jac_g"),
-                      "hess_lag": cold.get_function("nlp_hess_l")}
-            self._warm = Buffered(ca.nlpsol(self._name + "_warm", "ipopt", self._problem,
-                                            {**self._options, **self._warm_options, **shared}))
+            self._warm = self._variant("_warm", self._warm_options)
         return self._warm
 
+    def instance(self, warm: bool, max_iter: int | None = None) -> Buffered:
+        """The cold or warm instance, or (``max_iter`` below the solver's own limit) one that stops IPOPT at
+        ``max_iter`` iterations: up to there its iterates are the uncapped instance's, so a solve that converges
+        within the cap is the same solve (compiled on first use, keyed by the cap: no starting value)."""
+        if max_iter is None or max_iter >= self._options.get("ipopt.max_iter", 3000):
+            return self.warm_instance() if warm else self._cold
+        key = (warm, int(max_iter))
+        if key not in self._capped:
+            extra = self._warm_options if warm else {}
+            self._capped[key] = self._variant(f"_cap{key[1]}{'_warm' if warm else ''}",
+                                              {**extra, "ipopt.max_iter": key[1]})
+        return self._capped[key]
+
     def solve(self, x0: np.ndarray, p: np.ndarray, setup: Setup, lam_g0: np.ndarray | None = None,
-              lam_x0: np.ndarray | None = None
+              lam_x0: np.ndarray | None = None, max_iter: int | None = None
               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, np.ndarray, dict[str, Any]]:
         """One IPOPT solve in the solver's full scaled coordinates (cold, or primal-dual warm where both
         multiplier vectors are given) with the bounds of ``setup`` (one of this instance's). Returns (x, lam_g,
         lam_x, f, g, stats), full length: ``f`` the scaled objective and ``g`` every constraint row at ``x``
         (IPOPT's values where posed); ``lam_g`` is 0 for the rows not posed and ``lam_x`` of the eliminated
-        unknowns 0 (:meth:`eliminated_multipliers` works them out). :attr:`call_s` is IPOPT's call alone."""
+        unknowns 0 (:meth:`eliminated_multipliers` works them out). :attr:`call_s` is IPOPT's call alone.
+        ``max_iter``: IPOPT's iteration limit of this solve (:meth:`instance`; default the solver's)."""
         free, rows = self.free, self.rows
         warm = lam_g0 is not None and lam_x0 is not None
-        fn = self.warm_instance() if warm else self._cold
+        fn = self.instance(warm, max_iter)
         pe = np.concatenate([p, setup.fixed_values]) if self.fixed.size else p
         if warm:
             x_f, f, g_r, lx_f, lg_r, _ = fn.call(x0[free], pe, setup.lbx_free, setup.ubx_free, setup.lbg_rows,

@@ -416,13 +416,15 @@ class Solver:
     def solve(self, params: Mapping[str, float] | None = None, *,
               bounds: Mapping[str, tuple[float, float]] | None = None,
               x0: Mapping[str, float] | Solution | None = None, warm: Solution | None = None,
-              feas_tol: float = 1e-6, diagnose: bool = True) -> Solution:
+              feas_tol: float = 1e-6, diagnose: bool = True, max_iter: int | None = None) -> Solution:
         """Solve with parameter values (SI), variable bounds (SI, ``(v, v)`` fixes a variable) and a start.
 
         ``x0`` may be a previous :class:`Solution` (warm start of the primal point) or a dict of SI values
         overriding the declared initial guesses; ``warm`` also passes its multipliers. ``diagnose`` False: an
         architecture's solver that explains a failure by a numeric check of the design (the series hybrid)
-        skips it, for a caller that only needs the verdict (a speed sweep's feasibility edge).
+        skips it, for a caller that only needs the verdict (a speed sweep's feasibility edge). ``max_iter``:
+        IPOPT's iteration limit of this solve where lower than the solver's own (a strategy role whose solves
+        usually fail, :data:`hybridopt.solvers.robust.ROLE_MAX_ITER`); up to it, the same iterates.
         """
         p = self.parameter_vector(params)
         side = self._p_side_values(p)
@@ -438,7 +440,7 @@ class Solver:
         # a Ctrl-C inside IPOPT: CasADi either turns it into a failed solve (hit) or, in a buffered call,
         # surfaces it as SystemError (translated)
         with interrupts.solving() as hit:
-            xopt, lam_g, lam_x, f, gv, stats = inst.solve(xs, p, st, *lam)
+            xopt, lam_g, lam_x, f, gv, stats = inst.solve(xs, p, st, *lam, max_iter=max_iter)
         if hit:  # CasADi turned a Ctrl-C into a failed solve: stop the caller (a study) too
             raise KeyboardInterrupt
         wall = time.perf_counter() - t0

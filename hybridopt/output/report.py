@@ -92,6 +92,8 @@ def summary(result: Any, system: str = "us") -> str:
         lines.append(f" {mark} {s.branch:<28} {s.status:<11} {what}  ({tried}{s.iterations} it, "
                      f"{1e3 * wall:.1f} ms)")
         lines += _family_lines(s, p.objective, system)
+        if str(s.extra.get("fallbacks", "")).startswith("not run"):  # the strategy's rule, said (issue 29)
+            lines.append(f"     no start succeeded; fallbacks {s.extra['fallbacks']}")
     best = result.best
     if best is None:
         lines.append("no branch found a feasible design:")

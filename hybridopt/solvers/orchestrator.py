@@ -190,9 +190,11 @@ def _start(problem: Problem, branch: Any, design: Mapping[str, float], payload: 
 
 
 def _payload_walk(problem: Problem, branch: Any, solver: Solver, bounds: Mapping[str, tuple[float, float]],
-                  fraction: float = 0.5, parameters: Mapping[str, float] | None = None) -> Any:
+                  fraction: float = 0.5, parameters: Mapping[str, float] | None = None,
+                  max_iter: int | None = None) -> Any:
     """A fallback: solve at ``fraction`` of the design payload (where a start closes more easily), then walk the
-    payload up to the design's (:func:`solving.continuation`); ``parameters``: NLP parameter values held."""
+    payload up to the design's (:func:`solving.continuation`, each solve within ``max_iter``); ``parameters``:
+    NLP parameter values held."""
     def run() -> Solution | None:
         p0 = fraction * problem.payload
         start = _start(problem, branch, {**problem.initial(branch), "payload_mass": p0}, p0)
@@ -203,16 +205,32 @@ def _payload_walk(problem: Problem, branch: Any, solver: Solver, bounds: Mapping
                 pv["mission.payload"] = pv["payload_mass"]
             return {**pv, **(parameters or {})}
 
-        return solving.continuation(solver, at, bounds, start)
+        return solving.continuation(solver, at, bounds, start, max_iter=max_iter)
 
     return run
 
 
+def _fallbacks(problem: Problem, branch: Any, solver: Solver, pv: Mapping[str, float],
+               bounds: Mapping[str, tuple[float, float]], parameters: Mapping[str, float] | None = None
+               ) -> list[Any]:
+    """A branch's fallbacks: :data:`RETRY_STARTS` redrawn starts, then a walk up in payload, each solve within
+    the fallback role's iteration cap (:data:`hybridopt.solvers.robust.ROLE_MAX_ITER`)."""
+    # the redraws are one fixed sequence (never dependent on multistart: more starts only add), drawn where the
+    # first fallback runs (most branch solves need none: 0.4 ms of the Section 5 hybrid's 6 ms)
+    redrawn = functools.cache(lambda: solving.perturbed_starts(problem.initial(branch), _design_ranges(problem, branch),
+                                                               RETRY_STARTS, seed=RETRY_SEED))
+    cap = solving.ROLE_MAX_ITER["fallback"]
+    return [*(lambda i=i: solving.attempt(solver, pv, bounds, _start(problem, branch, redrawn()[i]), max_iter=cap)
+              for i in range(RETRY_STARTS)),
+            _payload_walk(problem, branch, solver, bounds, parameters=parameters, max_iter=cap)]
+
+
 def solve_branch(problem: Problem, branch: Any, *, options: Any = None,
-                 parameters: Mapping[str, float] | None = None) -> Solution:
+                 parameters: Mapping[str, float] | None = None, fallbacks: bool = True) -> Solution:
     """Solve one branch of a problem by :func:`strategy.solve_families`: the problem's default starts, each
     consistent with the hover sizing, and its families (the series hybrid's "no battery"); where none
-    succeeds, redrawn starts and a walk up in payload; then a larger ``multistart``'s further starts.
+    succeeds, redrawn starts and a walk up in payload (``fallbacks`` False: left to :func:`solve_fallbacks`,
+    the failure marked ``extra["fallbacks"]`` "pending"); then a larger ``multistart``'s further starts.
     ``options`` (default the problem's) and ``parameters`` (NLP parameter values over the problem's): a study
     point no problem file states (a Pareto front's epsilon bound, a mission segment's distance)."""
     from hybridopt.inputs.safety import branch_reason, infeasible_solution, with_controllability
@@ -226,18 +244,31 @@ def solve_branch(problem: Problem, branch: Any, *, options: Any = None,
     bounds = _bounds(problem, branch, solver)
     default, deferred, extra = _starts(problem, branch)
     starts = [_start(problem, branch, s) for s in default]
-    # the fallbacks' redraws are one fixed sequence (never dependent on multistart: more starts only add), drawn
-    # where the first fallback runs (most branch solves need none: 0.4 ms of the Section 5 hybrid's 6 ms)
-    redrawn = functools.cache(lambda: solving.perturbed_starts(problem.initial(branch), _design_ranges(problem, branch),
-                                                               RETRY_STARTS, seed=RETRY_SEED))
-    fallbacks = [*(lambda i=i: solving.attempt(solver, pv, bounds, _start(problem, branch, redrawn()[i]))
-                   for i in range(RETRY_STARTS)), _payload_walk(problem, branch, solver, bounds, parameters=parameters)]
     best = strategy.solve_families(solver, pv, bounds, starts, [_start(problem, branch, s) for s in extra],
-                                   fallbacks, _families(problem, branch, solver),
+                                   _fallbacks(problem, branch, solver, pv, bounds, parameters),
+                                   _families(problem, branch, solver),
                                    [lambda s=s: _start(problem, branch, s) for s in deferred],
-                                   more=problem.multistart > strategy.DEFAULT_STARTS)
+                                   more=problem.multistart > strategy.DEFAULT_STARTS, run_fallbacks=fallbacks)
     best.branch, best.branch_value = branch.name, branch
     return with_controllability(problem, branch, best)
+
+
+def solve_fallbacks(problem: Problem, branch: Any, first: Solution) -> Solution:
+    """The fallbacks :func:`solve_branch` left pending (``fallbacks`` False) of a branch whose first pass
+    ``first`` no default step solved (:func:`strategy.with_fallbacks`)."""
+    from hybridopt.inputs.safety import with_controllability
+
+    solver = problem_solver(problem, branch)
+    pv, bounds = problem_parameters(problem), _bounds(problem, branch, solver)
+    best = strategy.with_fallbacks(first, _fallbacks(problem, branch, solver, pv, bounds), solver, pv, bounds)
+    best.branch, best.branch_value = branch.name, branch
+    return with_controllability(problem, branch, best)
+
+
+def _fallback_item(problem: Problem, item: tuple[Any, Solution]) -> Solution:
+    """:func:`solve_fallbacks` of ``item`` (branch, its first pass) in :func:`hybridopt.solvers.forked.map_shared`'s
+    argument order."""
+    return solve_fallbacks(problem, item[0], item[1])
 
 
 def _families(problem: Problem, branch: Any, solver: Solver) -> list[tuple[str, Any, list[Any]]]:
@@ -252,7 +283,8 @@ def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:
     return [solve_branch(problem, br) for br in branches]
 
 
-def _solve_branches(problem: Problem, branches: Sequence[Any], processes: int) -> list[Solution]:
+def _solve_branches(problem: Problem, branches: Sequence[Any], processes: int, fallbacks: bool = True
+                    ) -> list[Solution]:
     """The branches' solutions; with ``processes`` 2, shared with a forked child meanwhile, each taking the next
     branch as it finishes one, the parent from the front, the child from the back
     (:func:`hybridopt.solvers.forked.map_shared`): the same builds from the same
@@ -260,40 +292,48 @@ def _solve_branches(problem: Problem, branches: Sequence[Any], processes: int) -
     whether one is: ``hybridopt solve`` by :func:`hybridopt.solvers.forked.free_cpu`). Serial where a child
     cannot help (one branch, IPOPT output asked for, off Linux) or cannot answer."""
     if processes < 2 or len(branches) < 2 or problem.verbose:
-        return solve_branches(problem, branches)
+        return [solve_branch(problem, br, fallbacks=fallbacks) for br in branches]
     from hybridopt.solvers.forked import map_shared
 
-    return map_shared(_solve_one, list(branches), problem, processes=processes)
+    return map_shared(_solve_one, list(branches), problem, fallbacks, processes=processes)
 
 
-def _solve_one(problem: Problem, branch: Any) -> Solution:
+def _solve_one(problem: Problem, fallbacks: bool, branch: Any) -> Solution:
     """:func:`solve_branch` with the arguments in :func:`hybridopt.solvers.forked.map_shared`'s order."""
-    return solve_branch(problem, branch)
+    return solve_branch(problem, branch, fallbacks=fallbacks)
 
 
 def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, processes: int = 1,
           ceiling: bool = True) -> ProblemResult:
     """Solve every branch of ``problem`` and pick the best; optionally sweep speed at the best design.
 
-    A branch that no start of its own solves is retried from the other branches' solutions before it is
-    reported infeasible or failed (a feasible problem must not be called infeasible for a poor start). Where
+    Every branch's default steps first (its starts and families, :func:`solve_branch` without fallbacks); only
+    where none of them solved any branch, the fallbacks of each branch (:func:`solve_fallbacks`); then a branch
+    that nothing of its own solves is retried from the other branches' solutions before it is reported
+    infeasible or failed (a feasible problem must not be called infeasible for a poor start). A branch left
+    without fallbacks says so in ``extra["fallbacks"]`` and its reason ("not run: branch ... is feasible"). Where
     no branch is feasible and ``explain``, ``infeasibility`` says why in words: each user constraint with the
     best value the others allow (one more solve per constraint), else the physical limits met. ``processes``
-    2: the branches, then the retries of the failed ones, shared with a forked child (the same solutions;
+    2: the branches, then the fallbacks and the retries of the failed ones, shared with a forked child (the same
+    solutions whatever the split;
     ``hybridopt solve`` does).
     ``ceiling`` False: no hover ceiling (a campaign's alternatives need only the optimum)."""
     branches = problem.branches()
-    sols = _solve_branches(problem, branches, processes)
-    solved = [s for s in sols if s.success]
-    failed = [i for i, s in enumerate(sols) if not s.success]
-    if solved and failed:  # each failed branch retried from the solved ones: shared with a child as the branches
-        from hybridopt.solvers.forked import map_shared
-
-        again = map_shared(_retry_item, [(branches[i], sols[i]) for i in failed], problem, solved,
-                           processes=1 if problem.verbose else processes)
-        for i, s in zip(failed, again, strict=True):
-            sols[i] = s
+    sols = _solve_branches(problem, branches, processes, fallbacks=False)
+    procs = 1 if problem.verbose else processes
+    if not any(s.success and s.extra.get("fallbacks") != "pending" for s in sols):
+        # no branch's default steps succeeded: each such branch's fallbacks (the same steps whatever the
+        # multistart, so a larger one still only adds candidates)
+        sols = _each_failed(problem, branches, sols, _fallback_item, procs,
+                            lambda s: s.extra.get("fallbacks") == "pending")
+    if any(s.success for s in sols):  # each failed branch retried from the solved ones
+        sols = _each_failed(problem, branches, sols, functools.partial(_retry_item, solved=[
+            s for s in sols if s.success]), procs, lambda s: not s.success)
     best = best_of(sols)
+    if best is not None:
+        for s in sols:
+            if s.extra.get("fallbacks") == "pending":
+                _not_run(s, best)
     res = ProblemResult(problem, sols, best)
     if best is None and explain:
         from hybridopt.solvers.infeasibility import explain as why
@@ -315,7 +355,31 @@ def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, p
     return res
 
 
-def _retry_item(problem: Problem, solved: Sequence[Solution], item: tuple[Any, Solution]) -> Solution:
+def _each_failed(problem: Problem, branches: Sequence[Any], sols: list[Solution], fn: Any, processes: int,
+                 which: Any) -> list[Solution]:
+    """``sols`` with ``fn(problem, (branch, solution))`` in place of each solution that ``which`` selects, shared
+    with a forked child as the branches (:func:`hybridopt.solvers.forked.map_shared`: the same answers)."""
+    from hybridopt.solvers.forked import map_shared
+
+    todo = [i for i, s in enumerate(sols) if which(s)]
+    out = list(sols)
+    for i, s in zip(todo, map_shared(fn, [(branches[i], sols[i]) for i in todo], problem, processes=processes),
+                    strict=True):
+        out[i] = s
+    return out
+
+
+def _not_run(sol: Solution, best: Solution) -> None:
+    """Say why a branch no default step solved had no fallbacks: another branch is feasible (the rule of
+    :func:`solve`: on the campaign of issue 29 a fallback never found a problem's answer beside a feasible
+    branch)."""
+    why = f"not run: branch {best.branch} is feasible"
+    sol.extra["fallbacks"] = why
+    if not sol.success:
+        sol.extra["reason"] = f"{sol.extra.get('reason') or solving.reason(sol)}; no start succeeded, fallbacks {why}"
+
+
+def _retry_item(problem: Problem, item: tuple[Any, Solution], *, solved: Sequence[Solution]) -> Solution:
     """:func:`_retry_from` of ``item`` (branch, its failed solution) in :func:`hybridopt.solvers.forked.map_shared`'s
     argument order."""
     return _retry_from(problem, item[0], item[1], solved)
@@ -326,7 +390,7 @@ def _retry_from(problem: Problem, branch: Any, failed: Solution, solved: Sequenc
     solver = problem_solver(problem, branch)
     pv, bounds = problem_parameters(problem), _bounds(problem, branch, solver)
     starts = [{k: v for k, v in n.values.items() if k in solver.nlp.variables} for n in solved]
-    sol = solving.solve_robust(solver, pv, bounds, starts)
+    sol = solving.solve_robust(solver, pv, bounds, starts, max_iter=solving.ROLE_MAX_ITER["retry"])
     if not sol.success:
         failed.extra["starts"] = failed.extra.get("starts", 1) + sol.extra.get("starts", 0)
         return failed

@@ -43,6 +43,14 @@ IPOPT_REASONS = {
 }
 
 
+#: IPOPT's iteration limit per role of the strategy whose solves usually fail (None: the solver's own, 500):
+#: ``freed`` (the problem re-solved from a family's optimum, :func:`hybridopt.solvers.strategy._family`),
+#: ``fallback`` (a branch's redrawn starts and payload walk) and ``retry`` (a failed branch from the solved
+#: branches' values). Up to its cap a solve's iterates are the uncapped one's
+#: (:meth:`hybridopt.optimizer.ipopt.Instance.instance`): a cap loses only a success that takes more iterations.
+ROLE_MAX_ITER: dict[str, int | None] = {"freed": None, "fallback": 200, "retry": 200}
+
+
 def reason(sol: Solution) -> str:
     """Why a solve did not succeed, in words: the violated constraints (largest first) or, where nothing is
     violated, IPOPT's status (a failure at a point meeting every constraint). Empty for a success."""
@@ -54,6 +62,8 @@ def reason(sol: Solution) -> str:
         return f"violated: {names}{more}"
     ipopt = str(sol.extra.get("ipopt_status", "unknown"))
     words = IPOPT_REASONS.get(ipopt, f"IPOPT ended with {ipopt}")
+    if "iteration_cap" in sol.extra:
+        words = f"IPOPT stopped at this role's cap of {sol.extra['iteration_cap']} iterations"
     return f"{words} at a point that meets every constraint (no optimality certificate)"
 
 
@@ -64,11 +74,12 @@ def _x0(solver: Solver, start: Mapping[str, float]) -> dict[str, float]:
 
 
 def attempt(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
-            start: Start, *, dual: bool = True, diagnose: bool = True) -> Solution:
+            start: Start, *, dual: bool = True, diagnose: bool = True, max_iter: int | None = None) -> Solution:
     """One solve from ``start`` (cold from a mapping; primal-dual warm from a Solution, then cold from its
     primal point where the warm solve fails; ``dual=False``: from its primal point only), polished where IPOPT
-    stops at a feasible point. ``diagnose``: see :meth:`hybridopt.optimizer.nlp.Solver.solve`."""
-    d = {"diagnose": diagnose}
+    stops at a feasible point. ``diagnose``: see :meth:`hybridopt.optimizer.nlp.Solver.solve`; ``max_iter``:
+    IPOPT's iteration limit of each of its solves (a role's, :data:`ROLE_MAX_ITER`; default the solver's)."""
+    d = {"diagnose": diagnose, "max_iter": max_iter}
     if isinstance(start, Solution) and not dual:
         sol = solver.solve(params, bounds=bounds, x0=start, **d)
         sol.extra["solves"] = 1
@@ -83,14 +94,17 @@ def attempt(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tu
         sol = solver.solve(params, bounds=bounds, x0=_x0(solver, start), **d)
         sol.extra["solves"] = 1
     if not sol.success and not sol.violated and sol.x_scaled.size:
-        sol = _polish(solver, params, bounds, sol, diagnose)
+        sol = _polish(solver, params, bounds, sol, diagnose, max_iter)
+    if max_iter is not None and sol.extra.get("ipopt_status") == "Maximum_Iterations_Exceeded":
+        sol.extra["iteration_cap"] = max_iter  # stopped at its role's cap, not at the solver's own limit
     return sol
 
 
 def _polish(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
-            sol: Solution, diagnose: bool = True) -> Solution:
-    """A warm re-solve from a feasible point IPOPT gave up at; the original where it does not succeed."""
-    again = solver.solve(params, bounds=bounds, x0=sol, warm=sol, diagnose=diagnose)
+            sol: Solution, diagnose: bool = True, max_iter: int | None = None) -> Solution:
+    """A warm re-solve from a feasible point IPOPT gave up at (within ``max_iter``); the original where it does
+    not succeed."""
+    again = solver.solve(params, bounds=bounds, x0=sol, warm=sol, diagnose=diagnose, max_iter=max_iter)
     if again.success:
         status = sol.extra.get("ipopt_status")
         again.extra["polished"] = f"re-solved from the feasible point IPOPT stopped at ({status})"
@@ -110,30 +124,33 @@ def _least_bad(sols: Sequence[Solution]) -> Solution:
 
 def solve_robust(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
                  starts: Sequence[Start], fallbacks: Iterable[Fallback] = (),
-                 deferred: Sequence[Start | Callable[[], Start]] = ()) -> Solution:
+                 deferred: Sequence[Start | Callable[[], Start]] = (), max_iter: int | None = None) -> Solution:
     """Solve from every start, then (only if none succeeded) from the ``deferred`` starts in order until one
     succeeds (a callable: the start it returns, computed only then), then (only if none succeeded still) from
-    the fallbacks until one succeeds.
+    the fallbacks until one succeeds. ``max_iter``: IPOPT's iteration limit of the starts' and the mapping
+    fallbacks' solves (a role's cap, :data:`ROLE_MAX_ITER`); a start stopped at a cap is not resumed (the
+    restart from an iteration limit is the solver's own limit's only).
 
     Returns the best success (by its objective and sense) or the most informative failure, with
     ``extra["starts"]`` (starts tried), ``extra["solves"]`` (IPOPT runs) and ``extra["reason"]`` (non-success).
     """
     # a start's failure is explained (the series hybrid's numeric check of the design, ~0.3 s) only if no start
     # succeeds: a failed start beside a successful one is not the answer
-    sols = [attempt(solver, params, bounds, s, diagnose=False) for s in starts]
+    sols = [attempt(solver, params, bounds, s, diagnose=False, max_iter=max_iter) for s in starts]
     for s in deferred:  # a start that costs a solve only where those before it failed
         if best_of(sols) is not None:
             break
-        sols.append(attempt(solver, params, bounds, s() if callable(s) else s, diagnose=False))
+        sols.append(attempt(solver, params, bounds, s() if callable(s) else s, diagnose=False, max_iter=max_iter))
     best = best_of(sols)
     tried = len(sols)
     if best is None:
         sols = [solver.explain(s, bounds) for s in sols]
         last = sols[-1] if sols else None
-        if last is not None and last.extra.get("ipopt_status") == "Maximum_Iterations_Exceeded":
+        if last is not None and last.extra.get("ipopt_status") == "Maximum_Iterations_Exceeded" \
+                and max_iter is None:
             fallbacks = [last, *fallbacks]  # an iteration limit is often a slow, not a failed, solve: go on
         for fb in fallbacks:
-            sol = fb() if callable(fb) else attempt(solver, params, bounds, fb)
+            sol = fb() if callable(fb) else attempt(solver, params, bounds, fb, max_iter=max_iter)
             if sol is None:
                 continue
             sols.append(sol)
@@ -167,15 +184,16 @@ def perturbed_starts(base: Mapping[str, float], ranges: Mapping[str, tuple[float
 
 def continuation(solver: Solver, at: Callable[[float], Mapping[str, float]],
                  bounds: Mapping[str, tuple[float, float]], start: Start, *, steps: int = 4,
-                 min_step: float = 1.0 / 32) -> Solution | None:
+                 min_step: float = 1.0 / 32, max_iter: int | None = None) -> Solution | None:
     """Walk a homotopy parameter s from 0 (where ``start`` solves well) to 1 (the problem): ``at(s)`` gives the
-    parameter values; each step warm-started from the last, halved where it fails (down to ``min_step``).
-    Returns the solution at s = 1 (``extra["start"]`` records the walk) or None where the walk fails."""
-    sol = attempt(solver, at(0.0), bounds, start)
+    parameter values; each step warm-started from the last, halved where it fails (down to ``min_step``), each
+    solve within ``max_iter``. Returns the solution at s = 1 (``extra["start"]`` records the walk) or None
+    where the walk fails."""
+    sol = attempt(solver, at(0.0), bounds, start, max_iter=max_iter)
     s, h, n = 0.0, 1.0 / steps, 1
     while sol.success and s < 1.0:
         t = min(1.0, s + h)
-        trial = attempt(solver, at(t), bounds, sol)
+        trial = attempt(solver, at(t), bounds, sol, max_iter=max_iter)
         n += 1
         if trial.success:
             sol, s = trial, t

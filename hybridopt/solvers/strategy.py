@@ -77,7 +77,8 @@ def _family(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tu
         sol.extra["family" if fixed else "start"] = name
         out.append(sol)
         if sol.success and fixed:
-            freed = solving.attempt(solver, params, bounds, sol, dual=False, diagnose=False)
+            freed = solving.attempt(solver, params, bounds, sol, dual=False, diagnose=False,
+                                    max_iter=solving.ROLE_MAX_ITER["freed"])
             freed.extra["start"] = f"from the {name} optimum"  # a candidate of the problem's own bounds
             out.append(freed)
             break
@@ -88,12 +89,16 @@ def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[
                    starts: Sequence[Mapping[str, float]], extra_starts: Sequence[Mapping[str, float]],
                    fallbacks: Sequence[solving.Fallback],
                    fams: Sequence[tuple[str, dict[str, Any], Sequence[Callable[[], Mapping[str, float]]]]],
-                   deferred: Sequence[Callable[[], Mapping[str, float]]] = (), more: bool = False) -> Solution:
+                   deferred: Sequence[Callable[[], Mapping[str, float]]] = (), more: bool = False,
+                   run_fallbacks: bool = True) -> Solution:
     """The branch solve of the module docstring: ``starts`` (the default's), ``deferred`` (the default's further
     starts, each solved only where those before it failed), the families ``fams`` (name, the bounds they fix,
     their starts), ``fallbacks`` only where nothing succeeded, then (``more``: a larger multistart, whose
     starts the deferred ones are) the deferred starts not solved yet and ``extra_starts``. Steps before the
-    last are the default's whatever the multistart, so a larger one only adds candidates (issue 27)."""
+    last are the default's whatever the multistart, so a larger one only adds candidates (issue 27).
+    ``run_fallbacks`` False: step 3 left to the caller (:func:`hybridopt.solvers.orchestrator.solve` runs it
+    only where no branch of the problem is feasible, :func:`with_fallbacks`); a failure then says so in
+    ``extra["fallbacks"]`` ("pending")."""
     t0 = time.perf_counter()
     made: list[Callable[[], Mapping[str, float]]] = []
 
@@ -105,7 +110,8 @@ def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[
     for name, fixed, fstarts in fams:
         activity.note(f"{solver.nlp.name}: family '{name}'")
         cands += _family(solver, params, bounds, name, fixed, fstarts)
-    if best_of(cands) is None and fallbacks:
+    pending = best_of(cands) is None and bool(fallbacks) and not run_fallbacks
+    if best_of(cands) is None and fallbacks and run_fallbacks:
         activity.note(f"{solver.nlp.name}: no start succeeded, fallback starts")
         cands.append(solving.solve_robust(solver, params, bounds, [], fallbacks))
     rest = [f() for f in deferred if f not in made] if more else []
@@ -119,8 +125,37 @@ def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[
     out.extra["wall_time_s"] = time.perf_counter() - t0
     if any(f[1] for f in fams):  # discrete choices (bounds of their own), not starts
         out.extra["families"] = _family_table(cands, best)
+    if pending:
+        out.extra["fallbacks"] = "pending"
     if not out.success:
         out.extra["reason"] = solving.reason(out)
+    return out
+
+
+def with_fallbacks(failed: Solution, fallbacks: Sequence[solving.Fallback], solver: Solver,
+                   params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]]) -> Solution:
+    """Step 3 of a branch solve left to the caller (``run_fallbacks`` False; ``failed`` its answer, whose
+    default steps all failed): ``fallbacks`` in order until one succeeds; the better of its success and
+    ``failed``, else ``failed``, with the starts, IPOPT solves and wall time of both."""
+    t0 = time.perf_counter()
+    activity.note(f"{solver.nlp.name}: no start succeeded, fallback starts")
+    fb = solving.solve_robust(solver, params, bounds, [], fallbacks)
+    # ``failed``: no default step succeeded; a larger multistart's further starts may have (kept if better)
+    out = best_of([failed, fb]) or failed
+    out.extra["starts"] = failed.extra.get("starts", 1) + fb.extra.get("starts", 0)
+    out.extra["solves"] = int(failed.extra.get("solves", 1) + fb.extra.get("solves", 0))
+    out.extra["wall_time_s"] = failed.extra.get("wall_time_s", 0.0) + time.perf_counter() - t0
+    # a fallback solves the problem's own bounds: the family those are, as in the first pass's candidates
+    out.extra["family"] = failed.extra.get("family", "")
+    if "families" in failed.extra:  # the first pass's table, the fallback's success its own family's row
+        table = [dict(f) for f in failed.extra["families"]]
+        if fb.success:
+            for f in table:
+                f["reported"] = f["family"] == out.extra["family"]
+                if f["reported"]:
+                    f["status"], f["objective"] = fb.status, fb.objective
+        out.extra["families"] = table
+    out.extra["fallbacks"] = "run"
     return out
 
 
