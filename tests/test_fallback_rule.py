@@ -92,3 +92,22 @@ def test_where_no_branch_is_feasible_every_branch_runs_its_fallbacks(failing):
         assert s.extra["solves"] > p.extra["solves"]
     api.clear_cache()
     assert _answers(api.solve(problem, speed_sweep=False, ceiling=False, processes=2)) == _answers(res)
+
+
+def test_a_capped_solve_is_the_uncapped_one_up_to_its_cap():
+    """``max_iter`` (a role's cap, ``robust.ROLE_MAX_ITER``): a solve that converges within the cap is the
+    uncapped solve bit for bit (the same IPOPT iterates: an instance per cap sharing the derivatives); below
+    it IPOPT stops at exactly the cap (here at a point that violates the cruise momentum rows, 244 N: said)
+    and the solution records the role's cap."""
+    problem = problem_from_dict({**SPEC, "branches": {"layout": "H"}})
+    br = problem.branches()[0]
+    solver = api.problem_solver(problem, br)
+    pv, bounds = api.problem_parameters(problem), api._bounds(problem, br, solver)
+    poor = {k: (v * 1e-3 if "mass" in k else v) for k, v in api._start(problem, br, problem.initial(br)).items()}
+    free = solving.attempt(solver, pv, bounds, poor, diagnose=False)
+    assert free.success and free.iterations > 20  # 88 measured
+    same = solving.attempt(solver, pv, bounds, poor, diagnose=False, max_iter=free.iterations)
+    assert same.success and same.iterations == free.iterations and dict(same.values) == dict(free.values)
+    cut = solving.attempt(solver, pv, bounds, poor, diagnose=False, max_iter=20)
+    assert not cut.success and cut.iterations == 20 and cut.extra["iteration_cap"] == 20
+    assert cut.violated and solving.reason(cut).startswith("violated: cruise.4.momentum")
