@@ -7,6 +7,7 @@ from __future__ import annotations
 import pytest
 
 from hybridopt.inputs.problem import problem_from_dict
+from hybridopt.optimizer.nlp import Solver
 from hybridopt.output.report import summary
 from hybridopt.solvers import orchestrator as api
 from hybridopt.solvers import robust as solving
@@ -65,9 +66,20 @@ def test_a_branch_beside_a_feasible_one_runs_no_fallback_and_says_so(failing, mo
     plain = api.solve(problem, speed_sweep=False, ceiling=False)
     ran = failing("X")
     monkeypatch.setitem(solving.ROLE_MAX_ITER, "retry", 1)
+    calls: dict[str, int] = {}  # IPOPT solves per branch, counted at the solver
+    solve = Solver.solve
+
+    def counted(self, *a, **kw):
+        calls[self.nlp.name] = calls.get(self.nlp.name, 0) + 1
+        return solve(self, *a, **kw)
+
+    monkeypatch.setattr(Solver, "solve", counted)
     res = api.solve(problem, speed_sweep=False, ceiling=False)
     h, x = res.solutions
     assert ran == [] and not x.success and h.success
+    # the branch's solves: every IPOPT run of its first pass and of its retry
+    assert (h.extra["solves"], x.extra["solves"]) == (calls["ic_engine [H-type]"], calls["ic_engine [X-type]"])
+    assert x.extra["solves"] == 5  # measured on this problem
     assert x.extra["fallbacks"] == "not run: branch H-type is feasible"
     assert x.extra["reason"].endswith("no start succeeded, fallbacks not run: branch H-type is feasible")
     assert "no start succeeded; fallbacks not run: branch H-type is feasible" in summary(res)

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import re
+import threading
 import time
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
@@ -217,6 +218,7 @@ class Solver:
         # one IPOPT instance per pattern of fixed unknowns (nlp_ipopt), compiled on first use or by prepare()
         self._instances: dict[bytes, Instance] = {}
         self.last_call_s = 0.0
+        self._made_solves = threading.local()  # this thread's IPOPT solves (solves_made)
         names = list(nlp.outputs)
         self._out_names = names
         out = ca.vertcat(*[o if isinstance(o, ca.SX) else ca.SX(o) for o in (nlp.outputs[n][0] for n in names)])
@@ -426,6 +428,7 @@ class Solver:
         IPOPT's iteration limit of this solve where lower than the solver's own (a strategy role whose solves
         usually fail, :data:`hybridopt.solvers.robust.ROLE_MAX_ITER`); up to it, the same iterates.
         """
+        self._made_solves.n = self.solves_made() + 1
         p = self.parameter_vector(params)
         side = self._p_side_values(p)
         st = self._setup(p, side, bounds or {})
@@ -451,6 +454,11 @@ class Solver:
             sol.violated = st.conflicts + sol.violated
             sol.status, sol.success = "infeasible", False
         return sol
+
+    def solves_made(self) -> int:
+        """The IPOPT solves this solver has run on the calling thread: a caller's count of its own solves is
+        the difference over them (every one, whichever helper ran it: a failed walk's steps too)."""
+        return getattr(self._made_solves, "n", 0)
 
     def explain(self, sol: Solution, bounds: Mapping[str, tuple[float, float]] | None = None) -> Solution:
         """A failed or infeasible solve with what this solver can say about it beyond IPOPT's residuals (an

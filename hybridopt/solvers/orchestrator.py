@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import functools
 import math
+import time
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -386,14 +387,21 @@ def _retry_item(problem: Problem, item: tuple[Any, Solution], *, solved: Sequenc
 
 
 def _retry_from(problem: Problem, branch: Any, failed: Solution, solved: Sequence[Solution]) -> Solution:
-    """Re-solve a failed branch from the solved branches' values (shared unknowns by name)."""
+    """Re-solve a failed branch from the solved branches' values (shared unknowns by name); its starts, IPOPT
+    solves and wall time added to the branch's."""
+    t0 = time.perf_counter()
     solver = problem_solver(problem, branch)
+    n0 = solver.solves_made()
     pv, bounds = problem_parameters(problem), _bounds(problem, branch, solver)
     starts = [{k: v for k, v in n.values.items() if k in solver.nlp.variables} for n in solved]
     sol = solving.solve_robust(solver, pv, bounds, starts, max_iter=solving.ROLE_MAX_ITER["retry"])
+    spent = {"solves": failed.extra.get("solves", 1) + solver.solves_made() - n0,
+             "wall_time_s": failed.extra.get("wall_time_s", failed.wall_time) + time.perf_counter() - t0}
     if not sol.success:
         failed.extra["starts"] = failed.extra.get("starts", 1) + sol.extra.get("starts", 0)
+        failed.extra.update(spent)
         return failed
+    sol.extra.update(spent)
     sol.extra["starts"] = failed.extra.get("starts", 1) + sol.extra["starts"]
     sol.extra["start"] = "from another branch's solution"
     sol.branch, sol.branch_value = branch.name, branch

@@ -99,7 +99,7 @@ def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[
     ``run_fallbacks`` False: step 3 left to the caller (:func:`hybridopt.solvers.orchestrator.solve` runs it
     only where no branch of the problem is feasible, :func:`with_fallbacks`); a failure then says so in
     ``extra["fallbacks"]`` ("pending")."""
-    t0 = time.perf_counter()
+    t0, n0 = time.perf_counter(), solver.solves_made()
     made: list[Callable[[], Mapping[str, float]]] = []
 
     def tracked(f: Callable[[], Mapping[str, float]]) -> Callable[[], Mapping[str, float]]:
@@ -121,7 +121,7 @@ def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[
     best = best_of(cands)
     out = best if best is not None else main
     out.extra["starts"] = sum(c.extra.get("starts", 1) for c in cands)
-    out.extra["solves"] = int(sum(c.extra.get("solves", 1) for c in cands))
+    out.extra["solves"] = solver.solves_made() - n0  # every IPOPT run, a failed payload walk's steps too
     out.extra["wall_time_s"] = time.perf_counter() - t0
     if any(f[1] for f in fams):  # discrete choices (bounds of their own), not starts
         out.extra["families"] = _family_table(cands, best)
@@ -137,13 +137,13 @@ def with_fallbacks(failed: Solution, fallbacks: Sequence[solving.Fallback], solv
     """Step 3 of a branch solve left to the caller (``run_fallbacks`` False; ``failed`` its answer, whose
     default steps all failed): ``fallbacks`` in order until one succeeds; the better of its success and
     ``failed``, else ``failed``, with the starts, IPOPT solves and wall time of both."""
-    t0 = time.perf_counter()
+    t0, n0 = time.perf_counter(), solver.solves_made()
     activity.note(f"{solver.nlp.name}: no start succeeded, fallback starts")
     fb = solving.solve_robust(solver, params, bounds, [], fallbacks)
     # ``failed``: no default step succeeded; a larger multistart's further starts may have (kept if better)
     out = best_of([failed, fb]) or failed
     out.extra["starts"] = failed.extra.get("starts", 1) + fb.extra.get("starts", 0)
-    out.extra["solves"] = int(failed.extra.get("solves", 1) + fb.extra.get("solves", 0))
+    out.extra["solves"] = int(failed.extra.get("solves", 1) + solver.solves_made() - n0)
     out.extra["wall_time_s"] = failed.extra.get("wall_time_s", 0.0) + time.perf_counter() - t0
     # a fallback solves the problem's own bounds: the family those are, as in the first pass's candidates
     out.extra["family"] = failed.extra.get("family", "")
