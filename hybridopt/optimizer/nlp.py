@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import re
+import threading
 import time
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
@@ -217,6 +218,7 @@ class Solver:
         # one IPOPT instance per pattern of fixed unknowns (nlp_ipopt), compiled on first use or by prepare()
         self._instances: dict[bytes, Instance] = {}
         self.last_call_s = 0.0
+        self._made_solves = threading.local()  # this thread's IPOPT solves (solves_made)
         names = list(nlp.outputs)
         self._out_names = names
         out = ca.vertcat(*[o if isinstance(o, ca.SX) else ca.SX(o) for o in (nlp.outputs[n][0] for n in names)])
@@ -416,14 +418,17 @@ class Solver:
     def solve(self, params: Mapping[str, float] | None = None, *,
               bounds: Mapping[str, tuple[float, float]] | None = None,
               x0: Mapping[str, float] | Solution | None = None, warm: Solution | None = None,
-              feas_tol: float = 1e-6, diagnose: bool = True) -> Solution:
+              feas_tol: float = 1e-6, diagnose: bool = True, max_iter: int | None = None) -> Solution:
         """Solve with parameter values (SI), variable bounds (SI, ``(v, v)`` fixes a variable) and a start.
 
         ``x0`` may be a previous :class:`Solution` (warm start of the primal point) or a dict of SI values
         overriding the declared initial guesses; ``warm`` also passes its multipliers. ``diagnose`` False: an
         architecture's solver that explains a failure by a numeric check of the design (the series hybrid)
-        skips it, for a caller that only needs the verdict (a speed sweep's feasibility edge).
+        skips it, for a caller that only needs the verdict (a speed sweep's feasibility edge). ``max_iter``:
+        IPOPT's iteration limit of this solve where lower than the solver's own (a strategy role whose solves
+        usually fail, :data:`hybridopt.solvers.robust.ROLE_MAX_ITER`); up to it, the same iterates.
         """
+        self._made_solves.n = self.solves_made() + 1
         p = self.parameter_vector(params)
         side = self._p_side_values(p)
         st = self._setup(p, side, bounds or {})
@@ -438,7 +443,7 @@ class Solver:
         # a Ctrl-C inside IPOPT: CasADi either turns it into a failed solve (hit) or, in a buffered call,
         # surfaces it as SystemError (translated)
         with interrupts.solving() as hit:
-            xopt, lam_g, lam_x, f, gv, stats = inst.solve(xs, p, st, *lam)
+            xopt, lam_g, lam_x, f, gv, stats = inst.solve(xs, p, st, *lam, max_iter=max_iter)
         if hit:  # CasADi turned a Ctrl-C into a failed solve: stop the caller (a study) too
             raise KeyboardInterrupt
         wall = time.perf_counter() - t0
@@ -449,6 +454,11 @@ class Solver:
             sol.violated = st.conflicts + sol.violated
             sol.status, sol.success = "infeasible", False
         return sol
+
+    def solves_made(self) -> int:
+        """The IPOPT solves this solver has run on the calling thread: a caller's count of its own solves is
+        the difference over them (every one, whichever helper ran it: a failed walk's steps too)."""
+        return getattr(self._made_solves, "n", 0)
 
     def explain(self, sol: Solution, bounds: Mapping[str, tuple[float, float]] | None = None) -> Solution:
         """A failed or infeasible solve with what this solver can say about it beyond IPOPT's residuals (an
