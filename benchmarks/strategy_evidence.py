@@ -58,7 +58,7 @@ CAPS = (100, 150, 200, 300)
 BEST_TOL = campaign_hybrid.WORSE_TOL
 ROLES = ("main", "family", "freed", "fallback", "retry")
 
-_STATE: dict[str, Any] = {"branch": "", "phase": "default", "fallback_s": collections.Counter(),
+_STATE: dict[str, Any] = {"branch": "", "phase": "default", "family": "", "fallback_s": collections.Counter(),
                           "fallback_calls": collections.Counter()}
 _SOLVES: list[dict[str, Any]] = []  # this problem's solves, each with its Solution ("sol") until recorded
 
@@ -73,8 +73,14 @@ def install() -> None:
         t0 = time.perf_counter()
         sol = solve(self, params, **kw)
         restart = isinstance(kw.get("x0"), nlp.Solution)  # from a previous solve: a restart or a polish
-        _SOLVES.append({"branch": _STATE["branch"], "role": profile_trust._ROLE[0], "phase": _STATE["phase"],
-                        "from_solution": restart, "status": str(sol.extra.get("ipopt_status")),
+        role, first = profile_trust._ROLE[0], False
+        if role == "main" and not restart:  # the branch's first cold start is its own, a later one deferred
+            cold = _STATE.setdefault("cold", collections.Counter())
+            cold[_STATE["branch"], _STATE["phase"]] += 1
+            first = cold[_STATE["branch"], _STATE["phase"]] == 1
+        _SOLVES.append({"branch": _STATE["branch"], "role": role, "phase": _STATE["phase"],
+                        "from_solution": restart, "family": _STATE["family"] if role in ("family", "freed") else "",
+                        "first": first, "status": str(sol.extra.get("ipopt_status")),
                         "success": bool(sol.success), "iterations": int(sol.iterations),
                         "wall": time.perf_counter() - t0,
                         "objective": float(sol.objective) if sol.success else None, "sol": sol})
@@ -83,6 +89,7 @@ def install() -> None:
     nlp.Solver.solve = recorded
     orchestrator.solve_branch = _in_branch(orchestrator.solve_branch, lambda a: a[1])
     orchestrator._retry_from = _in_branch(orchestrator._retry_from, lambda a: a[1])
+    strategy._family = _named(strategy._family)
     families = strategy.solve_families
 
     def solve_families(solver: Any, params: Any, bounds: Any, starts: Any, extra: Any,
@@ -102,6 +109,18 @@ def _in_branch(fn: Callable[..., Any], branch: Callable[[tuple[Any, ...]], Any])
             return fn(*a, **k)
         finally:
             _STATE["branch"] = old
+    return run
+
+
+def _named(fn: Callable[..., Any]) -> Callable[..., Any]:
+    """:func:`strategy._family` with its solves recorded under the family's name (its fourth argument)."""
+    @functools.wraps(fn)
+    def run(*a: Any, **k: Any) -> Any:
+        old, _STATE["family"] = _STATE["family"], a[3]
+        try:
+            return fn(*a, **k)
+        finally:
+            _STATE["family"] = old
     return run
 
 
@@ -155,6 +174,7 @@ def solve_problem(index: int, d: Mapping[str, Any], limit: float) -> dict[str, A
     profile_trust._SOLVES.clear()
     _STATE["fallback_s"].clear()
     _STATE["fallback_calls"].clear()
+    _STATE.pop("cold", None)
     row: dict[str, Any] = {"kind": "problem", "index": index, "architecture": d["architecture"],
                            "objective_name": d["objective"]}
     t0 = time.perf_counter()
@@ -209,11 +229,13 @@ def _dist(its: Sequence[int]) -> str:
 
 
 def _role_of(r: Mapping[str, Any]) -> str:
-    """The role a summary row shows: the main role split into its cold starts and its solves from a previous
-    solve (the restart from an iteration limit, a polish)."""
+    """The role a summary row shows: the main role split into the branch's own start, its deferred (redrawn)
+    start and its solves from a previous solve (the restart from an iteration limit, a polish); a family's
+    solves and those freed from its optimum by the family's name."""
     if r["role"] == "main":
-        return "main (from a solve)" if r["from_solution"] else "main (cold)"
-    return r["role"]
+        return "main (from a solve)" if r["from_solution"] else "main (own start)" if r["first"] else \
+            "main (deferred start)"
+    return f"{r['role']}: {r['family']}" if r.get("family") else r["role"]
 
 
 def l1_tables(solves: Sequence[Mapping[str, Any]]) -> list[str]:
@@ -221,7 +243,11 @@ def l1_tables(solves: Sequence[Mapping[str, Any]]) -> list[str]:
     by = collections.defaultdict(list)
     for r in solves:
         by[_role_of(r)].append(r)
-    roles = sorted(by, key=lambda k: (ROLES.index(k.split()[0]) if k.split()[0] in ROLES else 9, k))
+    def order(k: str) -> tuple[int, str]:
+        lead = k.split()[0].rstrip(":")
+        return ROLES.index(lead) if lead in ROLES else len(ROLES), k
+
+    roles = sorted(by, key=order)
     caps = " | ".join(f"> {c}" for c in CAPS)
     out = ["| role | successes | max | p99 | " + caps + " | answers | max | p99 | " + caps + " |",
            "|---|" + "---|" * (6 + 2 * len(CAPS))]
