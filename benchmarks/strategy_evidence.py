@@ -290,6 +290,61 @@ def _failure_row(role: str, rs: Sequence[Mapping[str, Any]]) -> str:
             f"{', '.join(f'{s} {n}' for s, n in other.most_common()) or '-'} | " + " | ".join(saved) + " |")
 
 
+def _capped_answer(recs: Sequence[Mapping[str, Any]], role: str, cap: int, sense: str) -> tuple[str, float | None]:
+    """A branch's answer (``"same"``, ``"other"`` with its objective, or ``"none"``: no candidate left, its
+    fallbacks would run) where the solves of ``role`` stop at ``cap`` iterations, from its recorded candidates
+    alone: the successes of main, family and freed solves and the answer itself, less the successes of
+    ``role`` above the cap (and a freed solve whose family optimum is one of them)."""
+    kept: list[Mapping[str, Any]] = []
+    lost_family = False
+    for r in recs:
+        over = r["role"] == role and r["iterations"] > cap
+        if r["role"] == "family":
+            lost_family = over and r["success"]
+        if not r["success"] or over or (r["role"] == "freed" and role == "family" and lost_family):
+            continue
+        if r["role"] in ("main", "family", "freed") or r["answer"]:
+            kept.append(r)
+    if not kept:
+        return "none", None
+    best = (max if sense == "max" else min)(kept, key=lambda r: r["objective"])
+    return ("same" if any(r["answer"] for r in kept if r is best) else "other"), best["objective"]
+
+
+def cap_table(rows: Sequence[Mapping[str, Any]], solves: Sequence[Mapping[str, Any]]) -> list[str]:
+    """Per role and cap: the problems whose answer moves by > 0.1 % where that role's solves stop at the cap
+    (:func:`_capped_answer`, each branch from its recorded candidates), and those whose answer the fallbacks
+    of a branch left with no candidate would decide."""
+    by: dict[tuple[int, str], list[Mapping[str, Any]]] = collections.defaultdict(list)
+    for r in solves:
+        by[r["index"], r["branch"]].append(r)
+    out = ["| role capped | " + " | ".join(f"cap {c}: problems moved > 0.1 % / left to fallbacks (branches "
+                                          "moved / left)" for c in CAPS) + " |", "|---|" + "---|" * len(CAPS)]
+    for role in ROLES:
+        cells = []
+        for cap in CAPS:
+            moved = unknown = b_moved = b_unknown = 0
+            for row in rows:
+                if row.get("best") is None:
+                    continue
+                objs, left = [], False
+                for b in row["branches"]:
+                    if not b["success"]:
+                        continue
+                    kind, obj = _capped_answer(by[row["index"], b["branch"]], role, cap, row["sense"])
+                    left |= kind == "none"
+                    b_unknown += kind == "none"
+                    b_moved += kind == "other" and -_better_by(obj, b["objective"], row["sense"]) > BEST_TOL
+                    objs += [] if obj is None else [obj]
+                best = (max if row["sense"] == "max" else min)(objs) if objs else None
+                if best is None or -_better_by(best, row["best"], row["sense"]) > BEST_TOL:
+                    # worse: the answer moves, unless a branch left to its fallbacks might still give it
+                    moved, unknown = moved + (not left), unknown + left
+            cells.append(f"{moved} / {unknown} ({b_moved} / {b_unknown})")
+        out.append(f"| {role} | " + " | ".join(cells) + " |")
+    return out
+
+
 def _without_fallbacks(row: Mapping[str, Any]) -> float | None:
     """The problem's best objective where no fallback runs: its branches solved without one and the
     counterfactual retries of those answered by one (None: nothing feasible)."""
@@ -392,6 +447,12 @@ def summary(rows: Sequence[Mapping[str, Any]], solves: Sequence[Mapping[str, Any
              "IPOPT ended optimal or acceptable; answers: those whose solution became their branch's answer. "
              "Columns: count, max, 99th percentile (nearest rank), the count above each cap.", ""]
     lines += l1_tables(default)
+    lines += ["", "What a cap per role would change, from the recorded candidates alone (an estimate: a capped "
+              "solve is a failure, every other solve as recorded; the restart from an iteration limit and the "
+              "fallbacks a capped branch would then run are not modelled): the problems whose answer moves by "
+              "> 0.1 % and those where it would move unless a branch the default solved, left with no candidate, got "
+              "it back from its fallbacks; in brackets the branches that move by > 0.1 % and those left:", ""]
+    lines += cap_table(done, default)
     lines += ["", "## L2: fallbacks", "",
               "A branch answered by a fallback: its default starts and families all failed and a redrawn start or "
               "the walk up in payload solved it. Its retry alone: orchestrator._retry_from from the problem's "
