@@ -311,38 +311,45 @@ def _capped_answer(recs: Sequence[Mapping[str, Any]], role: str, cap: int, sense
     return ("same" if any(r["answer"] for r in kept if r is best) else "other"), best["objective"]
 
 
+def _capped_problem(row: Mapping[str, Any], by: Mapping[tuple[int, str], Sequence[Mapping[str, Any]]], role: str,
+                    cap: int) -> tuple[str, int, int]:
+    """(``"same"``, ``"moved"`` by > 0.1 % or ``"left"`` to a branch's fallbacks, branches moved by > 0.1 %,
+    branches left) of a feasible problem where ``role``'s solves stop at ``cap`` (:func:`_capped_answer`)."""
+    objs, b_moved, b_left = [], 0, 0
+    for b in row["branches"]:
+        if b["success"]:
+            kind, obj = _capped_answer(by[row["index"], b["branch"]], role, cap, row["sense"])
+            b_left += kind == "none"
+            b_moved += kind == "other" and -_better_by(obj, b["objective"], row["sense"]) > BEST_TOL
+            objs += [] if obj is None else [obj]
+    best = (max if row["sense"] == "max" else min)(objs) if objs else None
+    if best is not None and -_better_by(best, row["best"], row["sense"]) <= BEST_TOL:
+        return "same", b_moved, b_left
+    # worse: the answer moves, unless a branch left to its fallbacks might still give it
+    return ("left" if b_left else "moved"), b_moved, b_left
+
+
 def cap_table(rows: Sequence[Mapping[str, Any]], solves: Sequence[Mapping[str, Any]]) -> list[str]:
     """Per role and cap: the problems whose answer moves by > 0.1 % where that role's solves stop at the cap
-    (:func:`_capped_answer`, each branch from its recorded candidates), and those whose answer the fallbacks
-    of a branch left with no candidate would decide."""
+    (:func:`_capped_problem`, each branch from its recorded candidates), those whose answer the fallbacks of a
+    branch left with no candidate would decide, and the indices of both."""
     by: dict[tuple[int, str], list[Mapping[str, Any]]] = collections.defaultdict(list)
     for r in solves:
         by[r["index"], r["branch"]].append(r)
     out = ["| role capped | " + " | ".join(f"cap {c}: problems moved > 0.1 % / left to fallbacks (branches "
                                           "moved / left)" for c in CAPS) + " |", "|---|" + "---|" * len(CAPS)]
+    where = []
     for role in ROLES:
         cells = []
         for cap in CAPS:
-            moved = unknown = b_moved = b_unknown = 0
-            for row in rows:
-                if row.get("best") is None:
-                    continue
-                objs, left = [], False
-                for b in row["branches"]:
-                    if not b["success"]:
-                        continue
-                    kind, obj = _capped_answer(by[row["index"], b["branch"]], role, cap, row["sense"])
-                    left |= kind == "none"
-                    b_unknown += kind == "none"
-                    b_moved += kind == "other" and -_better_by(obj, b["objective"], row["sense"]) > BEST_TOL
-                    objs += [] if obj is None else [obj]
-                best = (max if row["sense"] == "max" else min)(objs) if objs else None
-                if best is None or -_better_by(best, row["best"], row["sense"]) > BEST_TOL:
-                    # worse: the answer moves, unless a branch left to its fallbacks might still give it
-                    moved, unknown = moved + (not left), unknown + left
-            cells.append(f"{moved} / {unknown} ({b_moved} / {b_unknown})")
+            got = [(row["index"], *_capped_problem(row, by, role, cap)) for row in rows if row.get("best") is not None]
+            ids = {k: [i for i, kind, _, _ in got if kind == k] for k in ("moved", "left")}
+            cells.append(f"{len(ids['moved'])} / {len(ids['left'])} ({sum(g[2] for g in got)} / "
+                         f"{sum(g[3] for g in got)})")
+            if ids["moved"] or ids["left"]:
+                where.append(f"- {role} at {cap}: moved {ids['moved'] or 'none'}; left {ids['left'] or 'none'}")
         out.append(f"| {role} | " + " | ".join(cells) + " |")
-    return out
+    return [*out, "", "Their problem indices:", "", *(where or ["- none"])]
 
 
 def _without_fallbacks(row: Mapping[str, Any]) -> float | None:
