@@ -422,14 +422,16 @@ def _g(x: float | None, none: str = "") -> str:
     return none if x is None else f"{x:.6g}"
 
 
-def best_list(rows: Sequence[Mapping[str, Any]]) -> list[str]:
-    """Every problem where a fallback-only branch is the best or within 0.1 % of it."""
+def best_list(rows: Sequence[Mapping[str, Any]], near: bool = True) -> list[str]:
+    """Every problem where a fallback-only branch is the best or within 0.1 % of it (``near`` False: every
+    fallback-only branch)."""
     out = []
     for r in rows:
         for b in r["branches"]:
-            if b["source"] == "fallback" and b["gap"] is not None and b["gap"] <= BEST_TOL:
+            if b["source"] == "fallback" and b["gap"] is not None and (b["gap"] <= BEST_TOL or not near):
                 ret, alt = b["retry"], _without_fallbacks(r)
-                where = "the best" if b["gap"] <= 1e-12 else f"{b['gap']:.2%} off it"
+                off = -_better_by(b["objective"], r["best"], r["sense"])  # relative to the best
+                where = "the best" if b["gap"] <= 1e-12 else f"{off:.2%} worse than the best"
                 out.append(f"- {r['index']} ({r['architecture']}, {r['objective_name']}): {b['branch']} "
                            f"{b['objective']:.6g} ({where}); retry alone {ret['status']} {_g(ret['objective'])}; "
                            f"without fallbacks the problem's best {_g(alt, 'infeasible')}"
@@ -470,6 +472,7 @@ def summary(rows: Sequence[Mapping[str, Any]], solves: Sequence[Mapping[str, Any
     lines += l2_tables(done)
     lines += ["", "Problems where a branch answered by a fallback is the best or within 0.1 % of it:", ""]
     lines += best_list(done)
+    lines += ["", "Every branch answered by a fallback:", "", *best_list(done, near=False)]
     return "\n".join(lines) + "\n"
 
 
