@@ -11,7 +11,8 @@ objective, and whether it became its branch's answer).
 
 - **L1, iteration caps per role**: per role, the iterations of the solves that succeeded and of those whose
   success became the branch's answer (max, 99th percentile by nearest rank, the count above 100/150/200/300),
-  and what the failures burn (at IPOPT's limit of 500, infeasible).
+  and what the failures burn (at IPOPT's limit of 500, infeasible); per role and cap, the iterations and time
+  it would save and, estimated from the recorded candidates, the problems whose answer it would move.
 - **L2, fallbacks only where they can change the answer**: per problem, the branches whose answer came from a
   fallback (redrawn starts, the walk up in payload); of those, how many are the problem's best (or within
   0.1 % of it) and what the retry from the problem's branches solved without a fallback alone
