@@ -48,9 +48,10 @@ IPOPT_REASONS = {
 #: ``fallback`` (a branch's redrawn starts and payload walk) and ``retry`` (a failed branch from the solved
 #: branches' values). Up to its cap a solve's iterates are the uncapped one's
 #: (:meth:`hybridopt.optimizer.ipopt.Instance.instance`): a cap loses only a success that takes more iterations.
-#: On 448 campaign problems (seed 29, issue 29's defaults, ``benchmarks/strategy_evidence.py``) no fallback
-#: solve was a branch's answer and its 232 successes (redraws, payload-walk steps) took up to 487 iterations,
-#: 4 more than 300; none of 173 retries succeeded; the freed re-solve's answers took up to 493 (not capped).
+#: On 1229 campaign problems (seed 29, issue 29's defaults before this cap, ``results/strategy_evidence.md``)
+#: 1 fallback solve was a branch's answer (the retry from the solved branches gives it too) and 15 of the
+#: fallbacks' 780 successes took more than 300 iterations; none of 537 retries succeeded; the freed
+#: re-solve's answers took up to 493 (not capped: a cap would move answers).
 ROLE_MAX_ITER: dict[str, int | None] = {"freed": None, "fallback": 300, "retry": 200}
 
 
