@@ -17,7 +17,6 @@ from hybridopt.inputs.loader import load_problem
 from hybridopt.solvers import orchestrator as api
 from hybridopt.solvers import robust as solving
 from hybridopt.solvers.family_starts import family_starts
-from hybridopt.trades import studies
 from hybridopt.trades.study_points import point_problem
 from hybridopt.util import units
 from hybridopt.validation.common import closest
@@ -115,19 +114,3 @@ def test_fig54_point_reaches_the_fast_engine_family_as_a_single_solve():
     assert best.objective <= sol.objective * (1 + 1e-9)
     freed = solving.attempt(solver, pv, bounds, best, dual=False, diagnose=False)
     assert freed.objective == pytest.approx(sol.objective, rel=1e-6)
-
-
-def test_fig54_study_points_equal_their_single_solves_at_the_fast_engine_points():
-    """The same points in the Fig 54 study (closest reading, 200 lb, 15 and 20 lb of fuel, every branch): each
-    row is its single solve (1e-9); before the fast-engine start, at stage I direct both rows (the study's
-    neighbour warm start) beat their single solves by 1.45 % and 1.46 % (measured)."""
-    p = closest(load_problem(ROOT / "problems" / "fig54_hybrid_range_vs_fuel.yaml"))
-    res = studies.run_sweep(p, {"payload": ["200 lb"], "fuel_mass": ["15 lb", "20 lb"]})
-    branches = {b.name: b for b in p.branches()}
-    assert len(res.rows) == 8 and all(r["status"] == "optimal" for r in res.rows)
-    for r in res.rows:
-        single, held = point_problem(p, {"payload": r["payload"], "fuel_mass": r["fuel_mass"]})
-        sol = api.solve_branch(single, branches[r["branch"]], parameters=held)
-        assert r["objective"] == pytest.approx(sol.objective, rel=1e-9), r["branch"]
-    fast = res.column("range", "N_r=4, I direct, II geared", fuel_mass=20 * units.LB)
-    assert fast[0] == pytest.approx(133995.189, rel=1e-6)

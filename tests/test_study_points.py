@@ -90,7 +90,12 @@ def test_every_pareto_point_equals_its_single_solve(spec):
     assert middle["objective"] == pytest.approx(as_file, rel=1e-6)
 
 
-def test_a_sweep_point_outside_families_is_its_single_solve():
+@pytest.mark.parametrize(("payload", "fuels", "branch", "fuel", "expected"), [
+    ("100 lb", ["5 lb", "10 lb"], "N_r=4, I geared, II geared", 10, 129872.79),
+    # the fast-engine start's points: before it, at stage I direct both rows (the neighbour's warm start) beat
+    # their single solves by 1.45 % and 1.46 % (measured)
+    ("200 lb", ["15 lb", "20 lb"], "N_r=4, I direct, II geared", 20, 133995.189)])
+def test_a_sweep_point_outside_families_is_its_single_solve(payload, fuels, branch, fuel, expected):
     """Fig 54 under the closest reading (battery share 0: no family, every point of a validate study): each
     point starts from its single solve's first start, the neighbour's warm start a second candidate, so
     each row is its single solve (1e-9). From the neighbour alone, 97 of its 160 points were 1.3-2.8 %
@@ -102,15 +107,14 @@ def test_a_sweep_point_outside_families_is_its_single_solve():
     from hybridopt.validation.common import closest
 
     p = closest(load_problem(Path(__file__).resolve().parents[1] / "problems" / "fig54_hybrid_range_vs_fuel.yaml"))
-    res = studies.run_sweep(p, {"payload": ["100 lb"], "fuel_mass": ["5 lb", "10 lb"]})
+    res = studies.run_sweep(p, {"payload": [payload], "fuel_mass": fuels})
     branches = {b.name: b for b in p.branches()}
     assert len(res.rows) == 8 and all(r["status"] == "optimal" for r in res.rows)
     for r in res.rows:
         single, held = point_problem(p, {"payload": r["payload"], "fuel_mass": r["fuel_mass"]})
         sol = api.solve_branch(single, branches[r["branch"]], parameters=held)
         assert r["objective"] == pytest.approx(sol.objective, rel=1e-9), r["branch"]
-    geared = res.column("range", "N_r=4, I geared, II geared", fuel_mass=10 * 0.45359237)
-    assert geared[0] == pytest.approx(129872.79, rel=1e-6)
+    assert res.column("range", branch, fuel_mass=fuel * 0.45359237)[0] == pytest.approx(expected, rel=1e-6)
 
 
 @pytest.mark.parametrize("name", ["hybrid_400lb", "fig17_18_ratio_range", "fig39_ic_range_vs_fuel"])
