@@ -188,7 +188,7 @@ def test_map_shared_gives_each_item_once_in_order_from_both_processes():
     pids = [p for p, _ in out]
     assert pids[0] == os.getpid() and pids[-1] != os.getpid()  # each end taken by its own process
     assert len(set(pids)) == 2 and pids == sorted(pids, key=lambda p: p != os.getpid())
-    assert not forked._TURNS and not forked._PARENT_FDS
+    assert not forked._ACTIVE and not forked._PARENT_FDS
     assert {p for p, _ in forked.map_shared(_pid_and_square, items, 1)} == {os.getpid()}
     assert forked.map_shared(_pid_and_square, [5], 2, processes=2) == [(os.getpid(), 50)]
 
@@ -234,4 +234,4 @@ def test_map_shared_does_here_what_a_dead_child_took(tmp_path):
     out = forked.map_shared(_dies_in_the_child, list(range(4)), os.getpid(), str(marker), processes=2)
     assert marker.read_text() == "3"  # the child took the last item, then died
     assert out == [(os.getpid(), x + 1) for x in range(4)]
-    assert not forked._TURNS and not forked._PARENT_FDS
+    assert not forked._ACTIVE and not forked._PARENT_FDS

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import contextlib
 import importlib
-import itertools
 import os
 import pickle
 import signal
@@ -31,14 +30,10 @@ import time
 from collections.abc import Callable, Iterator
 from typing import Any
 
-from hybridopt.util import termination
+from hybridopt.util import activity, termination
 
 #: this process's ends of its live children's pipes (a later child closes its copies)
 _PARENT_FDS: set[int] = set()
-#: the shared (front, back) counters of the running :func:`map_shared` calls, by key: created before the fork, so
-#: that the child inherits the same shared memory (a counter cannot be pickled into the child's job)
-_TURNS: dict[int, Any] = {}
-_KEYS = itertools.count()
 
 
 def _cpus() -> int:
@@ -107,9 +102,11 @@ class Forked:
 
     @classmethod
     def start(cls, imports: tuple[str, ...] = ("hybridopt.output.plots.standard", "hybridopt.output.plots.compare"), *,
-              check: bool = True) -> Forked | None:
+              check: bool = True, serve: Any = None) -> Forked | None:
         """Fork the child (it starts importing ``imports`` at once); None off Linux or, with ``check``, without
-        a free CPU (:func:`free_cpu`; ``check=False``: the caller has decided)."""
+        a free CPU (:func:`free_cpu`; ``check=False``: the caller has decided). ``serve``: a :class:`Pool`'s
+        shared (front, back) counters, created before the fork so that the child inherits the same shared
+        memory: the child serves job lists (:func:`_serve`) instead of one job."""
         # Linux only: where fork is Python's own default for worker processes (macOS's frameworks are not
         # fork-safe, and a child that hangs would hang the command)
         if not hasattr(os, "fork") or not sys.platform.startswith("linux") or (check and not free_cpu()):
@@ -142,7 +139,10 @@ class Forked:
                 os.close(jobs_w)
                 os.close(replies_r)
                 signal.pthread_sigmask(signal.SIG_SETMASK, mask)
-                _child(jobs_r, replies_w, imports)
+                if serve is None:
+                    _child(jobs_r, replies_w, imports)
+                else:
+                    _serve(jobs_r, replies_w, serve)
             finally:
                 os._exit(1)
         signal.pthread_sigmask(signal.SIG_SETMASK, mask)
@@ -251,32 +251,156 @@ def _child(jobs: int, replies: int, imports: tuple[str, ...]) -> None:  # pragma
         os._exit(code)
 
 
-def _take(key: int, front: bool) -> int | None:
-    """The next index of the shared counters ``key`` from the front (the parent's) or the back (the child's);
+def _take(turns: Any, front: bool) -> int | None:
+    """The next index of the shared counters ``turns`` from the front (the parent's) or the back (the child's);
     None when all are taken."""
-    ends = _TURNS[key]
-    with ends.get_lock():
-        lo, hi = ends[0], ends[1]
+    with turns.get_lock():
+        lo, hi = turns[0], turns[1]
         if lo >= hi:
             return None
         if front:
-            ends[0] = lo + 1
+            turns[0] = lo + 1
             return lo
-        ends[1] = hi - 1
+        turns[1] = hi - 1
         return hi - 1
 
 
-def _take_all(fn: Callable[..., Any], items: list[Any], args: tuple[Any, ...], key: int, front: bool = False
+def _take_all(fn: Callable[..., Any], items: list[Any], args: tuple[Any, ...], turns: Any, front: bool = False
               ) -> dict[int, Any]:
     """``fn(*args, item)`` of every item this process takes from the shared counters, by index."""
     out = {}
-    while (i := _take(key, front)) is not None:
+    while (i := _take(turns, front)) is not None:
         out[i] = fn(*args, items[i])
     return out
 
 
-def _nothing(*_: Any) -> dict[int, Any]:
-    return {}
+def _send_frame(fd: int, data: bytes) -> None:
+    _write_all(fd, len(data).to_bytes(8, "little") + data)
+
+
+def _read_exactly(fd: int, n: int) -> bytes | None:
+    chunks, left = [], n
+    while left:
+        chunk = os.read(fd, min(left, 1 << 20))
+        if not chunk:
+            return None
+        chunks.append(chunk)
+        left -= len(chunk)
+    return b"".join(chunks)
+
+
+def _recv_frame(fd: int) -> bytes | None:
+    """One length-prefixed message of the pipe ``fd``; None at its end (the other process closed it or died)."""
+    head = _read_exactly(fd, 8)
+    return None if head is None else _read_exactly(fd, int.from_bytes(head, "little"))
+
+
+#: whether this process is a pool's child: its jobs never fork again (two CPUs are already busy)
+_IN_CHILD = [False]
+#: the pool of the running :func:`pooled` block (a nested solve's jobs go to it while it is idle)
+_ACTIVE: list[Pool] = []
+
+
+class Pool:
+    """One forked child that serves several job lists in turn (:meth:`map`), forked at the first list of two or
+    more items and kept until :meth:`close`: its solver cache (the builds it made) serves the later lists,
+    which a child per list would build again. Use :func:`pooled`."""
+
+    def __init__(self, processes: int = 2) -> None:
+        self.processes = processes
+        self.child: Forked | None = None
+        self.busy = False  # a list is being shared: a job run here meanwhile maps its own list serially
+        self.dead = False  # the child could not be forked or gave no answer: every later list is serial
+        self.maps = self.shared = 0  # lists mapped, lists shared with the child (counted for tests and profiles)
+        self._turns: Any = None
+
+    def _ensure_child(self) -> bool:
+        if self.child is None and not self.dead:
+            import multiprocessing  # here: 20 ms of imports a command that forks nothing never pays
+
+            self._turns = multiprocessing.get_context("fork").Array("i", [0, 0])
+            self.child = Forked.start(imports=(), check=False, serve=self._turns)
+            self.dead = self.child is None
+        return self.child is not None
+
+    def map(self, fn: Callable[..., Any], items: list[Any], *args: Any) -> list[Any]:
+        """``[fn(*args, item) for item in items]``, shared with the child as :func:`map_shared` describes: serial
+        for fewer than two items, one process, in a pool's child, while this pool shares another list (a job
+        of that list run here) or where no child can be forked."""
+        self.maps += 1
+        if (self.processes < 2 or len(items) < 2 or self.busy or _IN_CHILD[0] or not hasattr(os, "fork")
+                or not self._ensure_child()):
+            return [fn(*args, item) for item in items]
+        self._turns[0], self._turns[1] = 0, len(items)  # the child touches them only once it has the list
+        try:
+            data = pickle.dumps((fn, items, args))
+        except (pickle.PicklingError, TypeError, AttributeError):
+            return [fn(*args, item) for item in items]
+        done: dict[int, Any] = {}
+        self.busy, self.child._state = True, "sent"
+        try:
+            _send_frame(self.child._jobs, data)
+            done = _take_all(fn, items, args, self._turns, front=True)
+            activity.note(f"waiting for the second process ({len(items) - len(done)} of {len(items)} jobs)")
+            reply = _recv_frame(self.child._replies)
+        except OSError:
+            reply = None
+        finally:
+            self.busy = False
+        if reply is None:  # the child died (killed, out of memory): the rest here, and no child from now on
+            self.close()
+            self.dead = True
+        else:
+            self.child._state = "idle"
+            kind, value = pickle.loads(reply)
+            if kind == "error":
+                raise value
+            done.update(value)
+            self.shared += 1
+        return [done[i] if i in done else fn(*args, item) for i, item in enumerate(items)]
+
+    def close(self) -> None:
+        """End the child (if any) and reap it."""
+        if self.child is not None:
+            self.child.close()
+            self.child = None
+
+
+@contextlib.contextmanager
+def pooled(processes: int = 2) -> Iterator[Pool]:
+    """The running block's :class:`Pool`: the enclosing :func:`pooled` block's where there is one (a nested solve
+    of a job the parent runs: an infeasibility explanation's re-solves share its child), else a new one,
+    closed after the block."""
+    if processes < 2 or _ACTIVE:  # one process: serial, whatever the enclosing block
+        yield _ACTIVE[-1] if processes >= 2 else Pool(1)
+        return
+    pool = Pool(processes)
+    _ACTIVE.append(pool)
+    try:
+        yield pool
+    finally:
+        _ACTIVE.pop()
+        pool.close()
+
+
+def _serve(jobs: int, replies: int, turns: Any) -> None:  # pragma: no cover (runs in a pool's child)
+    """A pool's child: take items of each list received (:func:`_take_all` from the back), send back those done
+    (or the exception raised), until the parent closes the pipe."""
+    _IN_CHILD[0] = True
+    _ACTIVE.clear()
+    activity.mute()
+    while (data := _recv_frame(jobs)) is not None:
+        fn, items, args = pickle.loads(data)
+        try:
+            reply: tuple[str, Any] = ("ok", _take_all(fn, items, args, turns))
+        except Exception as e:
+            reply = ("error", e)
+        try:
+            payload = pickle.dumps(reply)
+        except Exception:
+            payload = pickle.dumps(("error", RuntimeError(f"the child's job failed: {reply[1]!r}")))
+        _send_frame(replies, payload)
+    os._exit(0)
 
 
 def map_shared(fn: Callable[..., Any], items: list[Any], *args: Any, processes: int = 1) -> list[Any]:
@@ -286,22 +410,9 @@ def map_shared(fn: Callable[..., Any], items: list[Any], *args: Any, processes: 
     the parent, which has the hover ceiling still to do, took the issue-29 mission's slowest branch last).
     ``fn`` a module-level function, ``args`` and the results picklable; each result is ``fn``'s own whichever
     process ran it. Serial for fewer than two items, one process or where no child can be forked; an item the
-    child took but never answered (it died) is done here."""
-    if processes < 2 or len(items) < 2 or not hasattr(os, "fork"):
+    child took but never answered (it died) is done here. The child is the running :func:`pooled` block's (kept
+    for its later lists), else one for this list."""
+    if processes < 2:
         return [fn(*args, item) for item in items]
-    import multiprocessing  # here: 20 ms of imports a command that forks nothing never pays
-
-    key = next(_KEYS)
-    _TURNS[key] = multiprocessing.get_context("fork").Array("i", [0, len(items)])
-    try:
-        child = Forked.start(imports=(), check=False)
-        if child is None or not child.send(_take_all, fn, items, args, key):
-            return [fn(*args, item) for item in items]
-        try:
-            done = _take_all(fn, items, args, key, front=True)
-            done.update(child.receive(_nothing))
-        finally:
-            child.close()
-    finally:
-        del _TURNS[key]
-    return [done[i] if i in done else fn(*args, item) for i, item in enumerate(items)]
+    with pooled(processes) as pool:
+        return pool.map(fn, items, *args)

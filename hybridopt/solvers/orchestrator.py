@@ -304,24 +304,25 @@ def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:
     return [solve_branch(problem, br) for br in branches]
 
 
-def _solve_branches(problem: Problem, branches: Sequence[Any], processes: int, fallbacks: bool = True
-                    ) -> list[Solution]:
-    """The branches' solutions; with ``processes`` 2, shared with a forked child meanwhile, each taking the next
-    branch as it finishes one, the parent from the front, the child from the back
-    (:func:`hybridopt.solvers.forked.map_shared`): the same builds from the same
-    starts, so the same solutions, the branches' wall time about halved on two free CPUs (the caller decides
-    whether one is: ``hybridopt solve`` by :func:`hybridopt.solvers.forked.free_cpu`). Serial where a child
-    cannot help (one branch, IPOPT output asked for, off Linux) or cannot answer."""
-    if processes < 2 or len(branches) < 2 or problem.verbose:
-        return [solve_branch(problem, br, fallbacks=fallbacks) for br in branches]
-    from hybridopt.solvers.forked import map_shared
-
-    return map_shared(_solve_one, list(branches), problem, fallbacks, processes=processes)
-
-
 def _solve_one(problem: Problem, fallbacks: bool, branch: Any) -> Solution:
-    """:func:`solve_branch` with the arguments in :func:`hybridopt.solvers.forked.map_shared`'s order."""
+    """:func:`solve_branch` with the arguments in a job's order."""
     return solve_branch(problem, branch, fallbacks=fallbacks)
+
+
+#: the expected relative cost of a branch's first pass by architecture (the order of a pooled job list only,
+#: heaviest first: never an answer): issue 29's two-leg comparison, serial wall per branch, series hybrid
+#: 3.3-4.9 s, battery-electric 0.7-1.9 s (fallbacks in), IC engine 0.07 s
+_WEIGHT = {"series_hybrid": 40.0, "battery_electric": 10.0, "ic_engine": 1.0}
+
+
+def _job(problem: Problem, fn: Any, *args: Any) -> tuple[float, Any, tuple[Any, ...]]:
+    """A job of a pooled list: (expected cost, a module-level function, its picklable arguments)."""
+    return _WEIGHT.get(problem.architecture, 10.0), fn, args
+
+
+def _run_job(job: tuple[float, Any, tuple[Any, ...]]) -> Any:
+    """One job of :func:`_drive`'s list, in whichever process takes it."""
+    return job[1](*job[2])
 
 
 def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, processes: int = 1,
@@ -335,58 +336,128 @@ def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, p
     without fallbacks says so in ``extra["fallbacks"]`` and its reason ("not run: branch ... is feasible"). Where
     no branch is feasible and ``explain``, ``infeasibility`` says why in words: each user constraint with the
     best value the others allow (one more solve per constraint), else the physical limits met. ``processes``
-    2: the branches, then the fallbacks and the retries of the failed ones, shared with a forked child (the same
-    solutions whatever the split;
-    ``hybridopt solve`` does).
+    2: each of these steps' jobs (the branches, then the fallbacks or the retries, then the explanation, the
+    speed sweep, the off-design cases and the hover ceiling) shared with one forked child (the same solutions
+    whatever the split, :func:`solve_all`; ``hybridopt solve`` does).
     ``ceiling`` False: no hover ceiling (a campaign's alternatives need only the optimum)."""
+    return solve_all([problem], speed_sweep=speed_sweep, explain=explain, processes=processes, ceiling=ceiling)[0]
+
+
+def solve_all(problems: Sequence[Problem], *, speed_sweep: bool = True, explain: bool = True, processes: int = 1,
+              ceiling: bool = True) -> list[ProblemResult]:
+    """:func:`solve` of each problem (a comparison's architectures), their steps run as one job list per
+    round over all problems, heaviest first (:func:`_drive`): each problem's result is its own :func:`solve`'s,
+    serially or with ``processes`` 2, whatever the other problems."""
+    procs = 1 if any(p.verbose for p in problems) else processes
+    return _drive([_steps(p, speed_sweep=speed_sweep, explain=explain, ceiling=ceiling, processes=processes)
+                   for p in problems], procs)
+
+
+def _drive(steps: list[Any], processes: int) -> list[ProblemResult]:
+    """Run the generators ``steps`` (:func:`_steps`) in rounds: every job they yield in a round is one list,
+    heaviest first (stable: a problem's jobs in its own order), shared with one forked child kept for every
+    round (:func:`hybridopt.solvers.forked.pooled`: the parent from the front, the child from the back); each
+    generator gets its jobs' results back in its order, until it returns its result."""
+    from hybridopt.solvers.forked import pooled
+
+    out: list[Any] = [None] * len(steps)
+    pending = dict(enumerate(steps))
+    jobs = {i: next(g) for i, g in pending.items()}
+    with pooled(processes) as pool:
+        while jobs:
+            order = sorted(((i, k) for i in jobs for k in range(len(jobs[i]))), key=lambda ik: -jobs[ik[0]][ik[1]][0])
+            results = pool.map(_run_job, [jobs[i][k] for i, k in order])
+            back: dict[int, list[Any]] = {i: [None] * len(js) for i, js in jobs.items()}
+            for (i, k), r in zip(order, results, strict=True):
+                back[i][k] = r
+            nxt = {}
+            for i in jobs:
+                try:
+                    nxt[i] = pending[i].send(back[i])
+                except StopIteration as done:
+                    out[i] = done.value
+            jobs = nxt
+    return out
+
+
+def _steps(problem: Problem, *, speed_sweep: bool, explain: bool, ceiling: bool, processes: int) -> Any:
+    """:func:`solve`'s steps as a generator: it yields each step's jobs (``_job`` tuples, never an empty list),
+    is sent their results in order, and returns the :class:`ProblemResult`."""
     branches = problem.branches()
-    sols = _solve_branches(problem, branches, processes, fallbacks=False)
-    procs = 1 if problem.verbose else processes
+    sols = yield [_job(problem, _solve_one, problem, False, br) for br in branches]
     if not any(s.success and s.extra.get("fallbacks") != "pending" for s in sols):
         # no branch's default steps succeeded: each such branch's fallbacks (the same steps whatever the
         # multistart, so a larger one still only adds candidates)
-        sols = _each_failed(problem, branches, sols, _fallback_item, procs,
-                            lambda s: s.extra.get("fallbacks") == "pending")
+        sols = yield from _each_failed(problem, branches, sols, _fallback_item,
+                                       lambda s: s.extra.get("fallbacks") == "pending")
     if any(s.success for s in sols):  # each failed branch retried from the solved ones
-        sols = _each_failed(problem, branches, sols, functools.partial(_retry_item, solved=[
-            s for s in sols if s.success]), procs, lambda s: not s.success)
+        sols = yield from _each_failed(problem, branches, sols, functools.partial(_retry_item, solved=[
+            s for s in sols if s.success]), lambda s: not s.success)
     best = best_of(sols)
     if best is not None:
         for s in sols:
             if s.extra.get("fallbacks") == "pending":
                 _not_run(s, best)
     res = ProblemResult(problem, sols, best)
-    if best is None and explain:
-        from hybridopt.solvers.infeasibility import explain as why
-
-        # its re-solves (a relaxed constraint, a leg's distance left free) are read for their optimum only: no
-        # hover ceiling of theirs is reported; their branches shared with a child as this problem's
-        res.infeasibility = why(problem, res, lambda p: solve(p, speed_sweep=False, explain=False, ceiling=False,
-                                                              processes=processes), getattr(problem, "units", "us"))
-    if best is not None and speed_sweep and problem.mission is None:
-        res.speed_sweep = performance_vs_speed(problem, best)
-    if best is not None:
-        for case in problem.off_design:
-            if case.get("sweep"):
-                res.off_design_sweeps[case["name"]] = off_design_sweep(problem, best, case)
+    tail = _tail(problem, res, speed_sweep=speed_sweep, explain=explain, ceiling=ceiling, processes=processes)
+    if tail:
+        for (key, _), value in zip(tail, (yield [job for _, job in tail]), strict=True):
+            if key == "off_design":
+                res.off_design.append(value)
+            elif key.startswith("sweep:"):
+                res.off_design_sweeps[key[len("sweep:"):]] = value
             else:
-                res.off_design.append((case["name"], solve_off_design(problem, best, case)))
-        if problem.rotor_limits and ceiling:  # a problem about conditions: where the design can still hover
-            res.hover_ceiling = hover_ceiling(problem, best)
+                setattr(res, key, value)
     return res
 
 
-def _each_failed(problem: Problem, branches: Sequence[Any], sols: list[Solution], fn: Any, processes: int,
-                 which: Any) -> list[Solution]:
-    """``sols`` with ``fn(problem, (branch, solution))`` in place of each solution that ``which`` selects, shared
-    with a forked child as the branches (:func:`hybridopt.solvers.forked.map_shared`: the same answers)."""
-    from hybridopt.solvers.forked import map_shared
+def _tail(problem: Problem, res: ProblemResult, *, speed_sweep: bool, explain: bool, ceiling: bool,
+          processes: int) -> list[tuple[str, Any]]:
+    """The jobs after the branches, each independent of the others (so shared like the branches): the
+    infeasibility explanation, or the speed sweep, each off-design case and the hover ceiling of the best
+    design; each as (the result's attribute, its job)."""
+    best = res.best
+    if best is None:
+        return [("infeasibility", _job(problem, _explained, problem, res, processes))] if explain else []
+    tail = []
+    if speed_sweep and problem.mission is None:
+        tail.append(("speed_sweep", _job(problem, performance_vs_speed, problem, best)))
+    for case in problem.off_design:
+        if case.get("sweep"):
+            tail.append((f"sweep:{case['name']}", _job(problem, off_design_sweep, problem, best, case)))
+        else:
+            tail.append(("off_design", _job(problem, _named_off_design, problem, best, case)))
+    if problem.rotor_limits and ceiling:  # a problem about conditions: where the design can still hover
+        tail.append(("hover_ceiling", _job(problem, hover_ceiling, problem, best)))
+    return tail
 
+
+def _named_off_design(problem: Problem, design: Solution, case: Mapping[str, Any]) -> tuple[str, Solution]:
+    """(the case's name, :func:`solve_off_design` of it): an entry of ``ProblemResult.off_design``."""
+    return case["name"], solve_off_design(problem, design, case)
+
+
+def _explained(problem: Problem, res: ProblemResult, processes: int) -> dict[str, Any]:
+    """``ProblemResult.infeasibility`` of a result without a feasible branch
+    (:func:`hybridopt.solvers.infeasibility.explain`)."""
+    from hybridopt.solvers.infeasibility import explain as why
+
+    # its re-solves (a relaxed constraint, a leg's distance left free) are read for their optimum only: no hover
+    # ceiling of theirs is reported; their jobs go to the running pool's child where it is idle (this job the
+    # only one of its round), else are solved here (hybridopt.solvers.forked.Pool.map)
+    return why(problem, res, lambda p: solve(p, speed_sweep=False, explain=False, ceiling=False,
+                                             processes=processes), getattr(problem, "units", "us"))
+
+
+def _each_failed(problem: Problem, branches: Sequence[Any], sols: list[Solution], fn: Any, which: Any) -> Any:
+    """``sols`` with ``fn(problem, (branch, solution))`` in place of each solution that ``which`` selects, as
+    one step's jobs of :func:`_steps` (a generator: ``yield from`` it; no jobs where none is selected)."""
     todo = [i for i, s in enumerate(sols) if which(s)]
     out = list(sols)
-    for i, s in zip(todo, map_shared(fn, [(branches[i], sols[i]) for i in todo], problem, processes=processes),
-                    strict=True):
-        out[i] = s
+    if todo:
+        done = yield [_job(problem, fn, problem, (branches[i], sols[i])) for i in todo]
+        for i, s in zip(todo, done, strict=True):
+            out[i] = s
     return out
 
 

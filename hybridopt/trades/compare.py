@@ -14,7 +14,7 @@ import numpy as np
 
 from hybridopt.output.result import ProblemResult
 from hybridopt.trades.archmap import winner
-from hybridopt.trades.uncertainty import solve
+from hybridopt.trades.uncertainty import solve_all
 
 #: the winner is clear when its objective is better by at least this many standard deviations of the difference
 #: (first order: the runner-up is better with a probability below 2.3 %)
@@ -65,8 +65,10 @@ class ComparisonResult:
 
 
 def solve_comparison(cmp: Any, *, speed_sweep: bool = True, processes: int = 1) -> ComparisonResult:
-    """Solve every architecture of ``cmp`` for the shared mission, objective and constraints; ``processes`` 2:
-    half of each architecture's branches solved by a forked child meanwhile (the same solutions,
-    :func:`hybridopt.solvers.orchestrator.solve`; ``hybridopt solve`` does on a free CPU)."""
-    return ComparisonResult(cmp, {a: solve(p, speed_sweep=speed_sweep, processes=processes)
-                                  for a, p in cmp.problems.items()})
+    """Solve every architecture of ``cmp`` for the shared mission, objective and constraints, their steps as one
+    job list per round over all architectures (:func:`hybridopt.trades.uncertainty.solve_all`): each
+    architecture's answer is the solve of its problem alone; ``processes`` 2: each round's jobs shared with one
+    forked child (the same solutions; ``hybridopt solve`` does on a free CPU)."""
+    names = list(cmp.problems)
+    results = solve_all([cmp.problems[a] for a in names], speed_sweep=speed_sweep, processes=processes)
+    return ComparisonResult(cmp, dict(zip(names, results, strict=True)))

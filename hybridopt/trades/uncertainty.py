@@ -212,9 +212,22 @@ def solve(problem: Any, **kw: Any) -> Any:
     :func:`hybridopt.solve` call): a chance constraint posed first order on the best branch
     (:func:`solve_with_chance`), and a first-order sigma on every output of every branch (:func:`attach`).
     ``kw``: passed to the orchestrator's solve. The solve layer knows nothing of uncertainty (it sits below)."""
-    if problem.chance:
-        return solve_with_chance(problem)
-    res = api.solve(problem, **kw)
-    if problem.uncertainty is not None:
-        attach(problem, res)
-    return res
+    return solve_all([problem], **kw)[0]
+
+
+def solve_all(problems: Sequence[Any], **kw: Any) -> list[Any]:
+    """:func:`solve` of each problem (a comparison's architectures): those without a chance constraint solved
+    together, their steps pooled (:func:`hybridopt.solvers.orchestrator.solve_all`: each result its own
+    solve's), each with its uncertainty attached; a chance constraint's design solved alone."""
+    plain = [p for p in problems if not p.chance]
+    solved = dict(zip(map(id, plain), api.solve_all(plain, **kw), strict=True)) if plain else {}
+    out = []
+    for problem in problems:
+        if problem.chance:
+            out.append(solve_with_chance(problem))
+            continue
+        res = solved[id(problem)]
+        if problem.uncertainty is not None:
+            attach(problem, res)
+        out.append(res)
+    return out

@@ -44,3 +44,9 @@ def stop() -> None:
         _STATE["stream"].write("\r\x1b[K")
         _STATE["stream"].flush()
     _STATE.update(t0=None, shown=False)
+
+
+def mute() -> None:
+    """No notes from this process (a forked child: the parent's line says what the command does and is the one
+    :func:`stop` clears)."""
+    _STATE.update(t0=None, shown=False)
