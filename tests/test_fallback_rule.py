@@ -1,6 +1,7 @@
 """The fallbacks of a branch run only where no branch of the problem is feasible (issue 29, L2 of the lead's
-brief): every branch's default steps first, then the fallbacks where none succeeded, then the retries from the
-solved branches. A branch left without them says so; the answer is the same with one process or two."""
+brief): every branch's default steps first, then the fallbacks where none succeeded; a failed branch beside a
+feasible one gets neither fallbacks nor a retry from the solved branches and says so; the answer is the same
+with one process or two."""
 
 from __future__ import annotations
 
@@ -58,14 +59,13 @@ def _answers(res):
 
 
 def test_a_branch_beside_a_feasible_one_runs_no_fallback_and_says_so(failing, monkeypatch):
-    """X's default steps fail, H's succeed: X's fallbacks are not run; its retry from H's solution (capped at
-    1 iteration here, so that it fails too) leaves it infeasible, its reason and the summary naming the rule.
-    H is the answer, the same as with nothing failing (1e-9), and processes 2 gives the same solutions."""
+    """X's default steps fail, H's succeed: neither X's fallbacks nor a retry from H's solution are run
+    (``api.NO_RETRY``); X is left infeasible, its reason and the summary naming the rule. H is the answer, the
+    same as with nothing failing (1e-9), and processes 2 gives the same solutions."""
     problem = problem_from_dict(SPEC)
     api.clear_cache()
     plain = api.solve(problem, speed_sweep=False, ceiling=False)
     ran = failing("X")
-    monkeypatch.setitem(solving.ROLE_MAX_ITER, "retry", 1)
     calls: dict[str, int] = {}  # IPOPT solves per branch, counted at the solver
     solve = Solver.solve
 
@@ -77,12 +77,13 @@ def test_a_branch_beside_a_feasible_one_runs_no_fallback_and_says_so(failing, mo
     res = api.solve(problem, speed_sweep=False, ceiling=False)
     h, x = res.solutions
     assert ran == [] and not x.success and h.success
-    # the branch's solves: every IPOPT run of its first pass and of its retry
+    # the branch's solves: every IPOPT run of its first pass, nothing after it
     assert (h.extra["solves"], x.extra["solves"]) == (calls["ic_engine [H-type]"], calls["ic_engine [X-type]"])
-    assert x.extra["solves"] == 5  # measured on this problem
-    assert x.extra["fallbacks"] == "not run: branch H-type is feasible"
-    assert x.extra["reason"].endswith("no start succeeded, fallbacks not run: branch H-type is feasible")
-    assert "no start succeeded; fallbacks not run: branch H-type is feasible" in summary(res)
+    assert x.extra["solves"] == 4  # measured on this problem (5 with the retry, before api.NO_RETRY)
+    why = "not run (nor a retry from another branch's solution): branch H-type is feasible"
+    assert x.extra["fallbacks"] == why
+    assert x.extra["reason"].endswith(f"no start succeeded, fallbacks {why}")
+    assert f"no start succeeded; fallbacks {why}" in summary(res)
     assert res.best.objective == pytest.approx(plain.best.objective, rel=1e-9)
     api.clear_cache()
     assert _answers(api.solve(problem, speed_sweep=False, ceiling=False, processes=2)) == _answers(res)

@@ -193,11 +193,11 @@ def test_map_shared_gives_each_item_once_in_order_from_both_processes():
     assert forked.map_shared(_pid_and_square, [5], 2, processes=2) == [(os.getpid(), 50)]
 
 
-def test_failed_branches_retried_by_a_child_are_the_serial_retries(monkeypatch):
-    """``processes=2`` with failed branches: their retries from the solved branches' values
-    (``orchestrator._retry_from``) shared with a forked child, each the serial retry bit for bit, in branch
-    order. The failures are made here (the second and fourth branch of the Section 5 hybrid said infeasible
-    without a solve); the retries are real solves."""
+def test_failed_branches_beside_solved_ones_are_the_serial_answers_with_a_child(monkeypatch):
+    """``processes=2`` with failed branches (the second and fourth branch of the Section 5 hybrid said infeasible
+    without a solve, as a branch no design of which meets a requirement) beside solved ones: no retry from the
+    solved branches' values (``orchestrator.NO_RETRY``), their reasons as given, every branch the serial one's
+    bit for bit, in branch order."""
     from hybridopt.inputs.safety import infeasible_solution
 
     solve_branch = api.solve_branch
@@ -213,11 +213,12 @@ def test_failed_branches_retried_by_a_child_are_the_serial_retries(monkeypatch):
     parallel = api.solve(problem, processes=2, speed_sweep=False)
     api.clear_cache()
     serial = api.solve(problem, speed_sweep=False)
-    retried = [s for s in serial.solutions if s.extra.get("start") == "from another branch's solution"]
-    assert len(retried) == 2 and all(s.success for s in retried)
+    failed = [s for s in serial.solutions if not s.success]
+    assert len(failed) == 2 and all(s.extra == {"reason": "made to fail by the test", "starts": 0} for s in failed)
     for a, b in zip(parallel.solutions, serial.solutions, strict=True):
-        assert (a.branch, a.status, a.iterations, a.objective) == (b.branch, b.status, b.iterations, b.objective)
-        assert dict(a.values) == dict(b.values) and a.extra.get("start") == b.extra.get("start")
+        assert (a.branch, a.status, a.iterations, str(a.objective)) == (b.branch, b.status, b.iterations,
+                                                                         str(b.objective))  # nan: failed
+        assert dict(a.values) == dict(b.values) and a.extra.get("reason") == b.extra.get("reason")
 
 
 def _dies_in_the_child(parent: int, marker: str, x: int) -> tuple[int, int]:

@@ -7,10 +7,12 @@ Two jobs are cut out of the command's critical path this way:
   imports the plotting modules while the parent builds and solves, then receives one job (the pickled result,
   a few kB), draws the figures and returns the paths written (or the exception raised, re-raised in the
   parent). The same functions on the same values: the same files, each written atomically by the child;
-- **the branches** (:func:`hybridopt.solvers.orchestrator.solve` with ``processes=2``): a child forked at the start
-  and the parent take the branches one at a time (:func:`map_shared`: the parent from the front, the child from
-  the back), the child returns its solutions (pickled as plain values): the same builds from the same starts,
-  so the same solutions. The retries of failed branches are shared the same way.
+- **the steps of a solve** (:func:`hybridopt.solvers.orchestrator.solve` and ``solve_all``, a comparison's
+  architectures together, with ``processes=2``): one child (:class:`Pool`, forked at the first list of two or
+  more jobs and kept for the later ones, so that its solver builds serve them) and the parent take each
+  round's jobs one at a time (the branches of every problem, then their fallbacks, then the explanations,
+  off-design cases and hover ceilings; the parent from the front, the child from the back), the child returns
+  its results (pickled as plain values): the same builds from the same starts, so the same solutions.
 
 Where a child cannot help, the parent does the work itself, exactly as before: off Linux, no free CPU (one
 CPU, or other processes' tasks runnable on every other CPU: :func:`free_cpu`), a job that does not pickle, a

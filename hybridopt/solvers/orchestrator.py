@@ -330,15 +330,15 @@ def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, p
     """Solve every branch of ``problem`` and pick the best; optionally sweep speed at the best design.
 
     Every branch's default steps first (its starts and families, :func:`solve_branch` without fallbacks); only
-    where none of them solved any branch, the fallbacks of each branch (:func:`solve_fallbacks`); then a branch
-    that nothing of its own solves is retried from the other branches' solutions before it is reported
-    infeasible or failed (a feasible problem must not be called infeasible for a poor start). A branch left
-    without fallbacks says so in ``extra["fallbacks"]`` and its reason ("not run: branch ... is feasible"). Where
-    no branch is feasible and ``explain``, ``infeasibility`` says why in words: each user constraint with the
-    best value the others allow (one more solve per constraint), else the physical limits met. ``processes``
-    2: each of these steps' jobs (the branches, then the fallbacks or the retries, then the explanation, the
-    speed sweep, the off-design cases and the hover ceiling) shared with one forked child (the same solutions
-    whatever the split, :func:`solve_all`; ``hybridopt solve`` does).
+    where none of them solved any branch, the fallbacks of each branch (:func:`solve_fallbacks`), so that a
+    feasible problem is not called infeasible for a poor start. A failed branch beside a feasible one gets no
+    further solve (neither fallbacks nor a retry from the solved branches' values, :data:`NO_RETRY`) and says so
+    in its reason (and ``extra["fallbacks"]``: "not run (...): branch ... is feasible"). Where no branch is
+    feasible and ``explain``, ``infeasibility`` says why in words: each user constraint with the best value
+    the others allow (one more solve per constraint), else the physical limits met. ``processes`` 2: each of
+    these steps' jobs (the branches, then the fallbacks, then the explanation, the speed sweep, the off-design
+    cases and the hover ceiling) shared with one forked child (the same solutions whatever the split,
+    :func:`solve_all`; ``hybridopt solve`` does).
     ``ceiling`` False: no hover ceiling (a campaign's alternatives need only the optimum)."""
     return solve_all([problem], speed_sweep=speed_sweep, explain=explain, processes=processes, ceiling=ceiling)[0]
 
@@ -390,13 +390,10 @@ def _steps(problem: Problem, *, speed_sweep: bool, explain: bool, ceiling: bool,
         # multistart, so a larger one still only adds candidates)
         sols = yield from _each_failed(problem, branches, sols, _fallback_item,
                                        lambda s: s.extra.get("fallbacks") == "pending")
-    if any(s.success for s in sols):  # each failed branch retried from the solved ones
-        sols = yield from _each_failed(problem, branches, sols, functools.partial(_retry_item, solved=[
-            s for s in sols if s.success]), lambda s: not s.success)
     best = best_of(sols)
-    if best is not None:
+    if best is not None:  # a branch nothing of its own solved, beside a feasible one: no more solves (_not_run)
         for s in sols:
-            if s.extra.get("fallbacks") == "pending":
+            if not s.success:
                 _not_run(s, best)
     res = ProblemResult(problem, sols, best)
     tail = _tail(problem, res, speed_sweep=speed_sweep, explain=explain, ceiling=ceiling, processes=processes)
@@ -461,25 +458,31 @@ def _each_failed(problem: Problem, branches: Sequence[Any], sols: list[Solution]
     return out
 
 
+#: why a failed branch beside a feasible one is not retried from the solved branches' values
+#: (:func:`_retry_from`): where the retry ran (before issue 29's pool), none of 537 on 1229 campaign problems
+#: succeeded (results/strategy_evidence.md), nor any of the retries of issue 29's two-leg comparison and of
+#: campaign problems rng [29, 0..] (docs/solve-strategy.md)
+NO_RETRY = "nor a retry from another branch's solution"
+
+
 def _not_run(sol: Solution, best: Solution) -> None:
-    """Say why a branch no default step solved had no fallbacks: another branch is feasible (the rule of
-    :func:`solve`: on the campaign of issue 29 a fallback never found a problem's answer beside a feasible
-    branch)."""
-    why = f"not run: branch {best.branch} is feasible"
-    sol.extra["fallbacks"] = why
-    if not sol.success:
+    """Say why a failed branch had no further solves: another branch is feasible. Its fallbacks, where its
+    default steps failed ("pending": the rule of :func:`solve`: on the campaign of issue 29 a fallback never
+    found a problem's answer beside a feasible branch), and the retry from the solved branches (:data:`NO_RETRY`),
+    not run."""
+    why = f"not run ({NO_RETRY}): branch {best.branch} is feasible"
+    if sol.extra.get("fallbacks") == "pending":
+        sol.extra["fallbacks"] = why
         sol.extra["reason"] = f"{sol.extra.get('reason') or solving.reason(sol)}; no start succeeded, fallbacks {why}"
-
-
-def _retry_item(problem: Problem, item: tuple[Any, Solution], *, solved: Sequence[Solution]) -> Solution:
-    """:func:`_retry_from` of ``item`` (branch, its failed solution) in :func:`hybridopt.solvers.forked.map_shared`'s
-    argument order."""
-    return _retry_from(problem, item[0], item[1], solved)
+    elif sol.extra.get("fallbacks") == "run":  # its fallbacks failed; another branch's succeeded
+        sol.extra["reason"] = (f"{sol.extra.get('reason') or solving.reason(sol)}; no start or fallback succeeded, "
+                               f"{NO_RETRY} ({best.branch}): not run")
 
 
 def _retry_from(problem: Problem, branch: Any, failed: Solution, solved: Sequence[Solution]) -> Solution:
     """Re-solve a failed branch from the solved branches' values (shared unknowns by name); its starts, IPOPT
-    solves and wall time added to the branch's."""
+    solves and wall time added to the branch's. Not a step of :func:`solve` (:data:`NO_RETRY`): the
+    counterfactual of ``benchmarks/strategy_evidence.py``."""
     t0 = time.perf_counter()
     solver = problem_solver(problem, branch)
     n0 = solver.solves_made()
