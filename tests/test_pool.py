@@ -121,3 +121,41 @@ def _nested(tag: int) -> tuple[int, int, list[tuple[int, int]]]:
 
     time.sleep(0.05)  # long enough that the child takes items too
     return os.getpid(), tag, forked.map_shared(_pid_of, [1, 2, 3], processes=2)
+
+
+#: an IC engine (one branch) at 1500 m ISA+15 with two off-design cases: after the branch, three jobs of one
+#: round (the two cases and the hover ceiling)
+OFF_DESIGN = {"architecture": "ic_engine", "payload": "300 lb", "branches": {"layout": "X"},
+              "conditions": {"altitude": "1500 m", "temperature_offset": "15 K"},
+              "design": {"fuel_mass": {"min": "1 lb", "max": "200 lb", "initial": "15 lb"}},
+              "mission": [{"hover": "2 min"}, {"cruise": {"distance": "10 mi", "name": "outbound"}},
+                          {"hover": "1 min"}],
+              "objective": "gross_mass",
+              "off_design": [{"name": "light", "payload": "200 lb", "mission": [{"cruise": {"distance": "max"}}],
+                              "objective": "range"},
+                             {"name": "high", "mission": [{"hover": "1 min"}, {"cruise": "5 mi"}],
+                              "conditions": {"altitude": "2000 m"}}]}
+
+
+@pytest.mark.skipif(not hasattr(os, "fork") or forked._cpus() < 2, reason="a child needs fork and two CPUs")
+def test_the_jobs_after_the_branches_are_shared_and_the_serial_ones(children, monkeypatch):
+    """One problem's off-design cases and hover ceiling: one round of three jobs shared with the child (its only
+    list: the single branch runs here, no child for it), each result the serial one's bit for bit."""
+    from hybridopt.inputs.problem import problem_from_dict
+
+    problem = problem_from_dict(OFF_DESIGN)
+    rounds = []
+    real_map = forked.Pool.map
+    monkeypatch.setattr(forked.Pool, "map", lambda self, fn, items, *a: rounds.append((len(items), self.shared))
+                        or real_map(self, fn, items, *a))
+    api.clear_cache()
+    parallel = api.solve(problem, speed_sweep=False, processes=2)
+    assert rounds == [(1, 0), (3, 0)] and len(children) == 1
+    api.clear_cache()
+    serial = api.solve(problem, speed_sweep=False)
+    assert [n for n, _ in parallel.off_design] == ["light", "high"]
+    for (n, a), (m, b) in zip(parallel.off_design, serial.off_design, strict=True):
+        assert (n, a.status, a.objective, dict(a.values)) == (m, b.status, b.objective, dict(b.values))
+        assert a.success
+    assert parallel.hover_ceiling == serial.hover_ceiling and serial.hover_ceiling["altitude"] > 1500.0
+    assert _answer(parallel) == _answer(serial)
