@@ -228,6 +228,18 @@ def started(enabled: bool = True) -> Iterator[Forked | None]:
             plotter.close()
 
 
+def _reply(fn: Callable[..., Any], *args: Any) -> bytes:  # pragma: no cover (runs in a child)
+    """The pickled reply of a child's job ``fn(*args)``: ("ok", its result) or ("error", the exception raised)."""
+    try:
+        reply: tuple[str, Any] = ("ok", fn(*args))
+    except Exception as e:
+        reply = ("error", e)
+    try:
+        return pickle.dumps(reply)
+    except Exception:
+        return pickle.dumps(("error", RuntimeError(f"the child's job failed: {reply[1]!r}")))
+
+
 def _child(jobs: int, replies: int, imports: tuple[str, ...]) -> None:  # pragma: no cover (runs in the child)
     """Import ``imports``, wait for one job, run it, send back its result or exception, exit."""
     code = 0
@@ -238,15 +250,7 @@ def _child(jobs: int, replies: int, imports: tuple[str, ...]) -> None:  # pragma
         data = _read_all(jobs)
         if data:
             fn, args = pickle.loads(data)
-            try:
-                reply = ("ok", fn(*args))
-            except Exception as e:
-                reply = ("error", e)
-            try:
-                payload = pickle.dumps(reply)
-            except Exception:
-                payload = pickle.dumps(("error", RuntimeError(f"the child's job failed: {reply[1]!r}")))
-            _write_all(replies, payload)
+            _write_all(replies, _reply(fn, *args))
     except BaseException:  # an interrupt or a broken pipe: the parent reports it
         code = 1
     finally:
@@ -343,7 +347,7 @@ class Pool:
         try:
             _send_frame(self.child._jobs, data)
             done = _take_all(fn, items, args, self._turns, front=True)
-            activity.note(f"waiting for the second process ({len(items) - len(done)} of {len(items)} jobs)")
+            activity.note(f"waiting for the second process (it took {len(items) - len(done)} of {len(items)} jobs)")
             reply = _recv_frame(self.child._replies)
         except OSError:
             reply = None
@@ -393,15 +397,7 @@ def _serve(jobs: int, replies: int, turns: Any) -> None:  # pragma: no cover (ru
     activity.mute()
     while (data := _recv_frame(jobs)) is not None:
         fn, items, args = pickle.loads(data)
-        try:
-            reply: tuple[str, Any] = ("ok", _take_all(fn, items, args, turns))
-        except Exception as e:
-            reply = ("error", e)
-        try:
-            payload = pickle.dumps(reply)
-        except Exception:
-            payload = pickle.dumps(("error", RuntimeError(f"the child's job failed: {reply[1]!r}")))
-        _send_frame(replies, payload)
+        _send_frame(replies, _reply(_take_all, fn, items, args, turns))
     os._exit(0)
 
 
