@@ -1,6 +1,9 @@
 """Where the two processes of a solve go (issue 29, docs/solve-strategy.md "Two processes"): each round of
 :func:`hybridopt.solvers.orchestrator.solve_all` (its jobs and wall time), the cost of the pool's child (the
-fork, a list's pickling), serially and with ``processes=2``, cold (an empty solver cache), in one run:
+fork, a list's pickling), serially and with ``processes=2``, cold (an empty solver cache), in one run; beside
+the walls, each process's CPU time and what the two-process run would take with each process on a free core
+(this process's CPU time plus, per shared list, the child's CPU time beyond this process's share: a loaded
+machine's walls say little about two processes):
 
 - the three-architecture comparison of ``benchmarks/trust.py`` TWO_LEGS, and the same with the series hybrid's
   battery share fixed at 0 (``--no-battery``: the hybrid's battery-assist family removed, what a cheaper
@@ -19,6 +22,7 @@ import os
 import pickle
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -34,6 +38,9 @@ from hybridopt.solvers import orchestrator as api  # noqa: E402
 from hybridopt.trades.compare import solve_comparison  # noqa: E402
 
 _ROUNDS: list[tuple[int, float, bool]] = []  # (jobs, wall s, shared with the child)
+#: the CPU seconds each process spent on its share of each shared list (forked._take_all), by list: the child
+#: writes its own to the file (its memory is its own), the parent here
+_CPU = {"file": tempfile.NamedTemporaryFile("w", delete=False, suffix=".cpu").name, "parent": os.getpid(), "n": 0}
 
 
 def _recorded(real):
@@ -45,7 +52,32 @@ def _recorded(real):
     return run
 
 
+def _cpu_counted(real):
+    def run(*a, **kw):
+        c0 = time.process_time()
+        out = real(*a, **kw)
+        with open(_CPU["file"], "a") as f:
+            f.write(f"{'P' if os.getpid() == _CPU['parent'] else 'C'} {_CPU['n']} {time.process_time() - c0}\n")
+        _CPU["n"] += 1  # the same count in both processes: the child is forked between two lists
+        return out
+    return run
+
+
 forked.Pool.map = _recorded(forked.Pool.map)
+forked._take_all = _cpu_counted(forked._take_all)
+
+
+def _on_free_cores(parent_cpu: float) -> tuple[float, float]:
+    """(the child's CPU s, the wall the run would take with each process on a free core: this process's CPU
+    time plus, per shared list, what the child worked beyond this process's share) from :data:`_CPU`'s file."""
+    shares: dict[str, dict[int, float]] = {"P": {}, "C": {}}
+    with open(_CPU["file"]) as f:
+        for line in f:
+            who, i, cpu = line.split()
+            shares[who][int(i)] = float(cpu)
+    open(_CPU["file"], "w").close()
+    child = shares["C"]
+    return sum(child.values()), parent_cpu + sum(max(0.0, c - shares["P"].get(i, 0.0)) for i, c in child.items())
 
 
 def _cases(no_battery: bool) -> dict[str, object]:
@@ -66,17 +98,23 @@ def _answers(res: object) -> list[tuple[object, ...]]:
 def measure(name: str, solve, repeats: int) -> None:
     """Serial and two-process walls, interleaved, the rounds of the last two-process run, the answers equal."""
     walls: dict[int, list[float]] = {1: [], 2: []}
+    free: list[tuple[float, float, float]] = []  # (this process's CPU s, the child's, the free-core estimate)
     answers: dict[int, object] = {}
     for _ in range(repeats):
         for p in (1, 2):
             api.clear_cache()
             _ROUNDS.clear()
-            t0 = time.perf_counter()
+            c0, t0 = time.process_time(), time.perf_counter()
             answers[p] = _answers(solve(p))
             walls[p].append(time.perf_counter() - t0)
+            cpu = time.process_time() - c0
+            if p == 2:
+                free.append((cpu, *_on_free_cores(cpu)))
     serial, two = statistics.median(walls[1]), statistics.median(walls[2])
+    cpu, child, est = (statistics.median(f[i] for f in free) for i in range(3))
     print(f"{name}: serial {serial:.2f} s, 2 processes {two:.2f} s ({serial / two:.2f}x); answers equal: "
-          f"{answers[1] == answers[2]}")
+          f"{answers[1] == answers[2]}; CPU s this process {cpu:.2f}, the child {child:.2f}: on two free cores "
+          f"about {est:.2f} s")
     for i, (n, wall, shared) in enumerate(_ROUNDS):
         print(f"  round {i + 1}: {n} jobs, {wall:.2f} s{' (shared)' if shared else ''}")
 
