@@ -309,15 +309,21 @@ def _solve_one(problem: Problem, fallbacks: bool, branch: Any) -> Solution:
     return solve_branch(problem, branch, fallbacks=fallbacks)
 
 
-#: the expected relative cost of a branch's first pass by architecture (the order of a pooled job list only,
-#: heaviest first: never an answer): issue 29's two-leg comparison, serial wall per branch, series hybrid
-#: 3.3-4.9 s, battery-electric 0.7-1.9 s (fallbacks in), IC engine 0.07 s
-_WEIGHT = {"series_hybrid": 40.0, "battery_electric": 10.0, "ic_engine": 1.0}
+#: the expected cost [s] of a job by architecture and kind (the order of a pooled list only, heaviest first,
+#: never an answer): CPU seconds per job measured on issue 29's two-leg comparison (benchmarks/trust.py
+#: TWO_LEGS: a series-hybrid branch 2.5-5.1 s, its hover ceiling 0.6 s; a battery-electric branch 0.2 s, its
+#: fallbacks 0.5-1.8 s; an IC-engine branch 0.2 s, its ceiling 0.25 s), else the architecture's branch cost
+#: (an explanation: a few solves of the problem)
+_COST = {("series_hybrid", "branch"): 4.0, ("series_hybrid", "ceiling"): 0.6,
+         ("battery_electric", "branch"): 0.2, ("battery_electric", "fallbacks"): 1.2,
+         ("ic_engine", "branch"): 0.2, ("ic_engine", "ceiling"): 0.25}
 
 
-def _job(problem: Problem, fn: Any, *args: Any) -> tuple[float, Any, tuple[Any, ...]]:
-    """A job of a pooled list: (expected cost, a module-level function, its picklable arguments)."""
-    return _WEIGHT.get(problem.architecture, 10.0), fn, args
+def _job(problem: Problem, kind: str, fn: Any, *args: Any) -> tuple[float, Any, tuple[Any, ...]]:
+    """A job of a pooled list: (its expected cost, :data:`_COST`; a module-level function; its picklable
+    arguments)."""
+    arch = problem.architecture
+    return _COST.get((arch, kind), _COST.get((arch, "branch"), 1.0)), fn, args
 
 
 def _run_job(job: tuple[float, Any, tuple[Any, ...]]) -> Any:
@@ -384,11 +390,11 @@ def _steps(problem: Problem, *, speed_sweep: bool, explain: bool, ceiling: bool,
     """:func:`solve`'s steps as a generator: it yields each step's jobs (``_job`` tuples, never an empty list),
     is sent their results in order, and returns the :class:`ProblemResult`."""
     branches = problem.branches()
-    sols = yield [_job(problem, _solve_one, problem, False, br) for br in branches]
+    sols = yield [_job(problem, "branch", _solve_one, problem, False, br) for br in branches]
     if not any(s.success and s.extra.get("fallbacks") != "pending" for s in sols):
         # no branch's default steps succeeded: each such branch's fallbacks (the same steps whatever the
         # multistart, so a larger one still only adds candidates)
-        sols = yield from _each_failed(problem, branches, sols, _fallback_item,
+        sols = yield from _each_failed(problem, branches, sols, "fallbacks", _fallback_item,
                                        lambda s: s.extra.get("fallbacks") == "pending")
     best = best_of(sols)
     if best is not None:  # a branch nothing of its own solved, beside a feasible one: no more solves (_not_run)
@@ -415,17 +421,17 @@ def _tail(problem: Problem, res: ProblemResult, *, speed_sweep: bool, explain: b
     design; each as (the result's attribute, its job)."""
     best = res.best
     if best is None:
-        return [("infeasibility", _job(problem, _explained, problem, res, processes))] if explain else []
+        return [("infeasibility", _job(problem, "explanation", _explained, problem, res, processes))] if explain else []
     tail = []
     if speed_sweep and problem.mission is None:
-        tail.append(("speed_sweep", _job(problem, performance_vs_speed, problem, best)))
+        tail.append(("speed_sweep", _job(problem, "speed_sweep", performance_vs_speed, problem, best)))
     for case in problem.off_design:
         if case.get("sweep"):
-            tail.append((f"sweep:{case['name']}", _job(problem, off_design_sweep, problem, best, case)))
+            tail.append((f"sweep:{case['name']}", _job(problem, "off_design", off_design_sweep, problem, best, case)))
         else:
-            tail.append(("off_design", _job(problem, _named_off_design, problem, best, case)))
+            tail.append(("off_design", _job(problem, "off_design", _named_off_design, problem, best, case)))
     if problem.rotor_limits and ceiling:  # a problem about conditions: where the design can still hover
-        tail.append(("hover_ceiling", _job(problem, hover_ceiling, problem, best)))
+        tail.append(("hover_ceiling", _job(problem, "ceiling", hover_ceiling, problem, best)))
     return tail
 
 
@@ -446,13 +452,14 @@ def _explained(problem: Problem, res: ProblemResult, processes: int) -> dict[str
                                              processes=processes), getattr(problem, "units", "us"))
 
 
-def _each_failed(problem: Problem, branches: Sequence[Any], sols: list[Solution], fn: Any, which: Any) -> Any:
+def _each_failed(problem: Problem, branches: Sequence[Any], sols: list[Solution], kind: str, fn: Any,
+                 which: Any) -> Any:
     """``sols`` with ``fn(problem, (branch, solution))`` in place of each solution that ``which`` selects, as
     one step's jobs of :func:`_steps` (a generator: ``yield from`` it; no jobs where none is selected)."""
     todo = [i for i, s in enumerate(sols) if which(s)]
     out = list(sols)
     if todo:
-        done = yield [_job(problem, fn, problem, (branches[i], sols[i])) for i in todo]
+        done = yield [_job(problem, kind, fn, problem, (branches[i], sols[i])) for i in todo]
         for i, s in zip(todo, done, strict=True):
             out[i] = s
     return out
