@@ -4,7 +4,8 @@ builds and IPOPT instance compiles beside them, and the rest (Python).
 Roles (:mod:`hybridopt.solvers.strategy`, :mod:`hybridopt.solvers.orchestrator`): ``main`` (the default starts,
 the deferred one, the restart from an iteration limit), ``family`` (a family's fixed bounds, e.g. the series
 hybrid's "no battery"), ``freed`` (the problem re-solved from a family's optimum), ``fallback`` (redrawn starts,
-the walk up in payload), ``retry`` (a failed branch from the solved branches' values), ``ceiling`` (the hover
+the walk up in payload), ``retry`` (a failed branch from the solved branches' values: no longer a step of the solve,
+``orchestrator.NO_RETRY``), ``ceiling`` (the hover
 ceiling's bisection), ``neighbour`` (a study point from its neighbour's solution: the second candidate of a
 point that is a problem of its own, every solve of any other point: the map's IC-engine and battery-electric
 cells). Serial,
