@@ -371,7 +371,8 @@ def _drive(steps: list[Any], processes: int) -> list[ProblemResult]:
     jobs = {i: next(g) for i, g in pending.items()}
     with pooled(processes) as pool:
         while jobs:
-            order = sorted(((i, k) for i in jobs for k in range(len(jobs[i]))), key=lambda ik: -jobs[ik[0]][ik[1]][0])
+            order = _dealt(sorted(((i, k) for i in jobs for k in range(len(jobs[i]))),
+                                  key=lambda ik: -jobs[ik[0]][ik[1]][0]))
             results = pool.map(_run_job, [jobs[i][k] for i, k in order])
             back: dict[int, list[Any]] = {i: [None] * len(js) for i, js in jobs.items()}
             for (i, k), r in zip(order, results, strict=True):
@@ -384,6 +385,12 @@ def _drive(steps: list[Any], processes: int) -> list[ProblemResult]:
                     out[i] = done.value
             jobs = nxt
     return out
+
+
+def _dealt(heaviest_first: list[Any]) -> list[Any]:
+    """A list taken from both ends (the parent from the front, the child from the back) in which each process
+    takes the heaviest job left to it first: the jobs dealt in turn to the front and to the back."""
+    return heaviest_first[::2] + heaviest_first[1::2][::-1]
 
 
 def _steps(problem: Problem, *, speed_sweep: bool, explain: bool, ceiling: bool, processes: int) -> Any:
