@@ -304,24 +304,31 @@ def solve_branches(problem: Problem, branches: Sequence[Any]) -> list[Solution]:
     return [solve_branch(problem, br) for br in branches]
 
 
-def _solve_branches(problem: Problem, branches: Sequence[Any], processes: int, fallbacks: bool = True
-                    ) -> list[Solution]:
-    """The branches' solutions; with ``processes`` 2, shared with a forked child meanwhile, each taking the next
-    branch as it finishes one, the parent from the front, the child from the back
-    (:func:`hybridopt.solvers.forked.map_shared`): the same builds from the same
-    starts, so the same solutions, the branches' wall time about halved on two free CPUs (the caller decides
-    whether one is: ``hybridopt solve`` by :func:`hybridopt.solvers.forked.free_cpu`). Serial where a child
-    cannot help (one branch, IPOPT output asked for, off Linux) or cannot answer."""
-    if processes < 2 or len(branches) < 2 or problem.verbose:
-        return [solve_branch(problem, br, fallbacks=fallbacks) for br in branches]
-    from hybridopt.solvers.forked import map_shared
-
-    return map_shared(_solve_one, list(branches), problem, fallbacks, processes=processes)
-
-
 def _solve_one(problem: Problem, fallbacks: bool, branch: Any) -> Solution:
-    """:func:`solve_branch` with the arguments in :func:`hybridopt.solvers.forked.map_shared`'s order."""
+    """:func:`solve_branch` with the arguments in a job's order."""
     return solve_branch(problem, branch, fallbacks=fallbacks)
+
+
+#: the expected cost [s] of a job by architecture and kind (the order of a pooled list only, heaviest first,
+#: never an answer): CPU seconds per job measured on issue 29's two-leg comparison (benchmarks/trust.py
+#: TWO_LEGS: a series-hybrid branch 2.5-5.1 s, its hover ceiling 0.6 s; a battery-electric branch 0.2 s, its
+#: fallbacks 0.5-1.8 s; an IC-engine branch 0.2 s, its ceiling 0.25 s), else the architecture's branch cost
+#: (an explanation: a few solves of the problem)
+_COST = {("series_hybrid", "branch"): 4.0, ("series_hybrid", "ceiling"): 0.6,
+         ("battery_electric", "branch"): 0.2, ("battery_electric", "fallbacks"): 1.2,
+         ("ic_engine", "branch"): 0.2, ("ic_engine", "ceiling"): 0.25}
+
+
+def _job(problem: Problem, kind: str, fn: Any, *args: Any) -> tuple[float, Any, tuple[Any, ...]]:
+    """A job of a pooled list: (its expected cost, :data:`_COST`; a module-level function; its picklable
+    arguments)."""
+    arch = problem.architecture
+    return _COST.get((arch, kind), _COST.get((arch, "branch"), 1.0)), fn, args
+
+
+def _run_job(job: tuple[float, Any, tuple[Any, ...]]) -> Any:
+    """One job of :func:`_drive`'s list, in whichever process takes it."""
+    return job[1](*job[2])
 
 
 def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, processes: int = 1,
@@ -329,86 +336,167 @@ def solve(problem: Problem, *, speed_sweep: bool = True, explain: bool = True, p
     """Solve every branch of ``problem`` and pick the best; optionally sweep speed at the best design.
 
     Every branch's default steps first (its starts and families, :func:`solve_branch` without fallbacks); only
-    where none of them solved any branch, the fallbacks of each branch (:func:`solve_fallbacks`); then a branch
-    that nothing of its own solves is retried from the other branches' solutions before it is reported
-    infeasible or failed (a feasible problem must not be called infeasible for a poor start). A branch left
-    without fallbacks says so in ``extra["fallbacks"]`` and its reason ("not run: branch ... is feasible"). Where
-    no branch is feasible and ``explain``, ``infeasibility`` says why in words: each user constraint with the
-    best value the others allow (one more solve per constraint), else the physical limits met. ``processes``
-    2: the branches, then the fallbacks and the retries of the failed ones, shared with a forked child (the same
-    solutions whatever the split;
-    ``hybridopt solve`` does).
+    where none of them solved any branch, the fallbacks of each branch (:func:`solve_fallbacks`), so that a
+    feasible problem is not called infeasible for a poor start. A failed branch beside a feasible one gets no
+    further solve (neither fallbacks nor a retry from the solved branches' values, :data:`NO_RETRY`) and says so
+    in its reason (and ``extra["fallbacks"]``: "not run (...): branch ... is feasible"). Where no branch is
+    feasible and ``explain``, ``infeasibility`` says why in words: each user constraint with the best value
+    the others allow (one more solve per constraint), else the physical limits met. ``processes`` 2: each of
+    these steps' jobs (the branches, then the fallbacks, then the explanation, the speed sweep, the off-design
+    cases and the hover ceiling) shared with one forked child (the same solutions whatever the split,
+    :func:`solve_all`; ``hybridopt solve`` does).
     ``ceiling`` False: no hover ceiling (a campaign's alternatives need only the optimum)."""
-    branches = problem.branches()
-    sols = _solve_branches(problem, branches, processes, fallbacks=False)
-    procs = 1 if problem.verbose else processes
-    if not any(s.success and s.extra.get("fallbacks") != "pending" for s in sols):
-        # no branch's default steps succeeded: each such branch's fallbacks (the same steps whatever the
-        # multistart, so a larger one still only adds candidates)
-        sols = _each_failed(problem, branches, sols, _fallback_item, procs,
-                            lambda s: s.extra.get("fallbacks") == "pending")
-    if any(s.success for s in sols):  # each failed branch retried from the solved ones
-        sols = _each_failed(problem, branches, sols, functools.partial(_retry_item, solved=[
-            s for s in sols if s.success]), procs, lambda s: not s.success)
-    best = best_of(sols)
-    if best is not None:
-        for s in sols:
-            if s.extra.get("fallbacks") == "pending":
-                _not_run(s, best)
-    res = ProblemResult(problem, sols, best)
-    if best is None and explain:
-        from hybridopt.solvers.infeasibility import explain as why
-
-        # its re-solves (a relaxed constraint, a leg's distance left free) are read for their optimum only: no
-        # hover ceiling of theirs is reported; their branches shared with a child as this problem's
-        res.infeasibility = why(problem, res, lambda p: solve(p, speed_sweep=False, explain=False, ceiling=False,
-                                                              processes=processes), getattr(problem, "units", "us"))
-    if best is not None and speed_sweep and problem.mission is None:
-        res.speed_sweep = performance_vs_speed(problem, best)
-    if best is not None:
-        for case in problem.off_design:
-            if case.get("sweep"):
-                res.off_design_sweeps[case["name"]] = off_design_sweep(problem, best, case)
-            else:
-                res.off_design.append((case["name"], solve_off_design(problem, best, case)))
-        if problem.rotor_limits and ceiling:  # a problem about conditions: where the design can still hover
-            res.hover_ceiling = hover_ceiling(problem, best)
-    return res
+    return solve_all([problem], speed_sweep=speed_sweep, explain=explain, processes=processes, ceiling=ceiling)[0]
 
 
-def _each_failed(problem: Problem, branches: Sequence[Any], sols: list[Solution], fn: Any, processes: int,
-                 which: Any) -> list[Solution]:
-    """``sols`` with ``fn(problem, (branch, solution))`` in place of each solution that ``which`` selects, shared
-    with a forked child as the branches (:func:`hybridopt.solvers.forked.map_shared`: the same answers)."""
-    from hybridopt.solvers.forked import map_shared
+def solve_all(problems: Sequence[Problem], *, speed_sweep: bool = True, explain: bool = True, processes: int = 1,
+              ceiling: bool = True) -> list[ProblemResult]:
+    """:func:`solve` of each problem (a comparison's architectures), their steps run as one job list per
+    round over all problems, heaviest first (:func:`_drive`): each problem's result is its own :func:`solve`'s,
+    serially or with ``processes`` 2, whatever the other problems."""
+    procs = 1 if any(p.verbose for p in problems) else processes
+    return _drive([_steps(p, speed_sweep=speed_sweep, explain=explain, ceiling=ceiling, processes=processes)
+                   for p in problems], procs)
 
-    todo = [i for i, s in enumerate(sols) if which(s)]
-    out = list(sols)
-    for i, s in zip(todo, map_shared(fn, [(branches[i], sols[i]) for i in todo], problem, processes=processes),
-                    strict=True):
-        out[i] = s
+
+def _drive(steps: list[Any], processes: int) -> list[ProblemResult]:
+    """Run the generators ``steps`` (:func:`_steps`) in rounds: every job they yield in a round is one list,
+    heaviest first (stable: a problem's jobs in its own order), shared with one forked child kept for every
+    round (:func:`hybridopt.solvers.forked.pooled`: the parent from the front, the child from the back); each
+    generator gets its jobs' results back in its order, until it returns its result."""
+    from hybridopt.solvers.forked import pooled
+
+    out: list[Any] = [None] * len(steps)
+    pending = dict(enumerate(steps))
+    jobs = {i: next(g) for i, g in pending.items()}
+    with pooled(processes) as pool:
+        while jobs:
+            order = _dealt(sorted(((i, k) for i in jobs for k in range(len(jobs[i]))),
+                                  key=lambda ik: -jobs[ik[0]][ik[1]][0]))
+            results = pool.map(_run_job, [jobs[i][k] for i, k in order])
+            back: dict[int, list[Any]] = {i: [None] * len(js) for i, js in jobs.items()}
+            for (i, k), r in zip(order, results, strict=True):
+                back[i][k] = r
+            nxt = {}
+            for i in jobs:
+                try:
+                    nxt[i] = pending[i].send(back[i])
+                except StopIteration as done:
+                    out[i] = done.value
+            jobs = nxt
     return out
 
 
+def _dealt(heaviest_first: list[Any]) -> list[Any]:
+    """A list taken from both ends (the parent from the front, the child from the back) in which each process
+    takes the heaviest job left to it first: the jobs dealt in turn to the front and to the back."""
+    return heaviest_first[::2] + heaviest_first[1::2][::-1]
+
+
+def _steps(problem: Problem, *, speed_sweep: bool, explain: bool, ceiling: bool, processes: int) -> Any:
+    """:func:`solve`'s steps as a generator: it yields each step's jobs (``_job`` tuples, never an empty list),
+    is sent their results in order, and returns the :class:`ProblemResult`."""
+    branches = problem.branches()
+    sols = yield [_job(problem, "branch", _solve_one, problem, False, br) for br in branches]
+    if not any(s.success and s.extra.get("fallbacks") != "pending" for s in sols):
+        # no branch's default steps succeeded: each such branch's fallbacks (the same steps whatever the
+        # multistart, so a larger one still only adds candidates)
+        sols = yield from _each_failed(problem, branches, sols, "fallbacks", _fallback_item,
+                                       lambda s: s.extra.get("fallbacks") == "pending")
+    best = best_of(sols)
+    if best is not None:  # a branch nothing of its own solved, beside a feasible one: no more solves (_not_run)
+        for s in sols:
+            if not s.success:
+                _not_run(s, best)
+    res = ProblemResult(problem, sols, best)
+    tail = _tail(problem, res, speed_sweep=speed_sweep, explain=explain, ceiling=ceiling, processes=processes)
+    if tail:
+        for (key, _), value in zip(tail, (yield [job for _, job in tail]), strict=True):
+            if key == "off_design":
+                res.off_design.append(value)
+            elif key.startswith("sweep:"):
+                res.off_design_sweeps[key[len("sweep:"):]] = value
+            else:
+                setattr(res, key, value)
+    return res
+
+
+def _tail(problem: Problem, res: ProblemResult, *, speed_sweep: bool, explain: bool, ceiling: bool,
+          processes: int) -> list[tuple[str, Any]]:
+    """The jobs after the branches, each independent of the others (so shared like the branches): the
+    infeasibility explanation, or the speed sweep, each off-design case and the hover ceiling of the best
+    design; each as (the result's attribute, its job)."""
+    best = res.best
+    if best is None:
+        return [("infeasibility", _job(problem, "explanation", _explained, problem, res, processes))] if explain else []
+    tail = []
+    if speed_sweep and problem.mission is None:
+        tail.append(("speed_sweep", _job(problem, "speed_sweep", performance_vs_speed, problem, best)))
+    for case in problem.off_design:
+        if case.get("sweep"):
+            tail.append((f"sweep:{case['name']}", _job(problem, "off_design", off_design_sweep, problem, best, case)))
+        else:
+            tail.append(("off_design", _job(problem, "off_design", _named_off_design, problem, best, case)))
+    if problem.rotor_limits and ceiling:  # a problem about conditions: where the design can still hover
+        tail.append(("hover_ceiling", _job(problem, "ceiling", hover_ceiling, problem, best)))
+    return tail
+
+
+def _named_off_design(problem: Problem, design: Solution, case: Mapping[str, Any]) -> tuple[str, Solution]:
+    """(the case's name, :func:`solve_off_design` of it): an entry of ``ProblemResult.off_design``."""
+    return case["name"], solve_off_design(problem, design, case)
+
+
+def _explained(problem: Problem, res: ProblemResult, processes: int) -> dict[str, Any]:
+    """``ProblemResult.infeasibility`` of a result without a feasible branch
+    (:func:`hybridopt.solvers.infeasibility.explain`)."""
+    from hybridopt.solvers.infeasibility import explain as why
+
+    # its re-solves (a relaxed constraint, a leg's distance left free) are read for their optimum only: no hover
+    # ceiling of theirs is reported; their jobs go to the running pool's child where it is idle (this job the
+    # only one of its round), else are solved here (hybridopt.solvers.forked.Pool.map)
+    return why(problem, res, lambda p: solve(p, speed_sweep=False, explain=False, ceiling=False,
+                                             processes=processes), getattr(problem, "units", "us"))
+
+
+def _each_failed(problem: Problem, branches: Sequence[Any], sols: list[Solution], kind: str, fn: Any,
+                 which: Any) -> Any:
+    """``sols`` with ``fn(problem, (branch, solution))`` in place of each solution that ``which`` selects, as
+    one step's jobs of :func:`_steps` (a generator: ``yield from`` it; no jobs where none is selected)."""
+    todo = [i for i, s in enumerate(sols) if which(s)]
+    out = list(sols)
+    if todo:
+        done = yield [_job(problem, kind, fn, problem, (branches[i], sols[i])) for i in todo]
+        for i, s in zip(todo, done, strict=True):
+            out[i] = s
+    return out
+
+
+#: why a failed branch beside a feasible one is not retried from the solved branches' values
+#: (:func:`_retry_from`): where the retry ran (before issue 29's pool), none of 537 on 1229 campaign problems
+#: succeeded (results/strategy_evidence.md), nor any of the retries of issue 29's two-leg comparison and of
+#: campaign problems rng [29, 0..] (docs/solve-strategy.md)
+NO_RETRY = "nor a retry from another branch's solution"
+
+
 def _not_run(sol: Solution, best: Solution) -> None:
-    """Say why a branch no default step solved had no fallbacks: another branch is feasible (the rule of
-    :func:`solve`: on the campaign of issue 29 a fallback never found a problem's answer beside a feasible
-    branch)."""
-    why = f"not run: branch {best.branch} is feasible"
-    sol.extra["fallbacks"] = why
-    if not sol.success:
+    """Say why a failed branch had no further solves: another branch is feasible. Its fallbacks, where its
+    default steps failed ("pending": the rule of :func:`solve`: on the campaign of issue 29 a fallback never
+    found a problem's answer beside a feasible branch), and the retry from the solved branches (:data:`NO_RETRY`),
+    not run."""
+    why = f"not run ({NO_RETRY}): branch {best.branch} is feasible"
+    if sol.extra.get("fallbacks") == "pending":
+        sol.extra["fallbacks"] = why
         sol.extra["reason"] = f"{sol.extra.get('reason') or solving.reason(sol)}; no start succeeded, fallbacks {why}"
-
-
-def _retry_item(problem: Problem, item: tuple[Any, Solution], *, solved: Sequence[Solution]) -> Solution:
-    """:func:`_retry_from` of ``item`` (branch, its failed solution) in :func:`hybridopt.solvers.forked.map_shared`'s
-    argument order."""
-    return _retry_from(problem, item[0], item[1], solved)
+    elif sol.extra.get("fallbacks") == "run":  # its fallbacks failed; another branch's succeeded
+        sol.extra["reason"] = (f"{sol.extra.get('reason') or solving.reason(sol)}; no start or fallback succeeded, "
+                               f"{NO_RETRY} ({best.branch}): not run")
 
 
 def _retry_from(problem: Problem, branch: Any, failed: Solution, solved: Sequence[Solution]) -> Solution:
     """Re-solve a failed branch from the solved branches' values (shared unknowns by name); its starts, IPOPT
-    solves and wall time added to the branch's."""
+    solves and wall time added to the branch's. Not a step of :func:`solve` (:data:`NO_RETRY`): the
+    counterfactual of ``benchmarks/strategy_evidence.py``."""
     t0 = time.perf_counter()
     solver = problem_solver(problem, branch)
     n0 = solver.solves_made()
