@@ -9,6 +9,7 @@ import pytest
 
 from hybridopt.inputs.problem import problem_from_dict
 from hybridopt.solvers import orchestrator as api
+from hybridopt.solvers import strategy
 
 #: the issue's mission: 300 kg payload, 3 min hovers, 1500 m ISA+15, minimum gross mass, one 60 km leg
 LEG_60KM = {"architecture": "series_hybrid", "payload": "300 kg",
@@ -70,8 +71,8 @@ HYBRID_FREE = {"architecture": "series_hybrid", "payload": "400 lb",
 
 
 def test_the_hybrids_battery_is_a_family_both_solved_the_best_reported():
-    """A free battery share: the branch is solved as "battery assist" (the problem's bounds) and as "no
-    battery" (share 0), the best reported and the other listed. The no-battery family's optimum is the
+    """A free battery share: the branch is solved as "battery assist" (the share in [GAMMA_MIN, max]) and as
+    "no battery" (share 0), the best reported and the other listed. The no-battery family's optimum is the
     problem with ``battery_power_fraction: 0`` solved by itself (1e-6), and the answer is no worse than either."""
     problem = problem_from_dict(HYBRID_FREE)
     sol = api.solve_branch(problem, problem.branches()[0])
@@ -84,19 +85,22 @@ def test_the_hybrids_battery_is_a_family_both_solved_the_best_reported():
     assert fams["no battery"]["objective"] == pytest.approx(alone.objective, rel=1e-6)
     assert sol.objective >= max(f["objective"] for f in fams.values()) * (1 - 1e-12)  # range: max
     assert sol.extra["wall_time_s"] > 0
-    # the problem's own start succeeds (its deferred redrawn start is not solved), then the no-battery optimum
-    # and the re-solve from it with the share freed, then the fast-engine start (the battery-assist optimum
-    # hovers at a mean piston speed of 10.50 m/s, within family_starts.SLOW_HOVER; it re-solves the same
-    # optimum): four IPOPT solves
-    assert fams["battery assist"]["reported"] and sol.extra["solves"] == 4
+    # battery assist from its start at share 0.3 (the problem's own initial 0 is outside it), the no-battery
+    # optimum, then the fast-engine start (the battery-assist optimum hovers at a mean piston speed of 10.50
+    # m/s, within family_starts.SLOW_HOVER; it re-solves the same optimum): three IPOPT solves, the optimum
+    # the problem's own start reached before the split (116013.953 m, share 0.43941; 1e-9)
+    assert fams["battery assist"]["reported"] and sol.extra["solves"] == 3
+    assert sol.objective == pytest.approx(116013.95344954937, rel=1e-9)
+    assert sol["battery_power_fraction"] == pytest.approx(0.4394136, rel=1e-6)
+    assert sol["battery_power_fraction"] > strategy.GAMMA_MIN
 
 
-def test_the_re_solve_from_the_no_battery_optimum_finds_what_the_default_start_missed():
-    """Campaign problem 15 (hybridopt.trades.campaign_hybrid, rng [29, 15]; minimum fuel, stage I direct): the
-    problem's own start ends with its battery share at 0 (the no-battery optimum, to 2e-11) and its redrawn
-    start is deferred; the re-solve from the no-battery family's optimum with the share freed finds the
-    battery-assist optimum, 1.4355 kg of fuel against 1.6253 kg (measured; 1e-6), the answer of the strategy
-    that solved the redrawn start always."""
+def test_battery_assist_from_inside_finds_what_the_share_0_start_missed():
+    """Campaign problem 15 (hybridopt.trades.campaign_hybrid, rng [29, 15]; minimum fuel, stage I direct): from
+    the problem's own start (share 0) IPOPT ended at the no-battery optimum (to 2e-11), and the answer, 1.4355 kg
+    of fuel against 1.6253 kg (measured; 1e-6), came from the re-solve from the no-battery optimum with the share
+    freed. The battery-assist family, started inside it (share 0.3), finds it by itself: three IPOPT solves
+    (battery assist, no battery, the fast-engine start), no re-solve."""
     problem = problem_from_dict({
         "architecture": "series_hybrid", "payload": "407 lb",
         "conditions": {"altitude": "807 m", "temperature_offset": "-22 K"},
@@ -107,7 +111,7 @@ def test_the_re_solve_from_the_no_battery_optimum_finds_what_the_default_start_m
     sol = api.solve_branch(problem, problem.branches()[0])
     fams = {f["family"]: f for f in sol.extra["families"]}
     assert fams["no battery"]["objective"] == pytest.approx(1.6253124, rel=1e-6)
-    assert sol.extra["start"] == "from the no battery optimum"
+    assert fams["battery assist"]["reported"] and "start" not in sol.extra and sol.extra["solves"] == 3
     assert sol.objective == pytest.approx(1.4354637, rel=1e-6)
 
 

@@ -274,9 +274,10 @@ def _fallback_item(problem: Problem, item: tuple[Any, Solution]) -> Solution:
 
 
 def _families(problem: Problem, branch: Any, solver: Solver) -> list[tuple[str, Any, list[Any]]]:
-    """:func:`strategy.families` of a branch with their starts (computed when tried)."""
+    """:func:`strategy.families` of a branch with their starts (computed when tried, each at its battery share:
+    :func:`strategy.at_share`)."""
     g = problem.initial(branch)
-    return [(name, fixed, [lambda d=d: _start(problem, branch, {**g, **d}) for d in designs])
+    return [(name, fixed, [lambda d=d: _start(strategy.at_share(problem, d), branch, {**g, **d}) for d in designs])
             for name, fixed, designs in strategy.families(problem, solver, branch)]
 
 

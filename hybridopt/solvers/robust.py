@@ -44,15 +44,13 @@ IPOPT_REASONS = {
 
 
 #: IPOPT's iteration limit per role of the strategy whose solves usually fail (None: the solver's own, 500):
-#: ``freed`` (the problem re-solved from a family's optimum, :func:`hybridopt.solvers.strategy._family`),
 #: ``fallback`` (a branch's redrawn starts and payload walk) and ``retry`` (a failed branch from the solved
 #: branches' values). Up to its cap a solve's iterates are the uncapped one's
 #: (:meth:`hybridopt.optimizer.ipopt.Instance.instance`): a cap loses only a success that takes more iterations.
 #: On 1229 campaign problems (seed 29, issue 29's defaults before this cap, ``results/strategy_evidence.md``)
 #: 1 fallback solve was a branch's answer (the retry from the solved branches gives it too) and 15 of the
-#: fallbacks' 780 successes took more than 300 iterations; none of 537 retries succeeded; the freed
-#: re-solve's answers took up to 493 (not capped: a cap would move answers).
-ROLE_MAX_ITER: dict[str, int | None] = {"freed": None, "fallback": 300, "retry": 200}
+#: fallbacks' 780 successes took more than 300 iterations; none of 537 retries succeeded.
+ROLE_MAX_ITER: dict[str, int | None] = {"fallback": 300, "retry": 200}
 
 
 def reason(sol: Solution) -> str:

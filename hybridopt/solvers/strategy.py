@@ -5,12 +5,12 @@ A branch is solved (:func:`solve_families`) in this order, every step computed f
 from what the process solved before):
 
 1. the default starts (the problem's own start and, only where it fails, the first redrawn one,
-   :func:`hybridopt.solvers.orchestrator._starts`, :func:`redraws`);
+   :func:`hybridopt.solvers.orchestrator._starts`, :func:`redraws`), except where the battery families
+   below split the problem's bounds: they are then its solves;
 2. every *family* of the problem (:func:`families`), always: a discrete choice solved as its own NLP by the
-   bounds it fixes, like the report's branches. The series hybrid's battery is one: "no battery"
-   (``battery_power_fraction`` = 0: no battery share, no battery mass) beside "battery assist" (the problem's
-   own bounds, steps 1 and 3); a family's optimum is then re-solved with the problem's bounds from its point
-   (a no-battery optimum from which a small battery share still pays is not the answer); then the starts
+   bounds it fixes, like the report's branches. The series hybrid's battery is one (:func:`battery_families`):
+   "battery assist" (the share in [:data:`GAMMA_MIN`, max], from a start inside it) beside "no battery"
+   (``battery_power_fraction`` = 0: no battery share, no battery mass); then the starts
    that depend on the best optimum so far (the series hybrid's fast-engine start where it hovers in the slow
    family, :func:`hybridopt.solvers.family_starts.hovers_slow`);
 3. only where nothing above succeeded: the fallbacks (random redraws, a walk up in payload) until one does;
@@ -25,6 +25,7 @@ whole wall time) and ``families`` (each family's status and objective: the one r
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
@@ -39,6 +40,19 @@ DEFAULT_STARTS = 2
 #: a follow-up start's optimum replaces the best so far only where better by more than this (relative): one
 #: that re-solves the same optimum (campaign problem 15: 2e-16 better) leaves the answer as it was
 FOLLOWUP_GAIN = 1e-9
+#: the series hybrid's battery families (:func:`families`)
+NO_BATTERY, BATTERY_ASSIST = "no battery", "battery assist"
+#: the least battery share gamma_bpf of the "battery assist" family [-] (issue 29): at gamma -> 0 the battery
+#: mass tends to 0 with its cell-current and charge rows still posed (the per-cell power, and so the charge
+#: used per cell, tends to a finite value: cells sized by gamma P t_b, drawn at gamma P_k), so the family's
+#: feasibility near 0 is the mission's, and a start at the boundary cost 500-iteration failures (issue 29's
+#: two-leg mission). 0.05 is the campaign's forced family (:func:`hybridopt.trades.campaign_hybrid.alternatives`);
+#: on the issue's one-leg mission 0.02, 0.05 and 0.1 gave every branch the same optimum
+GAMMA_MIN = 0.05
+#: the battery-assist family's start share where the problem's own initial share lies outside the family (the
+#: default initial 0), started through the numeric twin at that share (the lead's measurement on the issue's
+#: one-leg mission: from 0.3 most branches reached the default's optimum in one solve)
+ASSIST_START = 0.3
 #: a start that depends on the best optimum so far (:func:`first_steps`): its named starts, none where it adds none
 Followup = Callable[[Solution], Sequence[tuple[str, Mapping[str, float]]]]
 
@@ -47,48 +61,79 @@ def families(problem: Any, solver: Solver, branch: Any = None
              ) -> list[tuple[str, dict[str, tuple[float, float]], list[dict[str, float]]]]:
     """The families a branch of ``problem`` is also solved in: (name, SI bounds it fixes, design values of its
     starts in order, each over the problem's initial values). The series hybrid with a free battery share that
-    may be 0: "no battery", from the problem's fuel and, where the fuel is free, twice and four times it (the
-    fuel the battery's share carried must come from the tank: from the problem's fuel alone IPOPT can end
-    locally infeasible, the issue's 60 km leg). A family the problem's own bounds already are (a fixed share)
-    is not repeated. With ``branch``: also the deterministic family starts of
-    :func:`hybridopt.solvers.family_starts.family_starts` (the series hybrid's generator speed from below and
-    from above), each a family of one start that fixes no bounds."""
+    may be 0 and may exceed :data:`GAMMA_MIN` is split in two (:func:`battery_families`), which together are the
+    problem's own bounds but for (0, GAMMA_MIN). A family the problem's own bounds already are (a fixed share,
+    or a least share above 0) is not repeated: one NLP, as the problem states it. With ``branch``: also the
+    deterministic family starts of :func:`hybridopt.solvers.family_starts.family_starts` (the series hybrid's
+    generator speed from below and from above), each a family of one start that fixes no bounds."""
     from hybridopt.solvers.family_starts import family_starts
 
-    out = []
     spec = problem.design.get("battery_power_fraction")
-    if (spec is not None and "fixed" not in spec and "battery_power_fraction" in solver.nlp.variables
-            and spec.get("min", 0.0) <= 0.0 < spec.get("max", 1.0)):
-        fuel = problem.design.get("fuel_mass", {})
-        f0 = fuel.get("initial")
-        more = [{"fuel_mass": k * f0} for k in (2.0, 4.0)
-                if "fixed" not in fuel and f0 is not None and k * f0 <= fuel.get("max", float("inf"))]
-        out.append(("no battery", {"battery_power_fraction": (0.0, 0.0)}, [{"battery_power_fraction": 0.0}, *[
-            {"battery_power_fraction": 0.0, **m} for m in more]]))
+    out = []
+    if spec is not None and "fixed" not in spec and "battery_power_fraction" in solver.nlp.variables:
+        out += battery_families(spec, problem.design.get("fuel_mass", {}))
     if branch is not None:
         out += [(name, {}, [design]) for name, design in family_starts(problem, branch, solver.nlp.variables)]
     return out
 
 
+def battery_families(spec: Mapping[str, float], fuel: Mapping[str, float]
+                     ) -> list[tuple[str, dict[str, tuple[float, float]], list[dict[str, float]]]]:
+    """The series hybrid's battery families of a free share ``spec`` (its ``min``, ``max``, ``initial``) and the
+    fuel's design spec ``fuel``, where the share's range holds 0 and values above :data:`GAMMA_MIN` (else
+    none: the problem's own bounds are one NLP):
+
+    - "battery assist": the share in [GAMMA_MIN, max], from the problem's initial share where it lies inside,
+      else from :data:`ASSIST_START` (the middle of the range where that is outside it);
+    - "no battery": the share fixed at 0 (no battery mass; the rows that then depend on fixed unknowns only are
+      dropped by the IPOPT instance), from the problem's fuel and, where the fuel is free, twice and four
+      times it (the fuel the battery's share carried must come from the tank: from the problem's fuel alone
+      IPOPT can end locally infeasible, the issue's 60 km leg)."""
+    lo, hi = spec.get("min", 0.0), spec.get("max", 1.0)
+    if not lo <= 0.0 < GAMMA_MIN < hi:
+        return []
+    g0 = spec.get("initial")
+    if g0 is None or not GAMMA_MIN <= g0 <= hi:
+        g0 = ASSIST_START if ASSIST_START < hi else 0.5 * (GAMMA_MIN + hi)
+    f0 = fuel.get("initial")
+    more = [{"fuel_mass": k * f0} for k in (2.0, 4.0)
+            if "fixed" not in fuel and f0 is not None and k * f0 <= fuel.get("max", float("inf"))]
+    return [(BATTERY_ASSIST, {"battery_power_fraction": (GAMMA_MIN, hi)}, [{"battery_power_fraction": g0}]),
+            (NO_BATTERY, {"battery_power_fraction": (0.0, 0.0)},
+             [{"battery_power_fraction": 0.0}, *[{"battery_power_fraction": 0.0, **m} for m in more]])]
+
+
+def at_share(problem: Any, design: Mapping[str, float]) -> Any:
+    """``problem`` with the initial battery share of a family start's design values ``design``, so that the
+    start of every unknown (the numeric twin's closed design and the mission's points at it,
+    :func:`hybridopt.solvers.orchestrator.problem_start`) is at that share; ``problem`` itself where ``design``
+    sets no share or the problem's own initial one. From its cells and charge rows started at share 0, the
+    battery-assist family at 0.3 took 267-314 IPOPT iterations per branch on the issue's one-leg mission, from
+    the start at 0.3 71-289 (measured)."""
+    g, spec = design.get("battery_power_fraction"), problem.design.get("battery_power_fraction")
+    if g is None or spec is None or "fixed" in spec or spec.get("initial") == g:
+        return problem
+    return dataclasses.replace(problem, design={**problem.design, "battery_power_fraction": {**spec, "initial": g}})
+
+
 def _family(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
             name: str, fixed: Mapping[str, tuple[float, float]], starts: Sequence[Callable[[], Mapping[str, float]]]
             ) -> list[Solution]:
-    """A family's optimum (``fixed`` on top of ``bounds``) from its first start that succeeds and, where one
-    does, the problem re-solved from it with the problem's own bounds (primal start). The re-solve runs even
-    where the family's optimum loses to a candidate before it: on campaign problems 15, 29 and 46
-    (:mod:`hybridopt.trades.campaign_hybrid`, rng [29, i]) it found the answer where the default starts ended
-    at the no-battery point itself (15, 29) or at a battery-assist optimum 0.5 % poorer (46)."""
+    """A family's optimum (``fixed`` on top of ``bounds``) from its first start that succeeds (each start one
+    IPOPT solve: a failure is not resumed nor redrawn, the other family and the fallbacks cover it).
+
+    No re-solve with the problem's own bounds from a family's optimum (it ran from the no-battery optimum, its
+    share at the degenerate 0, until issue 29's battery split): "battery assist" is solved from a start inside
+    it, and on the 110 series-hybrid campaign problems of ``results/reliability_hybrid.jsonl`` (among them 15,
+    29, 46, 140 and 232, whose answers came from that re-solve before) every default answer stayed without it
+    (``benchmarks/battery_split.py``). A family of starts only (no bounds of its own) is a start of the
+    problem's own bounds, named as one."""
     out = []
     for make in starts:
         sol = solving.attempt(solver, params, {**bounds, **fixed}, make(), diagnose=False)
-        # a family of starts only (no bounds of its own) is a start of the problem's own bounds: named as one
         sol.extra["family" if fixed else "start"] = name
         out.append(sol)
-        if sol.success and fixed:
-            freed = solving.attempt(solver, params, bounds, sol, dual=False, diagnose=False,
-                                    max_iter=solving.ROLE_MAX_ITER["freed"])
-            freed.extra["start"] = f"from the {name} optimum"  # a candidate of the problem's own bounds
-            out.append(freed)
+        if sol.success:
             break
     return out
 
@@ -100,13 +145,18 @@ def first_steps(solver: Solver, params: Mapping[str, float], bounds: Mapping[str
                 followups: Sequence[Followup] = ()) -> list[Solution]:
     """Steps 1 and 2 of the module docstring, the candidates every solve of a branch has (a single solve's,
     :func:`solve_families`, and a study point's, :func:`hybridopt.trades.studies._first_start_solve`): the
-    default ``starts`` (``deferred`` ones only where they fail) as one candidate, first, then each family of
-    ``fams``' (:func:`_family`), then the named starts each of ``followups`` gives for the best success so
+    default ``starts`` (``deferred`` ones only where they fail) as one candidate, first (none where ``fams``
+    holds the battery split, :func:`battery_families`: its two families are the problem's solves), then each
+    family of ``fams``' (:func:`_family`), then the named starts each of ``followups`` gives for the best success so
     far (none where nothing succeeded: the series hybrid's fast-engine start where that optimum hovers in
     the slow family, :func:`hybridopt.solvers.family_starts.hovers_slow`). ``diagnose`` False: the starts'
     failures as IPOPT left them (:func:`hybridopt.solvers.robust.solve_robust`), for a caller with a path of
     its own after them."""
-    cands = [solving.solve_robust(solver, params, bounds, starts, deferred=deferred, diagnose=diagnose)]
+    # where the battery families split the problem's bounds, they are its solves: the problem's own start (its
+    # share 0, the degenerate boundary) is "no battery"'s first start, posed without the battery's rows
+    split = any(name == BATTERY_ASSIST for name, _, _ in fams)
+    cands = [] if split else [solving.solve_robust(solver, params, bounds, starts, deferred=deferred,
+                                                   diagnose=diagnose)]
     for name, fixed, fstarts in fams:
         activity.note(f"{solver.nlp.name}: family '{name}'")
         cands += _family(solver, params, bounds, name, fixed, fstarts)
@@ -205,7 +255,8 @@ def _family_table(cands: Sequence[Solution], best: Solution | None) -> list[dict
         if have is None or best_of([have, c]) is c and c.success:
             table[name] = c
     return [{"family": n, "status": s.status, "objective": s.objective if s.success else None,
-             "reported": s is best} for n, s in table.items()]
+             "reported": s is best, **({} if s.success else {"reason": solving.reason(s)})}
+            for n, s in table.items()]
 
 
 def redraws(draw: Callable[[int], list[dict[str, float]]], multistart: int) -> tuple[list, list]:

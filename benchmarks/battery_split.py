@@ -1,0 +1,159 @@
+"""Evidence for issue 29's battery split (hybridopt.solvers.strategy.battery_families): each logged campaign
+problem's default solved on this code, against the log's default and its best alternative.
+
+The log is ``benchmarks/reliability_hybrid.py``'s (``results/reliability_hybrid.jsonl``: each row's default
+record, every alternative's and the best's label, on the code it names). Each of its problems of the chosen
+architecture (the study rows skipped) is re-made from its seed and index
+(:func:`hybridopt.trades.campaign_hybrid.sample`) and solved by its default as the campaign's default is
+(:func:`hybridopt.trades.campaign_hybrid.solve_problem`: from an empty solver cache, no speed sweep, no
+explanation, no hover ceiling, within ``--limit`` seconds), one process. Every family solve
+(:func:`hybridopt.solvers.strategy._family`) is recorded: its family, IPOPT status and iterations (the
+evidence for an iteration cap of a family).
+
+Per problem, the default's objective against the log's (better / equal / worse by more than 1e-9, worse by
+more than 0.1 %, infeasible where the log's default is feasible) and against the log's best alternative (worse
+by more than 0.1 %: a miss of the campaign's rule), and the default's wall time before (the log's) and after.
+Every problem that moved by more than 1e-9 is listed. Rows are appended to ``--out`` (JSON lines) as they
+finish, so a run can be stopped and resumed (``--resume``); the summary (Markdown) is printed at the end and
+with ``--report-only``.
+
+    nice -n 5 python benchmarks/battery_split.py --log results/reliability_hybrid.jsonl --out split.jsonl
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from hybridopt.solvers import strategy  # noqa: E402
+from hybridopt.trades import campaign_hybrid  # noqa: E402
+
+#: a default within this (relative) of the log's is the same answer
+SAME = 1e-9
+_FAMILY_SOLVES: list[dict[str, Any]] = []
+
+
+def install() -> None:
+    """Record every family solve of this process (its family, IPOPT status and iterations)."""
+    family = strategy._family
+
+    def recorded(solver: Any, params: Any, bounds: Any, name: str, fixed: Any, starts: Any) -> list[Any]:
+        out = family(solver, params, bounds, name, fixed, starts)
+        _FAMILY_SOLVES.extend({"family": name, "success": s.success, "status": str(s.extra.get("ipopt_status")),
+                               "iterations": s.iterations} for s in out)
+        return out
+
+    strategy._family = recorded
+
+
+def gain(new: float, old: float, sense: str) -> float:
+    """How much better ``new`` is than ``old`` (relative to ``old``, > 0 better), sense-aware."""
+    return ((new - old) if sense == "max" else (old - new)) / max(abs(old), 1e-12)
+
+
+def solve_row(row: Mapping[str, Any], limit: float) -> dict[str, Any]:
+    """A log row's problem solved by its default on this code: the comparison record."""
+    from hybridopt.solvers import orchestrator as api
+
+    d = campaign_hybrid.sample(int(row["seed"]), int(row["index"]))
+    _FAMILY_SOLVES.clear()
+    api.clear_cache()
+    rec = campaign_hybrid._solve_one(d, limit)[0]
+    old, best = row["default"], row["alternatives"].get(row["best"], {})
+    ok = campaign_hybrid.OK
+    out = {"index": row["index"], "status": rec.get("status"), "objective": rec.get("objective"),
+           "wall_time": rec["wall_time"], "log_status": old.get("status"), "log_objective": old.get("objective"),
+           "log_wall_time": old.get("wall_time"), "best": row["best"], "best_objective": best.get("objective"),
+           "families": list(_FAMILY_SOLVES)}
+    if rec.get("status") in ok and old.get("status") in ok:
+        out["gain"] = gain(rec["objective"], old["objective"], old["sense"])
+    if rec.get("status") in ok and best.get("status") in ok:
+        out["gain_best"] = gain(rec["objective"], best["objective"], old["sense"])
+    return out
+
+
+def _kind(r: Mapping[str, Any]) -> str:
+    if r["log_status"] in campaign_hybrid.OK and r["status"] not in campaign_hybrid.OK:
+        return "infeasible where the log is feasible"
+    g = r.get("gain")
+    if g is None:
+        return "both infeasible"
+    return "better" if g > SAME else "worse" if g < -SAME else "equal"
+
+
+def _iterations(rs: Sequence[Mapping[str, Any]], family: str, success: bool) -> str:
+    its = sorted(f["iterations"] for r in rs for f in r["families"] if f["family"] == family
+                 and f["success"] == success)
+    if not its:
+        return "none"
+    return f"{len(its)} solves, median {its[len(its) // 2]}, max {its[-1]}, > 300: {sum(i > 300 for i in its)}"
+
+
+def summary(rs: Sequence[Mapping[str, Any]]) -> str:
+    """The Markdown summary of the comparison records ``rs``."""
+    kinds = [_kind(r) for r in rs]
+    worse_pct = [r["index"] for r in rs if r.get("gain", 0.0) < -campaign_hybrid.WORSE_TOL]
+    miss = [r["index"] for r in rs if r.get("gain_best", 0.0) < -campaign_hybrid.WORSE_TOL]
+    before = sum(r["log_wall_time"] or 0.0 for r in rs)
+    after = sum(r["wall_time"] for r in rs)
+    lines = [f"# Battery split: {len(rs)} campaign problems' defaults against the log", "",
+             "| outcome | problems |", "|---|---|"]
+    lines += [f"| {k} | {kinds.count(k)} |" for k in ("better", "equal", "worse", "infeasible where the log is "
+                                                        "feasible", "both infeasible")]
+    lines += ["", f"Worse than the log's default by > 0.1 %: {worse_pct or 'none'}. Worse than the log's best "
+              f"alternative by > 0.1 % (a campaign miss): {miss or 'none'}.",
+              f"Default wall time, sum over the problems: before (log) {before:.1f} s, after {after:.1f} s "
+              f"(ratio {after / max(before, 1e-9):.2f}; the log's on its own machine load).", "",
+              "Family solves (IPOPT iterations):", ""]
+    for fam in (strategy.BATTERY_ASSIST, strategy.NO_BATTERY):
+        lines += [f"- {fam}: successes {_iterations(rs, fam, True)}; failures {_iterations(rs, fam, False)}"]
+    lines += ["", "Every problem that moved by more than 1e-9 (index: log default -> this default, relative gain):",
+              ""]
+    lines += [f"- {r['index']}: {r['log_objective']:.10g} -> {r['objective']:.10g} ({r['gain']:+.3g})"
+              for r in rs if r.get("gain") is not None and abs(r["gain"]) > SAME]
+    lines += [f"- {r['index']}: {r['log_status']} -> {r['status']}" for r in rs if r.get("gain") is None
+              and r["status"] != r["log_status"]]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--log", required=True, help="a reliability_hybrid.py log (JSON lines)")
+    ap.add_argument("--out", required=True, help="JSON lines: one comparison record per problem")
+    ap.add_argument("--architecture", default="series_hybrid")
+    ap.add_argument("--limit", type=float, default=180.0, help="seconds a problem's default may take")
+    ap.add_argument("--resume", action="store_true", help="solve only the problems not in --out")
+    ap.add_argument("--report-only", action="store_true", help="print the summary of --out, solve nothing")
+    a = ap.parse_args(argv)
+    out = Path(a.out)
+    done = [json.loads(line) for line in out.read_text().splitlines()] if out.exists() and (
+        a.resume or a.report_only) else []
+    if not a.report_only:
+        if not a.resume:
+            out.write_text("")
+        install()
+        seen = {r["index"] for r in done}
+        rows = [json.loads(line) for line in Path(a.log).read_text().splitlines()]
+        for row in rows:
+            if row["architecture"] != a.architecture or "default" not in row or row["index"] in seen:
+                continue
+            t0 = time.perf_counter()
+            rec = solve_row(row, a.limit)
+            done.append(rec)
+            with out.open("a") as f:
+                f.write(json.dumps(rec) + "\n")
+            print(f"{rec['index']}: {_kind(rec)} ({time.perf_counter() - t0:.1f} s)", flush=True)
+    print(summary(done))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
