@@ -1,4 +1,4 @@
-"""Evidence for issue 29's battery split (hybridopt.solvers.strategy.battery_families): each logged campaign
+"""Evidence for issue 29's battery split (:func:`hybridopt.solvers.strategy.battery_families`): each logged campaign
 problem's default solved on this code, against the log's default and its best alternative.
 
 The log is ``benchmarks/reliability_hybrid.py``'s (``results/reliability_hybrid.jsonl``: each row's default
@@ -6,9 +6,9 @@ record, every alternative's and the best's label, on the code it names). Each of
 architecture (the study rows skipped) is re-made from its seed and index
 (:func:`hybridopt.trades.campaign_hybrid.sample`) and solved by its default as the campaign's default is
 (:func:`hybridopt.trades.campaign_hybrid.solve_problem`: from an empty solver cache, no speed sweep, no
-explanation, no hover ceiling, within ``--limit`` seconds), one process. Every family solve
-(:func:`hybridopt.solvers.strategy._family`) is recorded: its family, IPOPT status and iterations (the
-evidence for an iteration cap of a family).
+explanation, no hover ceiling, within ``--limit`` seconds), one process. Every IPOPT solve is recorded with
+its role (:func:`install`: a family, a follow-up start, the fallbacks, the branch's main solves), IPOPT status
+and iterations: the evidence for an iteration cap of a role.
 
 Per problem, the default's objective against the log's (better / equal / worse by more than 1e-9, worse by
 more than 0.1 %, infeasible where the log's default is feasible) and against the log's best alternative (worse
@@ -33,25 +33,39 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from hybridopt.solvers import strategy  # noqa: E402
+from hybridopt.optimizer import nlp  # noqa: E402
 from hybridopt.trades import campaign_hybrid  # noqa: E402
+from hybridopt.util import activity  # noqa: E402
 
 #: a default within this (relative) of the log's is the same answer
 SAME = 1e-9
-_FAMILY_SOLVES: list[dict[str, Any]] = []
+_SOLVES: list[dict[str, Any]] = []
+_ROLE = ["main"]
 
 
 def install() -> None:
-    """Record every family solve of this process (its family, IPOPT status and iterations)."""
-    family = strategy._family
+    """Record every IPOPT solve of this process: its role (from the strategy's progress notes: "family 'X'"
+    a family X, "start 'Y'" a follow-up start Y, "fallback" the fallbacks, else the branch's main solves),
+    success, IPOPT status and iterations."""
+    note, solve = activity.note, nlp.Solver.solve
 
-    def recorded(solver: Any, params: Any, bounds: Any, name: str, fixed: Any, starts: Any) -> list[Any]:
-        out = family(solver, params, bounds, name, fixed, starts)
-        _FAMILY_SOLVES.extend({"family": name, "success": s.success, "status": str(s.extra.get("ipopt_status")),
-                               "iterations": s.iterations} for s in out)
-        return out
+    def noted(text: str, *a: Any, **k: Any) -> Any:
+        if "family '" in text or "start '" in text:
+            _ROLE[0] = text.split(": ", 1)[-1].replace("'", "")
+        elif "fallback" in text:
+            _ROLE[0] = "fallback"
+        elif "solving" in text:
+            _ROLE[0] = "main"
+        return note(text, *a, **k)
 
-    strategy._family = recorded
+    def recorded(self: Any, params: Any = None, **kw: Any) -> Any:
+        sol = solve(self, params, **kw)
+        _SOLVES.append({"role": _ROLE[0], "success": bool(sol.success),
+                        "status": str(sol.extra.get("ipopt_status")), "iterations": int(sol.iterations),
+                        "violated": [n for n, _ in sol.violated[:3]] if not sol.success else []})
+        return sol
+
+    activity.note, nlp.Solver.solve = noted, recorded
 
 
 def gain(new: float, old: float, sense: str) -> float:
@@ -64,7 +78,7 @@ def solve_row(row: Mapping[str, Any], limit: float) -> dict[str, Any]:
     from hybridopt.solvers import orchestrator as api
 
     d = campaign_hybrid.sample(int(row["seed"]), int(row["index"]))
-    _FAMILY_SOLVES.clear()
+    _SOLVES.clear()
     api.clear_cache()
     rec = campaign_hybrid._solve_one(d, limit)[0]
     old, best = row["default"], row["alternatives"].get(row["best"], {})
@@ -72,7 +86,7 @@ def solve_row(row: Mapping[str, Any], limit: float) -> dict[str, Any]:
     out = {"index": row["index"], "status": rec.get("status"), "objective": rec.get("objective"),
            "wall_time": rec["wall_time"], "log_status": old.get("status"), "log_objective": old.get("objective"),
            "log_wall_time": old.get("wall_time"), "best": row["best"], "best_objective": best.get("objective"),
-           "families": list(_FAMILY_SOLVES)}
+           "solves": list(_SOLVES)}
     if rec.get("status") in ok and old.get("status") in ok:
         out["gain"] = gain(rec["objective"], old["objective"], old["sense"])
     if rec.get("status") in ok and best.get("status") in ok:
@@ -89,12 +103,12 @@ def _kind(r: Mapping[str, Any]) -> str:
     return "better" if g > SAME else "worse" if g < -SAME else "equal"
 
 
-def _iterations(rs: Sequence[Mapping[str, Any]], family: str, success: bool) -> str:
-    its = sorted(f["iterations"] for r in rs for f in r["families"] if f["family"] == family
-                 and f["success"] == success)
+def _iterations(rs: Sequence[Mapping[str, Any]], role: str, success: bool) -> str:
+    its = sorted(f["iterations"] for r in rs for f in r["solves"] if f["role"] == role and f["success"] == success)
     if not its:
         return "none"
-    return f"{len(its)} solves, median {its[len(its) // 2]}, max {its[-1]}, > 300: {sum(i > 300 for i in its)}"
+    return (f"{len(its)}, median {its[len(its) // 2]}, max {its[-1]}, > 150: {sum(i > 150 for i in its)}, "
+            f"> 300: {sum(i > 300 for i in its)}")
 
 
 def summary(rs: Sequence[Mapping[str, Any]]) -> str:
@@ -112,9 +126,10 @@ def summary(rs: Sequence[Mapping[str, Any]]) -> str:
               f"alternative by > 0.1 % (a campaign miss): {miss or 'none'}.",
               f"Default wall time, sum over the problems: before (log) {before:.1f} s, after {after:.1f} s "
               f"(ratio {after / max(before, 1e-9):.2f}; the log's on its own machine load).", "",
-              "Family solves (IPOPT iterations):", ""]
-    for fam in (strategy.BATTERY_ASSIST, strategy.NO_BATTERY):
-        lines += [f"- {fam}: successes {_iterations(rs, fam, True)}; failures {_iterations(rs, fam, False)}"]
+              "IPOPT solves per role (successes and failures: count, iterations):", ""]
+    roles = sorted({f["role"] for r in rs for f in r["solves"]})
+    lines += [f"- {role}: successes {_iterations(rs, role, True)}; failures {_iterations(rs, role, False)}"
+              for role in roles]
     lines += ["", "Every problem that moved by more than 1e-9 (index: log default -> this default, relative gain):",
               ""]
     lines += [f"- {r['index']}: {r['log_objective']:.10g} -> {r['objective']:.10g} ({r['gain']:+.3g})"

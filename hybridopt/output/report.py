@@ -137,13 +137,14 @@ ABSENT_MASS = 1e-6
 
 
 def _family_lines(sol: Solution, objective: str, system: str) -> list[str]:
-    """The families of a branch (:mod:`hybridopt.solvers.strategy`): each one's status and objective, the reported
-    one marked."""
+    """The families of a branch (:mod:`hybridopt.solvers.strategy`): each one's status and objective (a failed
+    one's reason), the reported one marked."""
     fams = sol.extra.get("families") or []
     if len(fams) < 2:
         return []
     parts = [f"{f['family']} {f['status']}" + (f" {_q(f['objective'], sol.objective_kind, system)}"
                                                 if f["objective"] is not None else "")
+             + (f" ({f['reason']})" if f.get("reason") else "")  # a failed family's why: the rows it violates
              + (" (reported)" if f["reported"] else "") for f in fams]
     return [f"     families: {'; '.join(parts)}"]
 

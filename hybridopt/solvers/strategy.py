@@ -157,22 +157,62 @@ def first_steps(solver: Solver, params: Mapping[str, float], bounds: Mapping[str
     split = any(name == BATTERY_ASSIST for name, _, _ in fams)
     cands = [] if split else [solving.solve_robust(solver, params, bounds, starts, deferred=deferred,
                                                    diagnose=diagnose)]
+    # under the split, a start of no bounds of its own (a family start, a follow-up) is solved within the best
+    # family so far: the problem's own bounds from its share 0 are the degenerate boundary the split avoids
+    fixed_of = {name: fixed for name, fixed, _ in fams if fixed}
     for name, fixed, fstarts in fams:
         activity.note(f"{solver.nlp.name}: family '{name}'")
-        cands += _family(solver, params, bounds, name, fixed, fstarts)
+        family = _family_of(best_of(cands), fixed_of) if not fixed else ""
+        sols = _family(solver, params, {**bounds, **fixed_of.get(family, {})}, name, fixed, fstarts)
+        cands += [_labelled(s, family) for s in sols]
+        if name == NO_BATTERY:
+            cands += _assist_from_no_battery(solver, params, bounds, fixed_of[BATTERY_ASSIST], cands)
     best = best_of(cands)
     for follow in followups if best is not None else ():
+        family = _family_of(best, fixed_of)
         for name, start in follow(best):
             activity.note(f"{solver.nlp.name}: start '{name}'")
-            sol = solving.attempt(solver, params, bounds, start, diagnose=False)
+            sol = solving.attempt(solver, params, {**bounds, **fixed_of.get(family, {})}, start, diagnose=False)
             if better(sol, best, FOLLOWUP_GAIN):
                 sol.extra["start"] = name
-                cands.append(sol)
+                cands.append(_labelled(sol, family))
                 best = sol
             else:  # the same optimum or a poorer one: the answer stays bit for bit, its solves counted in it
                 for k in ("starts", "solves"):
                     best.extra[k] = best.extra.get(k, 1) + sol.extra.get(k, 1)
     return cands
+
+
+def _assist_from_no_battery(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
+                            assist: Mapping[str, tuple[float, float]], cands: Sequence[Solution]) -> list[Solution]:
+    """Where battery assist failed from its own start and no battery succeeded: battery assist (its bounds
+    ``assist`` on ``bounds``) re-solved from the no-battery optimum (primal start, its share 0 clipped to
+    GAMMA_MIN), as one more candidate of battery assist; else nothing. On campaign problem 28 (rng [29, 28],
+    stage I and II geared, minimum fuel) battery assist from 0.3 ended locally infeasible (cruise momentum rows)
+    where from the no-battery optimum it reaches the answer, 1.24287 kg of fuel at share 0.9 (the no-battery
+    optimum: 2.33455 kg)."""
+    if any(c.success for c in cands if c.extra.get("family") == BATTERY_ASSIST):
+        return []
+    none = best_of([c for c in cands if c.extra.get("family") == NO_BATTERY])
+    if none is None:
+        return []
+    sol = solving.attempt(solver, params, {**bounds, **assist}, none, dual=False, diagnose=False)
+    sol.extra["family"], sol.extra["start"] = BATTERY_ASSIST, f"from the {NO_BATTERY} optimum"
+    return [sol]
+
+
+def _family_of(sol: Solution | None, fixed_of: Mapping[str, Any]) -> str:
+    """The family of fixed bounds (a name of ``fixed_of``) whose candidate ``sol`` is; "" for none (no success,
+    or a candidate of the problem's own bounds)."""
+    family = sol.extra.get("family", "") if sol is not None else ""
+    return family if family in fixed_of else ""
+
+
+def _labelled(sol: Solution, family: str) -> Solution:
+    """``sol`` marked a candidate of ``family`` (a start solved within its bounds); as it is for "" """
+    if family:
+        sol.extra["family"] = family
+    return sol
 
 
 def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],

@@ -1,0 +1,104 @@
+"""Issue 29: the series hybrid's battery as two families (hybridopt.solvers.strategy.battery_families): "battery
+assist", its share in [GAMMA_MIN, max] from a start inside it, and "no battery", its share fixed at 0; both
+solved, the best reported and the other listed with its reason where it fails."""
+
+from __future__ import annotations
+
+import pytest
+
+from hybridopt.inputs.problem import problem_from_dict
+from hybridopt.optimizer import nlp
+from hybridopt.output import report
+from hybridopt.solvers import orchestrator as api
+from hybridopt.solvers import strategy
+
+#: the issue's conditions: 300 kg payload, 3 min hovers, 1500 m ISA+15, minimum gross mass
+ISSUE = {"architecture": "series_hybrid", "payload": "300 kg",
+         "conditions": {"altitude": "1500 m", "temperature_offset": "15 K"}, "objective": "gross_mass"}
+#: benchmarks/trust.py ONE_LEG's branch of least gross mass
+ONE_LEG = {**ISSUE, "branches": {"n_rotors": 4, "stage_I": "direct", "stage_II": "geared"},
+           "mission": [{"hover": "3 min"}, {"cruise": {"distance": "60 km", "name": "outbound"}}, {"hover": "3 min"}]}
+#: benchmarks/trust.py TWO_LEGS (series hybrid), its branch of least gross mass
+TWO_LEGS = {**ISSUE, "branches": {"n_rotors": 4, "stage_I": "geared", "stage_II": "geared"},
+            "mission": [{"hover": "3 min"}, {"cruise": {"distance": "30 km", "name": "outbound"}}, {"hover": "3 min"},
+                        {"cruise": {"distance": "30 km", "name": "return"}}, {"hover": "3 min"}]}
+
+
+@pytest.fixture
+def solves(monkeypatch):
+    """Every IPOPT solve of the test: (the battery share's bounds, IPOPT status, iterations)."""
+    seen = []
+    solve = nlp.Solver.solve
+
+    def recorded(self, params=None, **kw):
+        sol = solve(self, params, **kw)
+        share = (kw.get("bounds") or {}).get("battery_power_fraction")
+        seen.append((share, str(sol.extra.get("ipopt_status")), sol.iterations))
+        return sol
+
+    monkeypatch.setattr(nlp.Solver, "solve", recorded)
+    return seen
+
+
+def _families(sol):
+    return {f["family"]: f for f in sol.extra["families"]}
+
+
+def test_one_leg_battery_assist_is_solved_away_from_share_0(solves):
+    """The issue's 60 km leg (stage I direct, II geared): the answer is battery assist, 552.476 kg (the answer
+    of 9605a5a, whose problem's own start began at share 0, and of the problem with the share in [0.05, 0.9]
+    from 0.3: measured 552.47594012 both; 1e-6), no battery 622.256 kg listed beside it. No IPOPT solve poses
+    the share on [0, max]: battery assist's least share is GAMMA_MIN, no battery's is fixed at 0."""
+    problem = problem_from_dict(ONE_LEG)
+    sol = api.solve_branch(problem, problem.branches()[0])
+    fams = _families(sol)
+    assert fams[strategy.BATTERY_ASSIST]["reported"] and not fams[strategy.NO_BATTERY]["reported"]
+    assert sol.objective == pytest.approx(552.47594012, rel=1e-6)
+    assert fams[strategy.NO_BATTERY]["objective"] == pytest.approx(622.25609954, rel=1e-6)
+    assert sol["battery_power_fraction"] > strategy.GAMMA_MIN
+    shares = {s for s, _, _ in solves}
+    assert shares <= {(strategy.GAMMA_MIN, 0.9), (0.0, 0.0)}
+    assert (strategy.GAMMA_MIN, 0.9) in shares and (0.0, 0.0) in shares
+
+
+def test_two_legs_battery_assist_fails_in_two_solves_naming_the_charge_row(solves):
+    """Two 30 km legs between three 3 min hovers: the battery is sized for t_b = max(t_h, 3600/C_max) = 6 min
+    (t_h fixed at 0, D10) and the mission hovers 9 min, so no battery share meets ``mission.battery_charge``.
+    Battery assist ends infeasible from its own start and from the no-battery optimum, each one IPOPT solve ending
+    Infeasible_Problem_Detected (not an iteration limit; on 9605a5a the problem's own start at share 0 took 500
+    iterations, its restart 500, the deferred redraw ~200 and the re-solve from the no-battery optimum 500), its
+    reason naming the charge row; no battery is the answer, 591.898 kg (9605a5a's, measured 591.89847004;
+    1e-6). Three IPOPT solves in all (measured 523 iterations)."""
+    problem = problem_from_dict(TWO_LEGS)
+    sol = api.solve_branch(problem, problem.branches()[0])
+    fams = _families(sol)
+    assist = fams[strategy.BATTERY_ASSIST]
+    assert assist["status"] == "infeasible" and assist["reason"].startswith("violated: mission.battery_charge")
+    assert fams[strategy.NO_BATTERY]["reported"]
+    assert sol.objective == pytest.approx(591.89847004, rel=1e-6)
+    assert len(solves) == sol.extra["solves"] == 3
+    assist_solves = [st for s, st, _ in solves if s == (strategy.GAMMA_MIN, 0.9)]
+    assert assist_solves == ["Infeasible_Problem_Detected"] * 2
+    assert sum(its for _, _, its in solves) < 1000  # 9605a5a: ~1700 in four solves
+    line = report._family_lines(sol, problem.objective, "si")[0]
+    assert "battery assist infeasible (violated: mission.battery_charge" in line and "(reported)" in line
+
+
+@pytest.mark.parametrize(("spec", "expected"), [
+    ({"min": 0.0, "max": 0.9, "initial": 0.0}, [(strategy.GAMMA_MIN, 0.9, strategy.ASSIST_START)]),
+    ({"min": 0.0, "max": 0.9, "initial": 0.6}, [(strategy.GAMMA_MIN, 0.9, 0.6)]),  # its own initial: inside
+    ({"min": 0.0, "max": 0.2, "initial": 0.0}, [(strategy.GAMMA_MIN, 0.2, 0.125)]),  # 0.3 outside: the middle
+    ({"min": 0.1, "max": 0.9, "initial": 0.3}, []),  # a least share above 0: the problem's one NLP
+    ({"min": 0.0, "max": 0.05, "initial": 0.0}, []),  # no share above GAMMA_MIN: the problem's one NLP
+])
+def test_the_battery_split_applies_where_the_share_may_be_0_and_above_gamma_min(spec, expected):
+    """battery_families: battery assist's bounds and start share, "no battery" beside it; none where the
+    problem's own bounds keep the battery or leave no room above GAMMA_MIN."""
+    fams = strategy.battery_families(spec, {"initial": 5.0, "min": 0.1, "max": 500.0})
+    got = [(b["battery_power_fraction"][0], b["battery_power_fraction"][1], s[0]["battery_power_fraction"])
+           for name, b, s in fams if name == strategy.BATTERY_ASSIST]
+    assert got == [pytest.approx(e) for e in expected]
+    if expected:
+        names = {name: (b, s) for name, b, s in fams}
+        assert names[strategy.NO_BATTERY][0] == {"battery_power_fraction": (0.0, 0.0)}
+        assert [s.get("fuel_mass") for s in names[strategy.NO_BATTERY][1]] == [None, 10.0, 20.0]
