@@ -80,13 +80,13 @@ def solve_row(row: Mapping[str, Any], limit: float) -> dict[str, Any]:
     d = campaign_hybrid.sample(int(row["seed"]), int(row["index"]))
     _SOLVES.clear()
     api.clear_cache()
-    rec = campaign_hybrid._solve_one(d, limit)[0]
+    rec, values = campaign_hybrid._solve_one(d, limit)
     old, best = row["default"], row["alternatives"].get(row["best"], {})
     ok = campaign_hybrid.OK
     out = {"index": row["index"], "status": rec.get("status"), "objective": rec.get("objective"),
            "wall_time": rec["wall_time"], "log_status": old.get("status"), "log_objective": old.get("objective"),
            "log_wall_time": old.get("wall_time"), "best": row["best"], "best_objective": best.get("objective"),
-           "solves": list(_SOLVES)}
+           "share": values.get("battery_power_fraction"), "solves": list(_SOLVES)}
     if rec.get("status") in ok and old.get("status") in ok:
         out["gain"] = gain(rec["objective"], old["objective"], old["sense"])
     if rec.get("status") in ok and best.get("status") in ok:
@@ -111,11 +111,18 @@ def _iterations(rs: Sequence[Mapping[str, Any]], role: str, success: bool) -> st
             f"> 300: {sum(i > 300 for i in its)}")
 
 
+def _at_least_share(r: Mapping[str, Any]) -> bool:
+    from hybridopt.solvers.strategy import GAMMA_MIN
+
+    return r.get("share") is not None and abs(r["share"] - GAMMA_MIN) < 1e-6
+
+
 def summary(rs: Sequence[Mapping[str, Any]]) -> str:
     """The Markdown summary of the comparison records ``rs``."""
     kinds = [_kind(r) for r in rs]
     worse_pct = [r["index"] for r in rs if r.get("gain", 0.0) < -campaign_hybrid.WORSE_TOL]
     miss = [r["index"] for r in rs if r.get("gain_best", 0.0) < -campaign_hybrid.WORSE_TOL]
+    at_least = [r["index"] for r in rs if _at_least_share(r)]
     before = sum(r["log_wall_time"] or 0.0 for r in rs)
     after = sum(r["wall_time"] for r in rs)
     lines = [f"# Battery split: {len(rs)} campaign problems' defaults against the log", "",
@@ -125,7 +132,10 @@ def summary(rs: Sequence[Mapping[str, Any]]) -> str:
     lines += ["", f"Worse than the log's default by > 0.1 %: {worse_pct or 'none'}. Worse than the log's best "
               f"alternative by > 0.1 % (a campaign miss): {miss or 'none'}.",
               f"Default wall time, sum over the problems: before (log) {before:.1f} s, after {after:.1f} s "
-              f"(ratio {after / max(before, 1e-9):.2f}; the log's on its own machine load).", "",
+              f"(ratio {after / max(before, 1e-9):.2f}; the log's on its own machine load).",
+              f"Answers whose battery share is within 1e-6 of GAMMA_MIN (battery assist on its least share: the "
+              f"gap (0, GAMMA_MIN) could hold a better one): {at_least or 'none'}.",
+              "",
               "IPOPT solves per role (successes and failures: count, iterations):", ""]
     roles = sorted({f["role"] for r in rs for f in r["solves"]})
     lines += [f"- {role}: successes {_iterations(rs, role, True)}; failures {_iterations(rs, role, False)}"

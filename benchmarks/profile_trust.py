@@ -3,7 +3,7 @@ builds and IPOPT instance compiles beside them, and the rest (Python).
 
 Roles (:mod:`hybridopt.solvers.strategy`, :mod:`hybridopt.solvers.orchestrator`): ``main`` (the default starts,
 the deferred one, the restart from an iteration limit), ``family`` (a family's fixed bounds, e.g. the series
-hybrid's "no battery"), ``freed`` (the problem re-solved from a family's optimum), ``fallback`` (redrawn starts,
+hybrid's "no battery"), ``freed`` (battery assist re-solved from the no-battery optimum), ``fallback`` (redrawn starts,
 the walk up in payload), ``retry`` (a failed branch from the solved branches' values), ``ceiling`` (the hover
 ceiling's bisection), ``neighbour`` (a study point from its neighbour's solution: the second candidate of a
 point that is a problem of its own, every solve of any other point: the map's IC-engine and battery-electric
@@ -77,7 +77,7 @@ def install() -> None:
 
     nlp.Solver.solve = counted
     strategy._family = _as("family", strategy._family)
-    strategy.solving = _Proxy(robust, "freed")  # in a family: the re-solve from its optimum (a Solution start)
+    strategy.solving = _Proxy(robust, "freed")  # battery assist from the no-battery optimum (a Solution start)
     studies._neighbour_solve = _as("neighbour", studies._neighbour_solve)
     orchestrator._retry_from = _as("retry", orchestrator._retry_from)
     orchestrator.hover_ceiling = _as("ceiling", orchestrator.hover_ceiling)
