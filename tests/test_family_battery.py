@@ -61,14 +61,14 @@ def test_one_leg_battery_assist_is_solved_away_from_share_0(solves):
     assert (strategy.GAMMA_MIN, 0.9) in shares and (0.0, 0.0) in shares
 
 
-def test_two_legs_battery_assist_fails_in_two_solves_naming_the_charge_row(solves):
+def test_two_legs_battery_assist_fails_in_one_solve_naming_the_charge_row(solves):
     """Two 30 km legs between three 3 min hovers: the battery is sized for t_b = max(t_h, 3600/C_max) = 6 min
     (t_h fixed at 0, D10) and the mission hovers 9 min, so no battery share meets ``mission.battery_charge``.
-    Battery assist ends infeasible from its own start and from the no-battery optimum, each one IPOPT solve ending
-    Infeasible_Problem_Detected (not an iteration limit; on 9605a5a the problem's own start at share 0 took 500
-    iterations, its restart 500, the deferred redraw ~200 and the re-solve from the no-battery optimum 500), its
-    reason naming the charge row; no battery is the answer, 591.898 kg (9605a5a's, measured 591.89847004;
-    1e-6). Three IPOPT solves in all (measured 523 iterations)."""
+    Battery assist ends infeasible in one IPOPT solve, Infeasible_Problem_Detected (a verdict: no re-solve from
+    the no-battery optimum; on 9605a5a the problem's own start at share 0 took 500 iterations, its restart 500,
+    the deferred redraw ~200 and the re-solve from the no-battery optimum 500), its reason naming the charge
+    row; no battery is the answer, 591.898 kg (9605a5a's, measured 591.89847004; 1e-6). Two IPOPT solves in all
+    (measured 378 iterations)."""
     problem = problem_from_dict(TWO_LEGS)
     sol = api.solve_branch(problem, problem.branches()[0])
     fams = _families(sol)
@@ -76,12 +76,31 @@ def test_two_legs_battery_assist_fails_in_two_solves_naming_the_charge_row(solve
     assert assist["status"] == "infeasible" and assist["reason"].startswith("violated: mission.battery_charge")
     assert fams[strategy.NO_BATTERY]["reported"]
     assert sol.objective == pytest.approx(591.89847004, rel=1e-6)
-    assert len(solves) == sol.extra["solves"] == 3
-    assist_solves = [st for s, st, _ in solves if s == (strategy.GAMMA_MIN, 0.9)]
-    assert assist_solves == ["Infeasible_Problem_Detected"] * 2
-    assert sum(its for _, _, its in solves) < 1000  # 9605a5a: ~1700 in four solves
+    assert len(solves) == sol.extra["solves"] == 2
+    assert [st for s, st, _ in solves if s == (strategy.GAMMA_MIN, 0.9)] == [strategy.LOCALLY_INFEASIBLE]
+    assert sum(its for _, _, its in solves) < 500  # below one solve at IPOPT's limit
     line = report._family_lines(sol, problem.objective, "si")[0]
     assert "battery assist infeasible (violated: mission.battery_charge" in line and "(reported)" in line
+
+
+def test_battery_assist_without_a_verdict_is_re_solved_from_the_no_battery_optimum(solves):
+    """Campaign problem 28 (rng [29, 28]: 530 lb, 1883 m ISA+20, 3.8 min hover then 14 km, minimum fuel; stage I
+    and II geared): battery assist from 0.3 stops at IPOPT's 500-iteration limit (no verdict), so it is re-solved
+    from the no-battery optimum (2.33455 kg of fuel) and reaches the answer of 9605a5a, 1.24287 kg at share 0.9
+    (measured 1.2428665306; 1e-6). Three IPOPT solves."""
+    problem = problem_from_dict({
+        "architecture": "series_hybrid", "payload": "530 lb",
+        "conditions": {"altitude": "1883 m", "temperature_offset": "20 K"},
+        "mission": [{"hover": "3.8 min"}, {"cruise": {"distance": "14 km", "speed": "free"}}],
+        "objective": "fuel_mass", "design": {"battery_power_fraction": {"min": 0, "max": 0.9, "initial": 0}},
+        "branches": {"n_rotors": 4, "stage_I": "geared", "stage_II": "geared"}})
+    sol = api.solve_branch(problem, problem.branches()[0])
+    fams = _families(sol)
+    assert fams[strategy.BATTERY_ASSIST]["reported"]
+    assert fams[strategy.NO_BATTERY]["objective"] == pytest.approx(2.33455477, rel=1e-6)
+    assert sol.extra["start"] == "from the no battery optimum"
+    assert sol.objective == pytest.approx(1.2428665306, rel=1e-6)
+    assert [st for _, st, _ in solves] == ["Maximum_Iterations_Exceeded", "Solve_Succeeded", "Solve_Succeeded"]
 
 
 @pytest.mark.parametrize(("spec", "expected"), [

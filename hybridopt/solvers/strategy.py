@@ -53,6 +53,8 @@ GAMMA_MIN = 0.05
 #: default initial 0), started through the numeric twin at that share (the lead's measurement on the issue's
 #: one-leg mission: from 0.3 most branches reached the default's optimum in one solve)
 ASSIST_START = 0.3
+#: IPOPT's status where it detected a local infeasibility (a verdict, unlike its iteration limit)
+LOCALLY_INFEASIBLE = "Infeasible_Problem_Detected"
 #: a start that depends on the best optimum so far (:func:`first_steps`): its named starts, none where it adds none
 Followup = Callable[[Solution], Sequence[tuple[str, Mapping[str, float]]]]
 
@@ -185,19 +187,25 @@ def first_steps(solver: Solver, params: Mapping[str, float], bounds: Mapping[str
 
 def _assist_from_no_battery(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
                             assist: Mapping[str, tuple[float, float]], cands: Sequence[Solution]) -> list[Solution]:
-    """Where battery assist failed from its own start and no battery succeeded: battery assist (its bounds
+    """Where battery assist's own start gave no verdict (IPOPT stopped at its iteration limit, or failed
+    otherwise than by detecting a local infeasibility) and no battery succeeded: battery assist (its bounds
     ``assist`` on ``bounds``) re-solved from the no-battery optimum (primal start, its share 0 clipped to
-    GAMMA_MIN), as one more candidate of battery assist; else nothing. On campaign problem 28 (rng [29, 28],
-    stage I and II geared, minimum fuel) battery assist from 0.3 ended locally infeasible (cruise momentum rows)
-    where from the no-battery optimum it reaches the answer, 1.24287 kg of fuel at share 0.9 (the no-battery
-    optimum: 2.33455 kg)."""
-    if any(c.success for c in cands if c.extra.get("family") == BATTERY_ASSIST):
+    GAMMA_MIN), one more candidate of battery assist; else nothing. On campaign problem 28 (rng [29, 28], stage
+    I and II geared, minimum fuel) battery assist from 0.3 stopped at the 500-iteration limit, and from the
+    no-battery optimum it reaches the answer in 72 iterations, 1.24287 kg of fuel at share 0.9 (no battery:
+    2.33455 kg). Where IPOPT detected battery assist infeasible (issue 29's two-leg mission: the charge row),
+    the re-solve is not run: on the campaign's problems it never succeeded after that verdict
+    (``benchmarks/battery_split.py``)."""
+    tried = [c for c in cands if c.extra.get("family") == BATTERY_ASSIST]
+    if any(c.success for c in tried) or all(c.extra.get("ipopt_status") == LOCALLY_INFEASIBLE for c in tried):
         return []
     none = best_of([c for c in cands if c.extra.get("family") == NO_BATTERY])
     if none is None:
         return []
+    start = f"from the {NO_BATTERY} optimum"
+    activity.note(f"{solver.nlp.name}: family '{BATTERY_ASSIST}' {start}")
     sol = solving.attempt(solver, params, {**bounds, **assist}, none, dual=False, diagnose=False)
-    sol.extra["family"], sol.extra["start"] = BATTERY_ASSIST, f"from the {NO_BATTERY} optimum"
+    sol.extra["family"], sol.extra["start"] = BATTERY_ASSIST, start
     return [sol]
 
 
