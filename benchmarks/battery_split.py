@@ -34,6 +34,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from hybridopt.optimizer import nlp  # noqa: E402
+from hybridopt.solvers import strategy  # noqa: E402
 from hybridopt.trades import campaign_hybrid  # noqa: E402
 from hybridopt.util import activity  # noqa: E402
 
@@ -41,6 +42,7 @@ from hybridopt.util import activity  # noqa: E402
 SAME = 1e-9
 _SOLVES: list[dict[str, Any]] = []
 _ROLE = ["main"]
+_COUNTERFACTUAL_S = [0.0]
 
 
 def install() -> None:
@@ -66,6 +68,32 @@ def install() -> None:
         return sol
 
     activity.note, nlp.Solver.solve = noted, recorded
+    strategy._assist_from_no_battery = _with_counterfactual(strategy._assist_from_no_battery)
+
+
+def _with_counterfactual(rescue: Any) -> Any:
+    """:func:`hybridopt.solvers.strategy._assist_from_no_battery` that, where it skips the re-solve (battery
+    assist detected infeasible) and no battery succeeded, runs it anyway outside the answer: recorded as role
+    "counterfactual", with whether it would have been the branch's best candidate (the evidence that skipping
+    it loses nothing); its wall time kept apart (``_COUNTERFACTUAL_S``)."""
+    from hybridopt.optimizer.nlp import best_of
+    from hybridopt.solvers import robust
+
+    def run(solver: Any, params: Any, bounds: Any, assist: Any, cands: Any) -> list[Any]:
+        out = rescue(solver, params, bounds, assist, cands)
+        none = best_of([c for c in cands if c.extra.get("family") == strategy.NO_BATTERY])
+        tried = [c for c in cands if c.extra.get("family") == strategy.BATTERY_ASSIST]
+        if out or none is None or any(c.success for c in tried):
+            return out
+        t0, old = time.perf_counter(), _ROLE[0]
+        _ROLE[0] = "counterfactual"
+        sol = robust.attempt(solver, params, {**bounds, **assist}, none, dual=False, diagnose=False)
+        _ROLE[0] = old
+        _SOLVES[-1]["best"] = best_of([*cands, sol]) is sol
+        _COUNTERFACTUAL_S[0] += time.perf_counter() - t0
+        return out
+
+    return run
 
 
 def gain(new: float, old: float, sense: str) -> float:
@@ -79,12 +107,14 @@ def solve_row(row: Mapping[str, Any], limit: float) -> dict[str, Any]:
 
     d = campaign_hybrid.sample(int(row["seed"]), int(row["index"]))
     _SOLVES.clear()
+    _COUNTERFACTUAL_S[0] = 0.0
     api.clear_cache()
     rec, values = campaign_hybrid._solve_one(d, limit)
     old, best = row["default"], row["alternatives"].get(row["best"], {})
     ok = campaign_hybrid.OK
     out = {"index": row["index"], "status": rec.get("status"), "objective": rec.get("objective"),
-           "wall_time": rec["wall_time"], "log_status": old.get("status"), "log_objective": old.get("objective"),
+           "wall_time": rec["wall_time"] - _COUNTERFACTUAL_S[0], "counterfactual_s": _COUNTERFACTUAL_S[0],
+           "log_status": old.get("status"), "log_objective": old.get("objective"),
            "log_wall_time": old.get("wall_time"), "best": row["best"], "best_objective": best.get("objective"),
            "share": values.get("battery_power_fraction"), "solves": list(_SOLVES)}
     if rec.get("status") in ok and old.get("status") in ok:
@@ -123,6 +153,9 @@ def summary(rs: Sequence[Mapping[str, Any]]) -> str:
     worse_pct = [r["index"] for r in rs if r.get("gain", 0.0) < -campaign_hybrid.WORSE_TOL]
     miss = [r["index"] for r in rs if r.get("gain_best", 0.0) < -campaign_hybrid.WORSE_TOL]
     at_least = [r["index"] for r in rs if _at_least_share(r)]
+    cf_rows = [(r["index"], f) for r in rs for f in r["solves"] if f["role"] == "counterfactual"]
+    cf = [f for _, f in cf_rows]
+    cf_best = sorted({i for i, f in cf_rows if f.get("best")})
     before = sum(r["log_wall_time"] or 0.0 for r in rs)
     after = sum(r["wall_time"] for r in rs)
     lines = [f"# Battery split: {len(rs)} campaign problems' defaults against the log", "",
@@ -136,6 +169,10 @@ def summary(rs: Sequence[Mapping[str, Any]]) -> str:
               f"Answers whose battery share is within 1e-6 of GAMMA_MIN (battery assist on its least share: the "
               f"gap (0, GAMMA_MIN) could hold a better one): {at_least or 'none'}.",
               "",
+              f"Re-solves from the no-battery optimum skipped (battery assist detected infeasible), run outside "
+              f"the answer: {len(cf)}, {sum(f['success'] for f in cf)} succeeded, {len(cf_best)} would have been "
+              f"their branch's best candidate (problems {cf_best or 'none'}); their "
+              f"{sum(r.get('counterfactual_s', 0.0) for r in rs):.1f} s not in the wall time.", "",
               "IPOPT solves per role (successes and failures: count, iterations):", ""]
     roles = sorted({f["role"] for r in rs for f in r["solves"]})
     lines += [f"- {role}: successes {_iterations(rs, role, True)}; failures {_iterations(rs, role, False)}"
