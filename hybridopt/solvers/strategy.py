@@ -194,8 +194,9 @@ def _assist_from_no_battery(solver: Solver, params: Mapping[str, float], bounds:
     I and II geared, minimum fuel) battery assist from 0.3 stopped at the 500-iteration limit, and from the
     no-battery optimum it reaches the answer in 72 iterations, 1.24287 kg of fuel at share 0.9 (no battery:
     2.33455 kg). Where IPOPT detected battery assist infeasible (issue 29's two-leg mission: the charge row),
-    the re-solve is not run: on the campaign's problems it never succeeded after that verdict
-    (``benchmarks/battery_split.py``)."""
+    the re-solve is not run: of the 110 series-hybrid campaign problems of ``results/reliability_hybrid.jsonl``
+    one had that verdict beside a no-battery optimum, and the re-solve, run outside the answer, failed too
+    (``benchmarks/battery_split.py``); after no verdict it succeeded 12 times."""
     tried = [c for c in cands if c.extra.get("family") == BATTERY_ASSIST]
     if any(c.success for c in tried) or all(c.extra.get("ipopt_status") == LOCALLY_INFEASIBLE for c in tried):
         return []
