@@ -106,14 +106,15 @@ def battery_families(spec: Mapping[str, float], fuel: Mapping[str, float]
 
 
 def at_share(problem: Any, design: Mapping[str, float]) -> Any:
-    """``problem`` with the initial battery share of a family start's design values ``design``, so that the
-    start of every unknown (the numeric twin's closed design and the mission's points at it,
-    :func:`hybridopt.solvers.orchestrator.problem_start`) is at that share; ``problem`` itself where ``design``
-    sets no share or the problem's own initial one. From its cells and charge rows started at share 0, the
+    """``problem`` with the initial battery share of a battery-assist start's design values ``design`` (a share
+    above 0), so that the start of every unknown (the numeric twin's closed design and the mission's points at
+    it, :func:`hybridopt.solvers.orchestrator.problem_start`) is at that share; ``problem`` itself where
+    ``design`` sets no share above 0 (the no-battery starts: the problem's own start with the share 0 on top, as
+    before the split) or the problem's own initial one. From its cells and charge rows started at share 0, the
     battery-assist family at 0.3 took 267-314 IPOPT iterations per branch on the issue's one-leg mission, from
     the start at 0.3 71-289 (measured)."""
     g, spec = design.get("battery_power_fraction"), problem.design.get("battery_power_fraction")
-    if g is None or spec is None or "fixed" in spec or spec.get("initial") == g:
+    if not g or spec is None or "fixed" in spec or spec.get("initial") == g:
         return problem
     return dataclasses.replace(problem, design={**problem.design, "battery_power_fraction": {**spec, "initial": g}})
 
