@@ -121,3 +121,37 @@ def test_the_battery_split_applies_where_the_share_may_be_0_and_above_gamma_min(
         names = {name: (b, s) for name, b, s in fams}
         assert names[strategy.NO_BATTERY][0] == {"battery_power_fraction": (0.0, 0.0)}
         assert [s.get("fuel_mass") for s in names[strategy.NO_BATTERY][1]] == [None, 10.0, 20.0]
+
+
+def _solution(success: bool, objective: float, family: str) -> nlp.Solution:
+    """A stub solve's result (no IPOPT): status, objective and family only."""
+    return nlp.Solution(status="optimal" if success else "infeasible", success=success, objective=objective,
+                        objective_name="gross_mass", objective_kind="mass", sense="min", iterations=1,
+                        wall_time=0.0, values={}, kinds={}, parameters={}, residuals={},
+                        violated=[] if success else [("mission.battery_charge", 1.0)], active=[], sensitivities={},
+                        extra={"family": family})
+
+
+class _Counting:
+    """A solver stand-in for :func:`strategy.with_fallbacks`: its name and the solves made, nothing else."""
+
+    class nlp:  # noqa: N801 - the attribute a solver has
+        name = "stub"
+
+    def solves_made(self) -> int:
+        return 0
+
+
+def test_a_fallbacks_success_replaces_its_familys_failure_and_reason():
+    """Every default step failed (both families infeasible, each with its reason); a fallback of the problem's
+    own bounds succeeds: the family row it is reported under shows its status and objective, no stale reason."""
+    failed = _solution(False, float("nan"), strategy.BATTERY_ASSIST)
+    failed.extra["families"] = strategy._family_table(
+        [failed, _solution(False, float("nan"), strategy.NO_BATTERY)], None)
+    assert all("reason" in f for f in failed.extra["families"])
+    out = strategy.with_fallbacks(failed, [lambda: _solution(True, 600.0, "")], _Counting(), {}, {})
+    rows = {f["family"]: f for f in out.extra["families"]}
+    assert rows[strategy.BATTERY_ASSIST] == {"family": strategy.BATTERY_ASSIST, "status": "optimal",
+                                             "objective": 600.0, "reported": True}
+    assert rows[strategy.NO_BATTERY]["reason"] == "violated: mission.battery_charge (1)"
+    assert out.success and out.extra["fallbacks"] == "run"

@@ -291,6 +291,7 @@ def with_fallbacks(failed: Solution, fallbacks: Sequence[solving.Fallback], solv
                 f["reported"] = f["family"] == out.extra["family"]
                 if f["reported"]:
                     f["status"], f["objective"] = fb.status, fb.objective
+                    f.pop("reason", None)  # the family's failure no longer: its row is the fallback's success
         out.extra["families"] = table
     out.extra["fallbacks"] = "run"
     return out
