@@ -56,29 +56,35 @@ def _load_comparison(spec: dict) -> object:
         return load_problem(path)
 
 
-def _timed(fn, repeats: int) -> tuple[float, object]:
+def _timed(fn, repeats: int, spread: list[float] | None = None) -> tuple[float, object]:
+    """The median wall time [s] of ``repeats`` cold runs of ``fn`` and its last result; ``spread``: the
+    fastest and slowest run appended."""
     times, out = [], None
     for _ in range(repeats):
         api.clear_cache()
         t0 = time.perf_counter()
         out = fn()
         times.append(time.perf_counter() - t0)
+    if spread is not None:
+        spread += [min(times), max(times)]
     return statistics.median(times), out
 
 
 def bench_comparison(repeats: int = 1) -> dict[str, object]:
     """The three-architecture comparison of :data:`TWO_LEGS`, cold (as ``hybridopt solve`` of the file: a
-    branch child where a CPU is free, ``compare_processes`` says whether one was)."""
+    branch child where a CPU is free, ``compare_processes`` says whether one was): the median of ``repeats``
+    runs, the fastest and slowest beside it (``compare_range_s``)."""
     from hybridopt.solvers.forked import free_cpu
     from hybridopt.trades.compare import solve_comparison
 
     cmp = _load_comparison(TWO_LEGS)
     processes = 2 if free_cpu() else 1
-    wall, res = _timed(lambda: solve_comparison(cmp, processes=processes), repeats)
+    spread: list[float] = []
+    wall, res = _timed(lambda: solve_comparison(cmp, processes=processes), repeats, spread)
     per = {a: {"status": r.status, "objective": r.best.objective if r.best is not None else None,
                "solves": sum(s.extra.get("solves", 1) for s in r.solutions)} for a, r in res.results.items()}
     return {"compare_s": wall, "compare_status": res.status, "compare_architectures": per,
-            "compare_processes": processes}
+            "compare_processes": processes, "compare_runs": repeats, "compare_range_s": spread}
 
 
 def bench_mission_solve(repeats: int = 1) -> dict[str, object]:
@@ -125,7 +131,9 @@ def bench_strategy(repeats: int = 7) -> dict[str, object]:
 def run(repeats: int = 3) -> dict[str, object]:
     """Every figure of this module, with the host's load average (the machine may be shared)."""
     load = os.getloadavg()
-    out = {**bench_comparison(1), **bench_mission_solve(max(1, repeats // 2)), **bench_strategy(repeats)}
+    # the comparison and the mission: medians of fewer runs than the strategy's (seconds each, not milliseconds)
+    out = {**bench_comparison(max(1, repeats // 2)), **bench_mission_solve(max(1, repeats // 2)),
+           **bench_strategy(repeats)}
     out["load_before"], out["load_after"] = load, os.getloadavg()
     return out
 
@@ -134,7 +142,8 @@ def rows(f: dict[str, object]) -> list[tuple[str, float, str, float]]:
     """(label, value, unit, target) rows for results/benchmarks.md."""
     return [
         (f"issue 29: 3-architecture comparison, two 30 km legs with hovers at 1500 m ISA+15, cold "
-         f"({f['compare_status']}, {f['compare_processes']} process{'es' if f['compare_processes'] > 1 else ''})",
+         f"({f['compare_status']}, {f['compare_processes']} process{'es' if f['compare_processes'] > 1 else ''}; "
+         f"median of {f['compare_runs']} runs, {f['compare_range_s'][0]:.2f}-{f['compare_range_s'][1]:.2f} s)",
          f["compare_s"], "s", TARGETS["compare_s"]),
         (f"issue 29: series-hybrid mission solve, one 60 km leg, 4 branches and the hover ceiling, cold "
          f"({f['mission_status']}, {f['mission_solves']} solves, {f['mission_processes']} "
