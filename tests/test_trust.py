@@ -168,6 +168,12 @@ def test_an_absent_battery_reads_none():
     text = report.summary(result, "si")
     assert any(line.split() == ["battery_mass", "none"] for line in text.splitlines())
     assert "  battery: none" in text and "battery charge used" not in text
+    # the comparison table's cells say it too (was "0 lb" and "0 %")
+    from hybridopt.output import report_compare
+
+    assert [report_compare._cell(result.best, n, "us") for n in ("battery_mass", "mission.battery_charge_used")] \
+        == ["none", "none"]
+    assert report_compare._cell(result.best, "gross_mass", "us").endswith(" lb")
 
 
 def _lost(default, multi) -> str | None:

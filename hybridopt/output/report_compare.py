@@ -34,6 +34,9 @@ def _q(v: float, kind: str, sigma: float | None = None) -> dict[str, Any]:
 def _cell(sol: Any, name: str, system: str) -> str:
     if sol is None or name not in sol.values:
         return "-"
+    if name in ("battery_mass", "mission.battery_charge_used") and \
+            abs(sol.values.get("battery_mass", 1.0)) < report.ABSENT_MASS:
+        return "none"  # no battery (the no-battery family's), as the single solve's summary says it
     if name == "mission.battery_charge_used":
         return f"{100 * sol[name]:.0f} %"
     v, u = sol.display(name, system)
