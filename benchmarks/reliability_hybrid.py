@@ -39,7 +39,7 @@ from hybridopt.output.provenance import git_commit  # noqa: E402
 from hybridopt.trades import campaign, campaign_hybrid  # noqa: E402
 from hybridopt.util.files import write_text_atomic  # noqa: E402
 
-_OUTCOMES = ((None, "default within 0.1 % of the best alternative (or none feasible)"),
+_OUTCOMES = ((None, "default within 0.1 % of the best alternative, or within its absolute floor (or none feasible)"),
              ("worse", "default worse than the best alternative by > 0.1 %"),
              ("infeasible", "default not feasible where an alternative is"))
 
@@ -128,7 +128,7 @@ def done_when(rows: list[dict[str, Any]]) -> list[str]:
 
 
 _POINT_OUTCOMES = (("equal", "equal to its single solve (to 1e-09 relative)"),
-                   ("close", "within 0.1 % of its single solve, not to 1e-09"),
+                   ("close", "within 0.1 % of its single solve (or its absolute floor), not to 1e-09"),
                    ("worse", "worse than its single solve by > 0.1 % (a miss)"),
                    ("infeasible", "not feasible where its single solve is (a miss)"),
                    ("better", "better than its single solve by > 0.1 %"),
@@ -207,7 +207,9 @@ def _header(rows: list[dict[str, Any]], args: argparse.Namespace) -> list[str]:
             "battery share >= 0.05; every cruise speed fixed at 25, 35, 45 m/s), then the default again, all in "
             f"one process per problem (hybridopt.trades.campaign_hybrid.solve_problem); {n_studies} problems a "
             f"study of their mission instead (one block of {len(campaign_hybrid.ARCHITECTURES)} problems in "
-            f"{campaign_hybrid.STUDY_EVERY}, hybridopt.trades.campaign_hybrid.is_study: below).", ""]
+            f"{campaign_hybrid.STUDY_EVERY}, hybridopt.trades.campaign_hybrid.is_study: below). A difference "
+            "counts as worse only beyond 0.1 % and beyond an absolute floor near 0 (campaign_hybrid.ABS_TOL: "
+            "1 g, 1 ms, 3 cm; a relative gap of an objective near 0 means nothing).", ""]
 
 
 def report(rows: list[dict[str, Any]], args: argparse.Namespace) -> str:

@@ -135,6 +135,21 @@ def test_study_point_problems_and_verdicts():
     assert v({"status": "optimal", "objective": 100.2}, ok, "max")[0] == "better"
     assert v({"status": "infeasible", "objective": None}, ok, "min") == ("infeasible", None)
     assert v(ok, {"status": "time limit"}, "min") == ("single infeasible", None)
+    # near an objective of 0 the absolute floor decides (campaign problem 210: 50.2 against 50.8 microseconds
+    # of maximum hover, "1 % worse"): within 1 ms of hover it is close, beyond it worse as before
+    tiny = {"status": "optimal", "objective": 5.077262507997845e-05}
+    floor = campaign_hybrid.abs_tol("hover_time")
+    assert floor == 1e-3 and campaign_hybrid.abs_tol("gross_mass") == 1e-3 and campaign_hybrid.abs_tol("range") == 0.03
+    assert v({"status": "optimal", "objective": 5.0239730891710264e-05}, tiny, "max")[0] == "worse"
+    assert v({"status": "optimal", "objective": 5.0239730891710264e-05}, tiny, "max", floor)[0] == "close"
+    assert v({"status": "optimal", "objective": 5.077e-05 - 2e-3}, tiny, "max", floor)[0] == "worse"
+    assert v({"status": "optimal", "objective": 100.2}, ok, "min", floor)[0] == "worse"  # relative still rules
+    # the default against its alternatives: the same floor
+    d, alt = {"status": "optimal", "objective": 0.0, "sense": "max"}, {"status": "optimal", "objective": 5e-4,
+                                                                         "sense": "max"}
+    assert campaign_hybrid.verdict(d, {"a": alt}) == ("worse", "a")
+    assert campaign_hybrid.verdict(d, {"a": alt}, floor) == (None, "a")
+    assert campaign_hybrid.verdict(d, {"a": {**alt, "objective": 2e-3}}, floor) == ("worse", "a")
 
 
 def test_done_when_counts_the_issues_criterion():

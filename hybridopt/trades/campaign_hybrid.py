@@ -48,6 +48,19 @@ FIXED_SPEEDS = (25.0, 35.0, 45.0)
 OK = ("optimal", "acceptable")
 #: the determinism check's tolerance: the default solved again after the alternatives (relative)
 REPEAT_TOL = 1e-9
+#: the absolute floor of the verdicts' tolerances, by the objective's quantity kind (SI): a difference below it
+#: is no miss whatever the relative one. Near an objective of 0 a relative gap means nothing: on campaign
+#: problem 210 (a front of maximum hover time at its lightest gross mass) the study point hovered 50.2
+#: microseconds against its single solve's 50.8, "1 % worse". The floors are 1e-6 of the mission NLP's objective
+#: scales (hybridopt.missions.mission.MISSION_OBJECTIVES: 1e3 kg, 1e3 s, 3e4 m), about IPOPT's precision there.
+ABS_TOL = {"mass": 1e-3, "time": 1e-3, "distance": 3e-2}
+
+
+def abs_tol(objective: str) -> float:
+    """:data:`ABS_TOL` of an objective's quantity kind (0 for another kind: relative tolerances only)."""
+    from hybridopt.util.quantities import kind_of
+
+    return ABS_TOL.get(kind_of(objective), 0.0)
 
 
 def sample_mission(rng: np.random.Generator, architecture: str = "series_hybrid") -> dict[str, Any]:
@@ -133,20 +146,22 @@ def point_dict(d: Mapping[str, Any], row: Mapping[str, Any]) -> dict[str, Any]:
     return out
 
 
-def point_verdict(study: Mapping[str, Any], single: Mapping[str, Any], sense: str) -> tuple[str, float | None]:
+def point_verdict(study: Mapping[str, Any], single: Mapping[str, Any], sense: str, atol: float = 0.0
+                  ) -> tuple[str, float | None]:
     """(verdict, relative gain of the study point over its single solve, positive where the study is better)
     of a study point's record against its single solve's: ``"equal"`` (within :data:`REPEAT_TOL`), ``"close"``
-    (within :data:`WORSE_TOL`), ``"worse"`` / ``"better"`` (by more), ``"infeasible"`` (the point fails where
-    its single solve does not), ``"single infeasible"`` (the other way round), ``"none feasible"``; the gain
-    None where one is not feasible)."""
+    (within :data:`WORSE_TOL` relative or ``atol`` absolute, the objective's :func:`abs_tol`), ``"worse"`` /
+    ``"better"`` (by more), ``"infeasible"`` (the point fails where its single solve does not), ``"single
+    infeasible"`` (the other way round), ``"none feasible"``; the gain None where one is not feasible)."""
     ok_s, ok_1 = study.get("status") in OK, single.get("status") in OK
     if not (ok_s and ok_1):
         return ("none feasible" if not (ok_s or ok_1) else "infeasible" if ok_1 else "single infeasible"), None
     a, b = study["objective"], single["objective"]
-    gain = ((a - b) if sense == "max" else (b - a)) / max(abs(b), 1e-12)
+    diff = (a - b) if sense == "max" else (b - a)
+    gain = diff / max(abs(b), 1e-12)
     if abs(gain) <= REPEAT_TOL:
         return "equal", gain
-    if abs(gain) <= WORSE_TOL:
+    if abs(gain) <= WORSE_TOL or abs(diff) <= atol:
         return "close", gain
     return ("better" if gain > 0 else "worse"), gain
 
@@ -181,9 +196,11 @@ def alternatives(d: Mapping[str, Any]) -> list[tuple[str, dict[str, Any]]]:
     return out
 
 
-def verdict(default: Mapping[str, Any], alts: Mapping[str, Mapping[str, Any]]) -> tuple[str | None, str]:
+def verdict(default: Mapping[str, Any], alts: Mapping[str, Mapping[str, Any]], atol: float = 0.0
+            ) -> tuple[str | None, str]:
     """(``"worse"`` / ``"infeasible"`` / None, the best alternative's label) of a default record against its
-    alternatives' records (:func:`hybridopt.trades.campaign.evaluate`)."""
+    alternatives' records (:func:`hybridopt.trades.campaign.evaluate`); worse: by more than :data:`WORSE_TOL`
+    relative and ``atol`` absolute (the objective's :func:`abs_tol`)."""
     feasible = {k: r for k, r in alts.items() if r.get("status") in OK}
     if not feasible:
         return None, ""
@@ -193,7 +210,7 @@ def verdict(default: Mapping[str, Any], alts: Mapping[str, Mapping[str, Any]]) -
         return "infeasible", best
     a, b = default["objective"], feasible[best]["objective"]
     gain = (b - a) if sense == "max" else (a - b)
-    return ("worse" if gain > WORSE_TOL * max(abs(a), 1e-12) else None), best
+    return ("worse" if gain > max(WORSE_TOL * max(abs(a), 1e-12), atol) else None), best
 
 
 class TimeLimit(BaseException):
@@ -283,7 +300,7 @@ def solve_problem(task: Mapping[str, Any]) -> dict[str, Any]:
     alts = {label: _solve_one(alt, limit)[0] for label, alt in alternatives(d)}
     again, second = _solve_one(d, limit)
     diff = repeat_difference(first, second)
-    kind, best = verdict(default, alts)
+    kind, best = verdict(default, alts, abs_tol(d["objective"]))
     same = again.get("status") == default.get("status") and diff <= REPEAT_TOL
     return {"default": default, "alternatives": alts, "verdict": kind, "best": best,
             "repeat": {"status": again.get("status"), "difference": diff, "same": same},
@@ -336,7 +353,7 @@ def solve_study(task: Mapping[str, Any]) -> dict[str, Any]:
         mine = {"status": row.get("status", "no front"),
                 "objective": row["objective"] if row.get("status") in OK else None}
         sense = single.get("sense", sense)
-        kind, gain = point_verdict(mine, single, sense)
+        kind, gain = point_verdict(mine, single, sense, abs_tol(d["objective"]))
         points.append({"point": {k: row[k] for k in keys if k in row}, "study": mine,
                        "single": {"status": single["status"], "objective": single.get("objective"),
                                   "wall_time": single["wall_time"]}, "verdict": kind, "gain": gain})
