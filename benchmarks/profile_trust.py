@@ -2,14 +2,14 @@
 builds and IPOPT instance compiles beside them, and the rest (Python).
 
 Roles (:mod:`hybridopt.solvers.strategy`, :mod:`hybridopt.solvers.orchestrator`): ``main`` (the default starts,
-the deferred one, the restart from an iteration limit), ``family`` (a family's fixed bounds, e.g. the series
-hybrid's "no battery"), ``freed`` (battery assist re-solved from the no-battery optimum), ``fallback`` (redrawn starts,
-the walk up in payload), ``retry`` (a failed branch from the solved branches' values: no longer a step of the solve,
-``orchestrator.NO_RETRY``), ``ceiling`` (the hover
-ceiling's bisection), ``neighbour`` (a study point from its neighbour's solution: the second candidate of a
-point that is a problem of its own, every solve of any other point: the map's IC-engine and battery-electric
-cells). Serial,
-one process, an empty solver cache: the figures are work, not the wall time of ``processes=2``.
+the deferred one, the restart from an iteration limit; for the series hybrid each battery family's, solved as a
+problem of its own: strategy.family_steps), ``family`` (a family start that fixes no bounds: the generator-speed
+closures from below and above), ``freed`` (battery assist re-solved from the no-battery optimum), ``fallback``
+(redrawn starts, the walk up in payload), ``retry`` (a failed branch from the solved branches' values: no
+longer a step of the solve, ``orchestrator.NO_RETRY``), ``ceiling`` (the hover ceiling's bisection),
+``neighbour`` (a study point from its neighbour's solution: the second candidate of a point that is a problem of
+its own, every solve of any other point: the map's IC-engine and battery-electric cells). Serial, one process,
+an empty solver cache: the figures are work, not the wall time of ``processes=2``.
 
     python benchmarks/profile_trust.py mission      # one 60 km leg (benchmarks/trust.py ONE_LEG)
     python benchmarks/profile_trust.py compare      # the two-leg mission, each architecture (TWO_LEGS)

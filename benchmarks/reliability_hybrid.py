@@ -95,8 +95,10 @@ def _section(rows: list[dict[str, Any]], title: str) -> list[str]:
 MIN_PROBLEMS = 1000
 #: the issue's share of defaults worse than the best alternative by > 0.1 % it stays under
 WORSE_SHARE = 0.005
-#: study point verdicts that are misses
-STUDY_MISSES = ("worse", "infeasible")
+#: study point verdicts that are misses: a point not equal to its single solve (beyond 0.1 % or the absolute
+#: floor), either way. A point better than its single solve is the single solve missing an optimum of the same
+#: problem (study 1730 at 016c5fc: 0.303 against 0.505 kg), not counted until then
+STUDY_MISSES = ("worse", "infeasible", "better", "single infeasible")
 
 
 def done_when(rows: list[dict[str, Any]]) -> list[str]:
@@ -118,7 +120,7 @@ def done_when(rows: list[dict[str, Any]]) -> list[str]:
               "repeats that differ": sum(not r["repeat"]["same"] for r in done),
               "problems whose worker was killed or died": sum("default" not in r and "study" not in r for r in rows),
               "studies not finished": sum(r["study"]["status"] != "done" for r in rows if "study" in r),
-              "study points worse than their single solve by > 0.1 % or not feasible where it is": sum(
+              "study points not equal to their single solve (by > 0.1 %, or feasible on one side only)": sum(
                   p["verdict"] in STUDY_MISSES for r in rows if "study" in r for p in r["points"])}
     codes = {answers_of(r) for r in rows}
     if len(codes) > 1 or any(c == "not recorded" or c.endswith("+dirty") for c in codes):
@@ -131,8 +133,8 @@ _POINT_OUTCOMES = (("equal", "equal to its single solve (to 1e-09 relative)"),
                    ("close", "within 0.1 % of its single solve (or its absolute floor), not to 1e-09"),
                    ("worse", "worse than its single solve by > 0.1 % (a miss)"),
                    ("infeasible", "not feasible where its single solve is (a miss)"),
-                   ("better", "better than its single solve by > 0.1 %"),
-                   ("single infeasible", "feasible where its single solve is not"),
+                   ("better", "better than its single solve by > 0.1 % (a miss: the single solve's)"),
+                   ("single infeasible", "feasible where its single solve is not (a miss: the single solve's)"),
                    ("none feasible", "neither feasible"))
 
 
@@ -198,8 +200,8 @@ def _header(rows: list[dict[str, Any]], args: argparse.Namespace) -> list[str]:
             + ", ".join(f"`{c}` ({k} problems)" for c, k in codes.items()) + ".", "",
             f"**Done when** (issue 29: >= {MIN_PROBLEMS} series-hybrid problems and >= {MIN_PROBLEMS} of the other "
             "two; in each, the default worse than the best alternative by > 0.1 % in under 0.5 %; never "
-            "infeasible where an alternative is; every repeat the same; every study point not worse than its "
-            "single solve by > 0.1 % nor infeasible where it is feasible; all on one committed code): "
+            "infeasible where an alternative is; every repeat the same; every study point equal to its single "
+            "solve (within 0.1 % or the absolute floor, both feasible or neither); all on one committed code): "
             + (f"**not met**: {'; '.join(lacking)}." if lacking else "**met**."), "",
             "Each problem: a random mission (hybridopt.trades.campaign_hybrid.sample_mission: 1-3 legs, drops, "
             "reserves, 0-3000 m, -30..+25 K; objective gross mass, fuel or battery mass, range or hover time) "

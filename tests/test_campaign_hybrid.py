@@ -154,8 +154,8 @@ def test_study_point_problems_and_verdicts():
 
 def test_done_when_counts_the_issues_criterion():
     """The report's Done-when line: met with 1000 series-hybrid and 1000 other problems, 4 of 1000 defaults worse
-    (under 0.5 %), all on one committed code; not met with 5 worse, a study point worse than its single solve,
-    a repeat that differs, rows of two codes or of uncommitted code."""
+    (under 0.5 %), all on one committed code; not met with 5 worse, a study point worse or better than its single
+    solve, a repeat that differs, rows of two codes or of uncommitted code."""
     def rows(arch, n, worse=0, code="a" * 40):
         return [{"architecture": arch, "default": {}, "verdict": "worse" if i < worse else None,
                  "repeat": {"same": True}, "code": code} for i in range(n)]
@@ -166,9 +166,14 @@ def test_done_when_counts_the_issues_criterion():
     five = rows("series_hybrid", 1000, worse=5) + ok[1000:]
     assert bench.done_when(five) == ["series-hybrid defaults worse by > 0.1 % in 5 of 1000 (not under 0.5 %)"]
     study = {"architecture": "ic_engine", "code": "a" * 40, "study": {"status": "done"},
-             "points": [{"verdict": "equal"}, {"verdict": "close"}, {"verdict": "worse"}]}
+             "points": [{"verdict": "equal"}, {"verdict": "close"}, {"verdict": "worse"}, {"verdict": "none feasible"}]}
     assert bench.done_when([*ok, study]) == [
-        "1 study points worse than their single solve by > 0.1 % or not feasible where it is"]
+        "1 study points not equal to their single solve (by > 0.1 %, or feasible on one side only)"]
+    # a point better than its single solve is the single solve's miss (study 1730 at 016c5fc), as is one
+    # feasible where its single solve is not
+    study["points"] += [{"verdict": "better"}, {"verdict": "single infeasible"}]
+    assert bench.done_when([*ok, study]) == [
+        "3 study points not equal to their single solve (by > 0.1 %, or feasible on one side only)"]
     differ = [{**ok[0], "repeat": {"same": False}}, *ok[1:]]
     assert bench.done_when(differ) == ["1 repeats that differ"]
     assert bench.done_when([*ok[:-1], {**ok[-1], "code": "b" * 40}])[0].startswith("not all on one committed code")

@@ -243,14 +243,17 @@ def solve_branch(problem: Problem, branch: Any, *, options: Any = None,
     solver = problem_solver(problem, branch, options)
     pv = {**problem_parameters(problem), **(parameters or {})}
     bounds = _bounds(problem, branch, solver)
-    default, deferred, extra = _starts(problem, branch)
-    starts = [_start(problem, branch, s) for s in default]
-    best = strategy.solve_families(solver, pv, bounds, starts, [_start(problem, branch, s) for s in extra],
-                                   _fallbacks(problem, branch, solver, pv, bounds, parameters),
-                                   _families(problem, branch, solver),
-                                   [lambda s=s: _start(problem, branch, s) for s in deferred],
-                                   more=problem.multistart > strategy.DEFAULT_STARTS,
-                                   followups=_followups(problem, branch, solver), run_fallbacks=fallbacks)
+    _, deferred, extra = _starts(problem, branch)
+    # the battery families (series hybrid): each a problem of its own, solved by its own whole first steps; the
+    # problem's own steps then only its redrawn start, which a larger multistart solves in its own bounds
+    parts = [(name, fixed, _first_steps(sub, branch, solver, further))
+             for name, fixed, sub, further in strategy.battery_problems(problem, solver)]
+    own = _first_steps(problem, branch, solver) if not parts else strategy.Steps(
+        [], deferred=[lambda s=s: _start(problem, branch, s) for s in deferred])
+    best = strategy.solve_families(solver, pv, bounds, own.starts, [_start(problem, branch, s) for s in extra],
+                                   _fallbacks(problem, branch, solver, pv, bounds, parameters), own.fams,
+                                   own.deferred, more=problem.multistart > strategy.DEFAULT_STARTS,
+                                   followups=own.followups, run_fallbacks=fallbacks, parts=parts)
     best.branch, best.branch_value = branch.name, branch
     return with_controllability(problem, branch, best)
 
@@ -274,11 +277,29 @@ def _fallback_item(problem: Problem, item: tuple[Any, Solution]) -> Solution:
 
 
 def _families(problem: Problem, branch: Any, solver: Solver) -> list[tuple[str, Any, list[Any]]]:
-    """:func:`strategy.families` of a branch with their starts (computed when tried, each at its battery share:
-    :func:`strategy.at_share`)."""
+    """:func:`strategy.families` of a branch with their starts (each computed when tried)."""
     g = problem.initial(branch)
-    return [(name, fixed, [lambda d=d: _start(strategy.at_share(problem, d), branch, {**g, **d}) for d in designs])
+    return [(name, fixed, [lambda d=d: _start(problem, branch, {**g, **d}) for d in designs])
             for name, fixed, designs in strategy.families(problem, solver, branch)]
+
+
+def _first_steps(problem: Problem, branch: Any, solver: Solver, further: Sequence[Mapping[str, float]] | None = None
+                 ) -> strategy.Steps:
+    """The first steps of a branch of ``problem`` (:class:`strategy.Steps`), every start computed from
+    ``problem`` itself: its own start, its family starts and follow-ups, and its default redrawn start, solved
+    only where those before it failed; with ``further`` (a battery family's, :func:`strategy.battery_problems`):
+    those design values (over its initial ones) each only where those before it failed, and, where there are
+    none, the redrawn start apart (:func:`strategy.family_steps`). No battery's further starts (its fuel twice
+    and four times the problem's) stand in for its redraw: in the 1000 series-hybrid problems of
+    ``results/reliability_hybrid.jsonl`` at 016c5fc no battery forced (its start and redraw) never beat the
+    default, whose no battery had those starts and no redraw."""
+    default, deferred, _ = _starts(problem, branch)
+    g = problem.initial(branch)
+    redrawn = [lambda s=s: _start(problem, branch, s) for s in deferred]
+    later = [lambda d=d: _start(problem, branch, {**g, **d}) for d in further or ()]
+    return strategy.Steps([_start(problem, branch, s) for s in default], _families(problem, branch, solver),
+                          redrawn if further is None else later, _followups(problem, branch, solver),
+                          () if further is None or later else redrawn)
 
 
 def _followups(problem: Problem, branch: Any, solver: Solver) -> list[strategy.Followup]:

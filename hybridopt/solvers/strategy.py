@@ -5,14 +5,15 @@ A branch is solved (:func:`solve_families`) in this order, every step computed f
 from what the process solved before):
 
 1. the default starts (the problem's own start and, only where it fails, the first redrawn one,
-   :func:`hybridopt.solvers.orchestrator._starts`, :func:`redraws`), except where the battery families
-   below split the problem's bounds: they are then its solves;
-2. every *family* of the problem (:func:`families`), always: a discrete choice solved as its own NLP by the
-   bounds it fixes, like the report's branches. The series hybrid's battery is one (:func:`battery_families`):
-   "battery assist" (the share in [:data:`GAMMA_MIN`, max], from a start inside it) beside "no battery"
-   (``battery_power_fraction`` = 0: no battery share, no battery mass); then the starts
-   that depend on the best optimum so far (the series hybrid's fast-engine start where it hovers in the slow
-   family, :func:`hybridopt.solvers.family_starts.hovers_slow`);
+   :func:`hybridopt.solvers.orchestrator._starts`, :func:`redraws`), then the *family starts* of the problem
+   (:func:`families`: starts that fix no bounds, e.g. the series hybrid's generator speed from below and from
+   above) and the starts that depend on the best optimum so far (the series hybrid's fast-engine start where
+   it hovers in the slow family, :func:`hybridopt.solvers.family_starts.hovers_slow`): :func:`first_steps`;
+2. except where the series hybrid's battery splits the problem's bounds into two families
+   (:func:`battery_problems`), discrete choices like the report's branches: "battery assist" (the share in
+   [:data:`GAMMA_MIN`, max], from a start inside it) and "no battery" (``battery_power_fraction`` = 0: no
+   battery share, no battery mass). Each is then a problem of its own, solved by its own step 1, every start
+   computed from it (:func:`family_steps`), so the default is at least as good as each family forced;
 3. only where nothing above succeeded: the fallbacks (random redraws, a walk up in payload) until one does;
 4. ``multistart`` above the default: its redrawn starts (the default's one, where step 1 did not solve it,
    and the further ones). Steps 1-3 are those of the default, so a larger multistart keeps the default's best
@@ -59,23 +60,45 @@ LOCALLY_INFEASIBLE = "Infeasible_Problem_Detected"
 Followup = Callable[[Solution], Sequence[tuple[str, Mapping[str, float]]]]
 
 
-def families(problem: Any, solver: Solver, branch: Any = None
+def families(problem: Any, solver: Solver, branch: Any
              ) -> list[tuple[str, dict[str, tuple[float, float]], list[dict[str, float]]]]:
-    """The families a branch of ``problem`` is also solved in: (name, SI bounds it fixes, design values of its
-    starts in order, each over the problem's initial values). The series hybrid with a free battery share that
-    may be 0 and may exceed :data:`GAMMA_MIN` is split in two (:func:`battery_families`), which together are the
-    problem's own bounds but for (0, GAMMA_MIN). A family the problem's own bounds already are (a fixed share,
-    or a least share above 0) is not repeated: one NLP, as the problem states it. With ``branch``: also the
-    deterministic family starts of :func:`hybridopt.solvers.family_starts.family_starts` (the series hybrid's
-    generator speed from below and from above), each a family of one start that fixes no bounds."""
+    """The deterministic family starts of a branch of ``problem``
+    (:func:`hybridopt.solvers.family_starts.family_starts`: the series hybrid's generator speed from below and
+    from above): (name, no bounds of its own, the design values of its one start over the problem's initial
+    values). The battery families, which fix bounds, are
+    :func:`battery_problems`: each is solved as a problem of its own, with these starts of its own."""
     from hybridopt.solvers.family_starts import family_starts
 
+    return [(name, {}, [design]) for name, design in family_starts(problem, branch, solver.nlp.variables)]
+
+
+def battery_problems(problem: Any, solver: Solver) -> list[tuple[str, dict[str, tuple[float, float]], Any,
+                                                                 list[dict[str, float]]]]:
+    """The series hybrid's battery families of ``problem`` (:func:`battery_families`) as problems of their own:
+    (name, the bounds it fixes, the problem with that family's battery share, the design values of its
+    further starts before its redrawn one). "battery assist" is the problem with the share in
+    [:data:`GAMMA_MIN`, max] from its family start share, "no battery" the problem with the share fixed at 0
+    (its further starts: the fuel twice and four times the problem's). Each is solved by the first steps of a
+    problem of its own (:func:`family_steps`: its start, its generator-speed family starts and fast-engine
+    start, each computed from that problem, and battery assist's redrawn start where its own fail beside a
+    no-battery success; no battery's fuel starts in place of its redraw), so on a branch where a family
+    succeeds the default answer is by construction at least as good as battery assist forced in the problem
+    file (campaign problems 1394, 2106 and 1730 of ``results/reliability_hybrid.jsonl`` at 016c5fc: battery
+    assist's one start failed or was beaten where the forced family's redrawn or fast-engine start, computed at
+    the family's share, found a better optimum).
+    None where the problem's share is fixed, has no range holding both 0 and values above GAMMA_MIN, or the
+    solver has no share unknown: the problem's own bounds are one NLP, as the problem states it."""
     spec = problem.design.get("battery_power_fraction")
+    if spec is None or "fixed" in spec or "battery_power_fraction" not in solver.nlp.variables:
+        return []
     out = []
-    if spec is not None and "fixed" not in spec and "battery_power_fraction" in solver.nlp.variables:
-        out += battery_families(spec, problem.design.get("fuel_mass", {}))
-    if branch is not None:
-        out += [(name, {}, [design]) for name, design in family_starts(problem, branch, solver.nlp.variables)]
+    for name, fixed, designs in battery_families(spec, problem.design.get("fuel_mass", {})):
+        lo, hi = fixed["battery_power_fraction"]
+        share = {"fixed": 0.0} if hi == 0.0 else {"min": lo, "max": hi,
+                                                   "initial": designs[0]["battery_power_fraction"]}
+        sub = dataclasses.replace(problem, design={**problem.design, "battery_power_fraction": share})
+        out.append((name, fixed, sub, [{k: v for k, v in d.items() if k != "battery_power_fraction"}
+                                       for d in designs[1:]]))
     return out
 
 
@@ -105,40 +128,32 @@ def battery_families(spec: Mapping[str, float], fuel: Mapping[str, float]
              [{"battery_power_fraction": 0.0}, *[{"battery_power_fraction": 0.0, **m} for m in more]])]
 
 
-def at_share(problem: Any, design: Mapping[str, float]) -> Any:
-    """``problem`` with the initial battery share of a battery-assist start's design values ``design`` (a share
-    above 0), so that the start of every unknown (the numeric twin's closed design and the mission's points at
-    it, :func:`hybridopt.solvers.orchestrator.problem_start`) is at that share; ``problem`` itself where
-    ``design`` sets no share above 0 (the no-battery starts: the problem's own start with the share 0 on top, as
-    before the split) or the problem's own initial one. From its cells and charge rows started at share 0, the
-    battery-assist family at 0.3 took 267-314 IPOPT iterations per branch on the issue's one-leg mission, from
-    the start at 0.3 71-289 (measured)."""
-    g, spec = design.get("battery_power_fraction"), problem.design.get("battery_power_fraction")
-    if not g or spec is None or "fixed" in spec or spec.get("initial") == g:
-        return problem
-    return dataclasses.replace(problem, design={**problem.design, "battery_power_fraction": {**spec, "initial": g}})
-
-
 def _family(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
-            name: str, fixed: Mapping[str, tuple[float, float]], starts: Sequence[Callable[[], Mapping[str, float]]]
-            ) -> list[Solution]:
-    """A family's optimum (``fixed`` on top of ``bounds``) from its first start that succeeds (each start one
-    IPOPT solve: a failure is not resumed nor redrawn, the other family and the fallbacks cover it).
-
-    No re-solve with the problem's own bounds from a family's optimum (it ran from the no-battery optimum, its
-    share at the degenerate 0, until issue 29's battery split): "battery assist" is solved from a start inside
-    it, and on the 110 series-hybrid campaign problems of ``results/reliability_hybrid.jsonl`` (among them 15,
-    29, 46, 140 and 232, whose answers came from that re-solve before) every default answer stayed without it
-    (``benchmarks/battery_split.py``). A family of starts only (no bounds of its own) is a start of the
-    problem's own bounds, named as one."""
+            name: str, starts: Sequence[Callable[[], Mapping[str, float]]]) -> list[Solution]:
+    """A family start's optimum within ``bounds`` from its first start that succeeds (each start one IPOPT
+    solve: a failure is not resumed nor redrawn, the other starts and the fallbacks cover it), named ``name``."""
     out = []
     for make in starts:
-        sol = solving.attempt(solver, params, {**bounds, **fixed}, make(), diagnose=False)
-        sol.extra["family" if fixed else "start"] = name
+        sol = solving.attempt(solver, params, bounds, make(), diagnose=False)
+        sol.extra["start"] = name
         out.append(sol)
         if sol.success:
             break
     return out
+
+
+@dataclasses.dataclass(frozen=True)
+class Steps:
+    """The first steps (:func:`first_steps`) of one problem's solve on a branch: its ``starts``, the ``deferred``
+    ones (each solved only where those before it failed), its family starts ``fams`` (name, no bounds, starts)
+    and ``followups``, all computed from that problem; ``redrawn``: its default redrawn starts (a battery
+    family's, :func:`family_steps`: solved after the other family's steps)."""
+
+    starts: Sequence[Mapping[str, float]]
+    fams: Sequence[tuple[str, dict[str, Any], Sequence[Callable[[], Mapping[str, float]]]]] = ()
+    deferred: Sequence[Callable[[], Mapping[str, float]]] = ()
+    followups: Sequence[Followup] = ()
+    redrawn: Sequence[Callable[[], Mapping[str, float]]] = ()
 
 
 def first_steps(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
@@ -146,39 +161,26 @@ def first_steps(solver: Solver, params: Mapping[str, float], bounds: Mapping[str
                 fams: Sequence[tuple[str, dict[str, Any], Sequence[Callable[[], Mapping[str, float]]]]],
                 deferred: Sequence[Callable[[], Mapping[str, float]]] = (), *, diagnose: bool = True,
                 followups: Sequence[Followup] = ()) -> list[Solution]:
-    """Steps 1 and 2 of the module docstring, the candidates every solve of a branch has (a single solve's,
-    :func:`solve_families`, and a study point's, :func:`hybridopt.trades.studies._first_start_solve`): the
-    default ``starts`` (``deferred`` ones only where they fail) as one candidate, first (none where ``fams``
-    holds the battery split, :func:`battery_families`: its two families are the problem's solves), then each
-    family of ``fams``' (:func:`_family`), then the named starts each of ``followups`` gives for the best success so
-    far (none where nothing succeeded: the series hybrid's fast-engine start where that optimum hovers in
-    the slow family, :func:`hybridopt.solvers.family_starts.hovers_slow`). ``diagnose`` False: the starts'
-    failures as IPOPT left them (:func:`hybridopt.solvers.robust.solve_robust`), for a caller with a path of
-    its own after them."""
-    # where the battery families split the problem's bounds, they are its solves: the problem's own start (its
-    # share 0, the degenerate boundary) is "no battery"'s first start, posed without the battery's rows
-    split = any(name == BATTERY_ASSIST for name, _, _ in fams)
-    cands = [] if split else [solving.solve_robust(solver, params, bounds, starts, deferred=deferred,
-                                                   diagnose=diagnose)]
-    # under the split, a start of no bounds of its own (a family start, a follow-up) is solved within the best
-    # family so far: the problem's own bounds from its share 0 are the degenerate boundary the split avoids
-    fixed_of = {name: fixed for name, fixed, _ in fams if fixed}
-    for name, fixed, fstarts in fams:
-        activity.note(f"{solver.nlp.name}: family '{name}'")
-        family = _family_of(best_of(cands), fixed_of) if not fixed else ""
-        sols = _family(solver, params, {**bounds, **fixed_of.get(family, {})}, name, fixed, fstarts)
-        cands += [_labelled(s, family) for s in sols]
-        if name == NO_BATTERY:
-            cands += _assist_from_no_battery(solver, params, bounds, fixed_of[BATTERY_ASSIST], cands)
+    """Steps 1 and 2 of the module docstring for one NLP (``bounds``), the candidates every solve of it has (a
+    single solve's, :func:`solve_families`, once per battery family there, and a study point's,
+    :func:`hybridopt.trades.studies._first_start_solve`): the default ``starts`` (``deferred`` ones only where
+    they fail) as one candidate, first, then each family start of ``fams`` (:func:`_family`), then the named
+    starts each of ``followups`` gives for the best success so far (none where nothing succeeded: the series
+    hybrid's fast-engine start where that optimum hovers in the slow family,
+    :func:`hybridopt.solvers.family_starts.hovers_slow`). ``diagnose`` False: the starts' failures as IPOPT
+    left them (:func:`hybridopt.solvers.robust.solve_robust`), for a caller with a path of its own after them."""
+    cands = [solving.solve_robust(solver, params, bounds, starts, deferred=deferred, diagnose=diagnose)]
+    for name, _, fstarts in fams:
+        activity.note(f"{solver.nlp.name}: start '{name}'")
+        cands += _family(solver, params, bounds, name, fstarts)
     best = best_of(cands)
     for follow in followups if best is not None else ():
-        family = _family_of(best, fixed_of)
         for name, start in follow(best):
             activity.note(f"{solver.nlp.name}: start '{name}'")
-            sol = solving.attempt(solver, params, {**bounds, **fixed_of.get(family, {})}, start, diagnose=False)
+            sol = solving.attempt(solver, params, bounds, start, diagnose=False)
             if better(sol, best, FOLLOWUP_GAIN):
                 sol.extra["start"] = name
-                cands.append(_labelled(sol, family))
+                cands.append(sol)
                 best = sol
             else:  # the same optimum or a poorer one: the answer stays bit for bit, its solves counted in it
                 for k in ("starts", "solves"):
@@ -186,17 +188,51 @@ def first_steps(solver: Solver, params: Mapping[str, float], bounds: Mapping[str
     return cands
 
 
+def family_steps(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
+                 parts: Sequence[tuple[str, Mapping[str, tuple[float, float]], Steps]]) -> list[Solution]:
+    """The first steps of a branch split into battery families (:func:`battery_problems`): each part (name, the
+    bounds it fixes, its problem's :class:`Steps`) solved by :func:`first_steps` within its bounds, every
+    candidate marked ``extra["family"]``; then battery assist from the no-battery optimum where its own
+    steps gave no verdict (:func:`_assist_from_no_battery`)."""
+    cands: list[Solution] = []
+    for name, fixed, steps in parts:
+        activity.note(f"{solver.nlp.name}: family '{name}'")
+        sols = first_steps(solver, params, {**bounds, **fixed}, steps.starts, steps.fams, steps.deferred,
+                           diagnose=False, followups=steps.followups)
+        for sol in sols:
+            sol.extra["family"] = name
+        cands += sols
+    # a family whose own starts all failed beside a family that succeeded: its redrawn start (the one the
+    # problem with that family forced solves next) and its follow-ups from what that finds. Where no family
+    # succeeded the branch has no optimum of its first steps, and the redraws are its fallbacks' (run where no
+    # branch of the problem is feasible): on issue 29's two-leg mission its two infeasible branches' family
+    # redraws cost 1.4 s and found nothing
+    if best_of(cands) is not None:
+        for name, fixed, steps in parts:
+            if steps.redrawn and not any(c.success for c in cands if c.extra["family"] == name):
+                sols = first_steps(solver, params, {**bounds, **fixed}, [], (), steps.redrawn, diagnose=False,
+                                   followups=steps.followups)
+                for sol in sols:
+                    sol.extra["family"] = name
+                cands += sols
+    assist = {name: fixed for name, fixed, _ in parts}
+    if BATTERY_ASSIST in assist and NO_BATTERY in assist:
+        cands += _assist_from_no_battery(solver, params, bounds, assist[BATTERY_ASSIST], cands)
+    return cands
+
+
 def _assist_from_no_battery(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
                             assist: Mapping[str, tuple[float, float]], cands: Sequence[Solution]) -> list[Solution]:
-    """Where battery assist's own start gave no verdict (IPOPT stopped at its iteration limit, or failed
-    otherwise than by detecting a local infeasibility) and no battery succeeded: battery assist (its bounds
-    ``assist`` on ``bounds``) re-solved from the no-battery optimum (primal start, its share 0 clipped to
-    GAMMA_MIN), one more candidate of battery assist; else nothing. On campaign problem 28 (rng [29, 28], stage
-    I and II geared, minimum fuel) battery assist from 0.3 stopped at the 500-iteration limit, and from the
-    no-battery optimum it reaches the answer in 72 iterations, 1.24287 kg of fuel at share 0.9 (no battery:
-    2.33455 kg). Where IPOPT detected battery assist infeasible (issue 29's two-leg mission: the charge row),
-    the re-solve is not run: of the 110 series-hybrid campaign problems of ``results/reliability_hybrid.jsonl``
-    one had that verdict beside a no-battery optimum, and the re-solve, run outside the answer, failed too
+    """Where battery assist's own steps (its start and, beside a no-battery success, its redrawn start) gave no
+    verdict (IPOPT stopped at its iteration limit, or failed otherwise than by detecting a local infeasibility)
+    and no battery succeeded: battery assist (its bounds ``assist`` on ``bounds``) re-solved from the
+    no-battery optimum (primal start, its share 0 clipped to GAMMA_MIN), one more candidate of battery assist;
+    else nothing. On campaign problem 28 (rng [29, 28], stage I and II geared, minimum fuel) battery assist from
+    0.3 stops at the 500-iteration limit, and from the no-battery optimum it reaches 1.24287 kg of fuel at
+    share 0.9 in 72 iterations (no battery: 2.33455 kg; its redrawn start, solved first, reaches the same in
+    294). Where IPOPT detected battery assist infeasible (issue 29's two-leg mission: the charge row), the
+    re-solve is not run: of the 110 series-hybrid campaign problems of the campaign log of 9605a5a one had that
+    verdict beside a no-battery optimum, and the re-solve, run outside the answer, failed too
     (``benchmarks/battery_split.py``); after no verdict it succeeded 12 times."""
     tried = [c for c in cands if c.extra.get("family") == BATTERY_ASSIST]
     if any(c.success for c in tried) or all(c.extra.get("ipopt_status") == LOCALLY_INFEASIBLE for c in tried):
@@ -211,31 +247,20 @@ def _assist_from_no_battery(solver: Solver, params: Mapping[str, float], bounds:
     return [sol]
 
 
-def _family_of(sol: Solution | None, fixed_of: Mapping[str, Any]) -> str:
-    """The family of fixed bounds (a name of ``fixed_of``) whose candidate ``sol`` is; "" for none (no success,
-    or a candidate of the problem's own bounds)."""
-    family = sol.extra.get("family", "") if sol is not None else ""
-    return family if family in fixed_of else ""
-
-
-def _labelled(sol: Solution, family: str) -> Solution:
-    """``sol`` marked a candidate of ``family`` (a start solved within its bounds); as it is for "" """
-    if family:
-        sol.extra["family"] = family
-    return sol
-
-
 def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
                    starts: Sequence[Mapping[str, float]], extra_starts: Sequence[Mapping[str, float]],
                    fallbacks: Sequence[solving.Fallback],
                    fams: Sequence[tuple[str, dict[str, Any], Sequence[Callable[[], Mapping[str, float]]]]],
                    deferred: Sequence[Callable[[], Mapping[str, float]]] = (), more: bool = False,
-                   followups: Sequence[Followup] = (), run_fallbacks: bool = True) -> Solution:
+                   followups: Sequence[Followup] = (), run_fallbacks: bool = True,
+                   parts: Sequence[tuple[str, Mapping[str, tuple[float, float]], Steps]] = ()) -> Solution:
     """The branch solve of the module docstring: ``starts`` (the default's), ``deferred`` (the default's further
-    starts, each solved only where those before it failed), the families ``fams`` (name, the bounds they fix,
-    their starts), ``fallbacks`` only where nothing succeeded, then (``more``: a larger multistart, whose
-    starts the deferred ones are) the deferred starts not solved yet and ``extra_starts``. Steps before the
-    last are the default's whatever the multistart, so a larger one only adds candidates (issue 27).
+    starts, each solved only where those before it failed), the family starts ``fams`` and ``followups``
+    (:func:`first_steps`), or, where the branch splits into battery families, ``parts`` instead (each family's
+    bounds and its own problem's steps, :func:`family_steps`); ``fallbacks`` only where nothing succeeded, then
+    (``more``: a larger multistart, whose starts the deferred ones are) the deferred starts not solved yet and
+    ``extra_starts``, within the problem's own bounds. Steps before the last are the default's whatever the
+    multistart, so a larger one only adds candidates (issue 27).
     ``run_fallbacks`` False: step 3 left to the caller (:func:`hybridopt.solvers.orchestrator.solve` runs it
     only where no branch of the problem is feasible, :func:`with_fallbacks`); a failure then says so in
     ``extra["fallbacks"]`` ("pending")."""
@@ -245,7 +270,11 @@ def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[
     def tracked(f: Callable[[], Mapping[str, float]]) -> Callable[[], Mapping[str, float]]:
         return lambda: made.append(f) or f()
 
-    cands = first_steps(solver, params, bounds, starts, fams, [tracked(f) for f in deferred], followups=followups)
+    if parts:
+        cands = family_steps(solver, params, bounds, parts)
+    else:
+        cands = first_steps(solver, params, bounds, starts, fams, [tracked(f) for f in deferred],
+                            followups=followups)
     main = cands[0]
     pending = best_of(cands) is None and bool(fallbacks) and not run_fallbacks
     if best_of(cands) is None and fallbacks and run_fallbacks:
@@ -254,13 +283,13 @@ def solve_families(solver: Solver, params: Mapping[str, float], bounds: Mapping[
     rest = [f() for f in deferred if f not in made] if more else []
     cands += [solving.attempt(solver, params, bounds, s, diagnose=False) for s in [*rest, *extra_starts]]
     for c in cands:  # every candidate not of a fixed family is one of the problem's own bounds
-        c.extra.setdefault("family", "battery assist" if any(f[1] for f in fams) else "")
+        c.extra.setdefault("family", BATTERY_ASSIST if parts else "")
     best = best_of(cands)
     out = best if best is not None else main
     out.extra["starts"] = sum(c.extra.get("starts", 1) for c in cands)
     out.extra["solves"] = solver.solves_made() - n0  # every IPOPT run, a failed payload walk's steps too
     out.extra["wall_time_s"] = time.perf_counter() - t0
-    if any(f[1] for f in fams):  # discrete choices (bounds of their own), not starts
+    if parts:  # discrete choices (bounds of their own), not starts
         out.extra["families"] = _family_table(cands, best)
     if pending:
         out.extra["fallbacks"] = "pending"

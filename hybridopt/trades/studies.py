@@ -144,7 +144,7 @@ def _solve_points(problem: Problem, branch_index: int, points: Sequence[Mapping[
         near = functools.partial(_neighbour_solve, problem, branch, solver, params, bounds, start, prev, point, options)
         if own is None:
             sol = near()
-        elif (any(fixed for _, fixed, _ in strategy.families(own[0], solver, branch))
+        elif (strategy.battery_problems(own[0], solver)
               or own[0].multistart > strategy.DEFAULT_STARTS):
             sol = _point_solve(own, branch, solver, prev, options)
         else:
