@@ -1,6 +1,6 @@
 hybridopt: 0.1.0
-git_commit: 016c5fc99725797f2ba0a9be2a1418ae90edd0a1+dirty
-date_utc: '2026-12-24T13:34:43+00:00'
+git_commit: f7a8fd6a3fcb805869f404bb63d0008a7112983e
+date_utc: '2026-12-24T18:12:29+00:00'
 python: 3.11.7
 casadi: 3.8.2
 ipopt: 3.14.19
